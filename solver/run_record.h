@@ -1,0 +1,67 @@
+#pragma once
+// What a run records (DESIGN.md §6). All vectors in the global frame (X, Y
+// horizontal, Z up, slope descending along +X) unless named board frame.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <string>
+#include <vector>
+
+namespace snowdem::solver {
+
+/// One output step.
+struct Sample {
+    double t_s = 0;
+    Eigen::Vector3d position_m = Eigen::Vector3d::Zero();       ///< board centre, global (m)
+    Eigen::Vector3d velocity_m_s = Eigen::Vector3d::Zero();     ///< global (m/s)
+    Eigen::Quaterniond attitude = Eigen::Quaterniond::Identity();  ///< body -> global
+    Eigen::Vector3d roll_pitch_yaw_rad = Eigen::Vector3d::Zero();  ///< relative to the slope frame (rad)
+    Eigen::Vector3d angular_velocity_rad_s = Eigen::Vector3d::Zero();  ///< global (rad/s)
+    Eigen::Vector3d snow_force_N = Eigen::Vector3d::Zero();     ///< global F_X, F_Y, F_Z (N)
+    Eigen::Vector3d snow_force_board_N = Eigen::Vector3d::Zero();  ///< board frame f_x, f_y, f_z (N)
+    Eigen::Vector3d snow_torque_Nm = Eigen::Vector3d::Zero();   ///< about the centre, global (N m)
+    double attack_angle_rad = 0;  ///< + when the nose points further into the turn (+Y) than the velocity
+    double edge_angle_rad = 0;    ///< angle between board y and the slope plane (+ : +y edge down)
+    int contacts = 0;             ///< particle-board contacts
+};
+
+/// 0.1 s bin averages of the forces and angles.
+struct AverageBin {
+    double t_start_s = 0, t_end_s = 0;
+    Eigen::Vector3d snow_force_N = Eigen::Vector3d::Zero();
+    Eigen::Vector3d snow_force_board_N = Eigen::Vector3d::Zero();
+    double attack_angle_rad = 0, edge_angle_rad = 0;
+    double y_m = 0;  ///< mean lateral position (m)
+    int samples = 0;
+};
+
+/// Summary metrics of one board on one bed.
+struct RunSummary {
+    double final_lateral_m = 0;     ///< Y(end) - Y(0) (m)
+    double max_lateral_m = 0;       ///< max |Y - Y0| (m)
+    double max_abs_force_Y_N = 0;   ///< max |F_Y| over 0.1 s averages (N)
+    double mean_attack_angle_rad = 0;  ///< over t >= steering_end_s
+    double mean_edge_angle_rad = 0;    ///< over t >= steering_end_s
+    double sink_m = 0;              ///< mean depth of the base below the initial surface, t >= steering_end_s (m)
+    double turn_radius_m = 0;       ///< least-squares circle of the X-Y path, t >= steering_end_s; inf if straight
+    bool skid = false;              ///< |mean attack angle| > skid threshold
+    bool left_slope = false;
+    double left_slope_t_s = 0;
+    long steps = 0;
+    long particles = 0;             ///< mobile particles
+    double wall_s = 0;
+    double particle_steps_per_s = 0;
+    std::uint64_t seed = 0;
+    std::string version;
+};
+
+/// Everything one run produces.
+struct RunRecord {
+    std::string board_name;
+    int bed_index = 0;
+    std::vector<Sample> samples;
+    std::vector<AverageBin> averages;
+    RunSummary summary;
+};
+
+}  // namespace snowdem::solver

@@ -1,0 +1,98 @@
+#include "scenario.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace snowdem::solver {
+
+Study paper_study() {
+    Study study;
+    study.name = "paper_study";
+    study.boards.clear();
+    const std::pair<const char*, double> boards[] = {
+        {"straight", std::numeric_limits<double>::infinity()},
+        {"R15", 15.0},
+        {"R10", 10.0},
+        {"R5", 5.0},
+    };
+    for (const auto& [name, radius_m] : boards) {
+        BoardDesign b;
+        b.name = name;
+        b.sidecut_radius_m = radius_m;
+        study.boards.push_back(b);
+    }
+    return study;
+}
+
+namespace {
+
+// Appends "field: message" when !ok; returns ok.
+bool require(std::ostringstream& out, bool ok, const std::string& field, const std::string& message) {
+    if (!ok && out.tellp() == 0) out << field << ": " << message;
+    return ok;
+}
+
+bool positive(double v) { return std::isfinite(v) && v > 0; }
+
+}  // namespace
+
+std::string check(const Study& s) {
+    std::ostringstream e;
+    require(e, positive(s.snow.particle_diameter_m), "snow.particle_diameter_m", "must be > 0");
+    require(e, s.snow.diameter_spread >= 0 && s.snow.diameter_spread < 0.5, "snow.diameter_spread",
+            "must be in [0, 0.5)");
+    require(e, positive(s.snow.density_kg_m3), "snow.density_kg_m3", "must be > 0");
+    require(e, positive(s.snow.normal_stiffness_N_m), "snow.normal_stiffness_N_m", "must be > 0");
+    require(e, positive(s.snow.tangential_stiffness_ratio), "snow.tangential_stiffness_ratio", "must be > 0");
+    require(e, s.snow.restitution > 0 && s.snow.restitution <= 1, "snow.restitution", "must be in (0, 1]");
+    require(e, s.snow.friction_particle >= 0, "snow.friction_particle", "must be >= 0");
+    require(e, s.snow.friction_board >= 0, "snow.friction_board", "must be >= 0");
+    require(e, s.snow.rolling_friction >= 0, "snow.rolling_friction", "must be >= 0");
+    require(e, s.bed.slope_angle_rad >= 0 && s.bed.slope_angle_rad < 1.2, "bed.slope_angle", "must be in [0, 69) deg");
+    require(e, positive(s.bed.length_m), "bed.length_m", "must be > 0");
+    require(e, positive(s.bed.width_m), "bed.width_m", "must be > 0");
+    require(e, s.bed.layers >= 1, "bed.layers", "must be >= 1");
+    require(e, positive(s.bed.settle_max_time_s), "bed.settle_max_time_s", "must be > 0");
+    require(e, positive(s.bed.settle_kinetic_energy_J), "bed.settle_kinetic_energy_J", "must be > 0");
+    require(e, positive(s.run.duration_s), "run.duration_s", "must be > 0");
+    require(e, s.run.dt_s >= 0 && std::isfinite(s.run.dt_s), "run.dt_s", "must be >= 0 (0 = automatic)");
+    require(e, positive(s.run.output_interval_s), "run.output_interval_s", "must be > 0");
+    require(e, positive(s.run.average_window_s), "run.average_window_s", "must be > 0");
+    require(e, std::isfinite(s.run.initial_speed_m_s), "run.initial_speed_m_s", "must be finite");
+    require(e, s.run.start_from_uphill_m >= 0 && s.run.start_from_uphill_m <= s.bed.length_m,
+            "run.start_from_uphill_m", "must lie on the bed");
+    require(e, s.run.skin_m >= 0, "run.skin_m", "must be >= 0 (0 = automatic)");
+    require(e, positive(s.run.speed_limit_m_s), "run.speed_limit_m_s", "must be > 0");
+    for (std::size_t k = 0; k < s.run.torques.size(); ++k) {
+        const auto& seg = s.run.torques[k];
+        const std::string f = "run.torques[" + std::to_string(k) + "]";
+        require(e, seg.start_s >= 0 && seg.end_s > seg.start_s, f, "needs 0 <= start_s < end_s");
+        require(e, seg.torque_Nm.allFinite(), f + ".torque_Nm", "must be finite");
+    }
+    require(e, s.bed_count >= 1, "bed_count", "must be >= 1");
+    require(e, !s.boards.empty(), "boards", "needs at least one board");
+    for (std::size_t k = 0; k < s.boards.size(); ++k) {
+        const auto& b = s.boards[k];
+        const std::string f = "boards[" + std::to_string(k) + "]";
+        require(e, positive(b.length_m), f + ".length_m", "must be > 0");
+        require(e, positive(b.width_m), f + ".width_m", "must be > 0");
+        require(e, positive(b.effective_edge_m) && b.effective_edge_m < b.length_m, f + ".effective_edge_m",
+                "must be in (0, length_m)");
+        require(e, b.straight() || b.sidecut_radius_m > b.effective_edge_m / 2, f + ".sidecut_radius_m",
+                "must exceed effective_edge_m / 2");
+        if (!b.straight()) {
+            const double half = b.effective_edge_m / 2;
+            const double depth = b.sidecut_radius_m - std::sqrt(b.sidecut_radius_m * b.sidecut_radius_m - half * half);
+            require(e, 2 * depth < b.width_m, f + ".sidecut_radius_m", "sidecut deeper than half the width");
+        }
+        require(e, positive(b.thickness_m), f + ".thickness_m", "must be > 0");
+        require(e, b.kick_height_m >= 0, f + ".kick_height_m", "must be >= 0");
+        require(e, positive(b.board_mass_kg + b.rider_mass_kg) && b.board_mass_kg >= 0 && b.rider_mass_kg >= 0,
+                f + ".mass", "board and rider masses must be >= 0 with a positive total");
+        require(e, b.inertia_kg_m2.allFinite() && (b.inertia_kg_m2.array() > 0).all(), f + ".inertia_kg_m2",
+                "must be > 0");
+    }
+    return e.str();
+}
+
+}  // namespace snowdem::solver

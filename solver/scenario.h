@@ -1,0 +1,96 @@
+#pragma once
+// Everything a user can set for one study, with the paper's values (or our
+// calibration proposal, DESIGN.md §3) as defaults. The JSON codec (schema/) and
+// the store speak this struct; the solver reads it as const.
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace snowdem::solver {
+
+/// Snow particle material and contact law (DESIGN.md §3).
+struct SnowParams {
+    double particle_diameter_m = 0.020;    ///< mean sphere diameter (m)
+    double diameter_spread = 0.10;         ///< uniform relative spread: d in [d(1-s), d(1+s)]
+    double density_kg_m3 = 917.0;          ///< ice (kg/m^3)
+    double normal_stiffness_N_m = 1.0e5;   ///< k_n (N/m)
+    double tangential_stiffness_ratio = 2.0 / 7.0;  ///< k_t / k_n
+    double restitution = 0.3;              ///< normal coefficient of restitution e
+    double friction_particle = 0.3;        ///< Coulomb mu, particle-particle
+    double friction_board = 0.1;           ///< Coulomb mu, particle-board
+    double rolling_friction = 0.0;         ///< rolling resistance mu_r (dimensionless)
+};
+
+/// The slope and the snow bed laid on it (DESIGN.md §4).
+struct BedParams {
+    double slope_angle_rad = 10.0 * 3.14159265358979323846 / 180.0;  ///< theta (rad)
+    double length_m = 4.0;   ///< bed length along the fall line (m)
+    double width_m = 1.5;    ///< bed width across the slope (m)
+    int layers = 5;          ///< particle layers deposited above the fixed base
+    std::uint64_t seed = 1;  ///< random seed of the first bed (bed k uses seed + k)
+    double settle_max_time_s = 0.6;               ///< settling gives up after this (s)
+    double settle_kinetic_energy_J = 1.0e-7;      ///< settled when mean KE per particle is below (J)
+};
+
+/// A torque held constant in board frame over [start_s, end_s).
+struct TorqueSegment {
+    double start_s = 0.0;                        ///< (s)
+    double end_s = std::numeric_limits<double>::infinity();  ///< (s)
+    Eigen::Vector3d torque_Nm = Eigen::Vector3d::Zero();      ///< board frame (N m)
+};
+
+/// One board design (DESIGN.md §5). sidecut_radius_m = infinity is straight.
+struct BoardDesign {
+    std::string name = "board";
+    double length_m = 1.5;           ///< tip to tail (m)
+    double width_m = 0.30;           ///< width at the contact points (m)
+    double effective_edge_m = 1.2;   ///< L_e between nose and tail contact points (m)
+    double sidecut_radius_m = std::numeric_limits<double>::infinity();  ///< R (m)
+    double thickness_m = 0.010;      ///< base thickness (m)
+    double kick_height_m = 0.030;    ///< rise of nose and tail tips above the base (m)
+    double board_mass_kg = 3.3;      ///< (kg)
+    double rider_mass_kg = 60.0;     ///< point mass at the board centre (kg)
+    Eigen::Vector3d inertia_kg_m2{0.02, 0.62, 0.65};  ///< body-frame principal inertia (kg m^2)
+
+    bool straight() const { return !(sidecut_radius_m < std::numeric_limits<double>::infinity()); }
+};
+
+/// The run: initial state, loads, time stepping, outputs.
+struct RunParams {
+    double duration_s = 1.2;              ///< simulated time (s)
+    double dt_s = 0.0;                    ///< time step (s); 0 derives it as t_c / 20
+    double output_interval_s = 1.0e-3;    ///< sampling interval of the time series (s)
+    double average_window_s = 0.1;        ///< bin width of the averages (s)
+    double initial_speed_m_s = 1.0;       ///< down the fall line (m/s)
+    double start_from_uphill_m = 1.0;     ///< board centre from the bed's uphill end (m)
+    double skin_m = 0.0;                  ///< Verlet skin (m); 0 = 0.1 * mean diameter
+    double speed_limit_m_s = 30.0;        ///< any speed above this is a numerical failure (m/s)
+    double steering_end_s = 0.4;          ///< summary means are taken over t >= this (s)
+    double skid_threshold_deg = 3.0;      ///< |mean attack angle| above this reads as a skid (deg)
+    std::vector<TorqueSegment> torques = {
+        {0.0, std::numeric_limits<double>::infinity(), Eigen::Vector3d(-30.0, 0.0, 0.0)},
+        {0.0, 0.4, Eigen::Vector3d(0.0, 0.0, 5.0)},
+    };
+};
+
+/// A study: several boards, each run on the same K beds.
+struct Study {
+    std::string name = "study";
+    SnowParams snow;
+    BedParams bed;
+    RunParams run;
+    int bed_count = 1;                 ///< K beds built from seeds seed, seed+1, ...
+    std::vector<BoardDesign> boards = {BoardDesign{}};
+};
+
+/// The paper's four boards (straight, R15, R10, R5) on default settings.
+Study paper_study();
+
+/// Returns the first violated constraint as "field: message", or "" when valid.
+/// The JSON codec reports every error with its path; this is the solver's own guard.
+std::string check(const Study& study);
+
+}  // namespace snowdem::solver
