@@ -1,0 +1,33 @@
+#pragma once
+// Results of runs as JSON and CSV, with unit-suffixed names (DESIGN.md §6).
+// The CLI writes these files and the service serves the same text.
+#include "solver/run_record.h"
+#include "solver/study.h"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace snowdem::schema {
+
+/// Header of the time-series CSV: t_s,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,roll_deg,pitch_deg,yaw_deg,
+/// F_X_N,F_Y_N,F_Z_N,f_x_N,f_y_N,f_z_N,attack_angle_deg,edge_angle_deg,contacts, then
+/// qw,qx,qy,qz,wx_radps,wy_radps,wz_radps,T_X_Nm,T_Y_Nm,T_Z_Nm.
+std::string timeseries_csv(const solver::RunRecord& run);
+/// Header: t_start_s,t_end_s,F_X_N,F_Y_N,F_Z_N,f_x_N,f_y_N,f_z_N,attack_angle_deg,edge_angle_deg,y_m,samples.
+std::string averages_csv(const solver::RunRecord& run);
+
+/// The same rows as JSON: {"columns": [...], "rows": [[...], ...]}.
+nlohmann::json timeseries_json(const solver::RunRecord& run);
+nlohmann::json averages_json(const solver::RunRecord& run);
+
+/// Summary of one run: final_lateral_m, max_lateral_m, max_abs_force_Y_N, mean_attack_angle_deg,
+/// mean_edge_angle_deg, sink_m, turn_radius_m (null when straight), skid ("skid"|"carve"),
+/// left_slope, left_slope_t_s, steps, particles, wall_s, particle_steps_per_s, seed, version.
+nlohmann::json encode_summary(const solver::RunSummary& summary);
+/// The study table: [{"board": name, "<metric>": {"mean", "stddev", "n"}, ...}, ...].
+nlohmann::json encode_table(const std::vector<solver::BoardStats>& table);
+/// The study table as fixed-width text for a terminal.
+std::string format_table(const std::vector<solver::BoardStats>& table);
+
+}  // namespace snowdem::schema
