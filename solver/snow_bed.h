@@ -28,6 +28,13 @@ struct SnowBed {
     std::string key;              ///< bed_key() of the parameters
 };
 
+/// Particles a bed will hold (mobile + fixed base), computed from the lattice
+/// the deposition uses; cheap, for limits at the service edge.
+struct ParticleCount {
+    long mobile = 0, fixed = 0;
+};
+ParticleCount estimate_particle_count(const SnowParams& snow, const BedParams& bed);
+
 /// Hash of everything a bed depends on (bed, snow, seed, checkpoint format), hex.
 std::string bed_key(const SnowParams& snow, const BedParams& bed, std::uint64_t seed);
 
