@@ -1,0 +1,14 @@
+# HTTP API, SQLite store, job queue, workers, and the `snowdem` CLI.
+# cpp-httplib 0.11 is a compiled library without CMake config (DESIGN.md §11).
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+
+add_library(snowdem_cli STATIC
+  cli_args.cpp
+  cli_run.cpp
+  cli_bench.cpp
+)
+target_include_directories(snowdem_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(snowdem_cli PUBLIC snowdem_solver snowdem_schema snowdem_render)
+
+add_executable(snowdem main.cpp)
+target_link_libraries(snowdem PRIVATE snowdem_cli)
