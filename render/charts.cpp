@@ -1,0 +1,187 @@
+#include "charts.h"
+
+#include "process.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+namespace snowdem::render {
+
+namespace {
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+// Colour-blind-safe qualitative palette (Okabe-Ito), one per board.
+constexpr const char* kPalette[] = {"#0072B2", "#E69F00", "#009E73", "#D55E00",
+                                    "#CC79A7", "#56B4E9", "#F0E442", "#000000"};
+
+/// gnuplot single-quoted string: '' stands for one quote.
+std::string quote_single(const std::string& s) {
+    std::string out = "'";
+    for (char c : s) out += (c == '\'') ? std::string("''") : std::string(1, c);
+    return out + "'";
+}
+
+/// gnuplot double-quoted string (backslash escapes).
+std::string quote_double(const std::string& s) {
+    std::string out = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') out += '\\';
+        out += c;
+    }
+    return out + "\"";
+}
+
+/// Colour per board name (in order of first appearance), dash per bed.
+struct SeriesStyle {
+    std::vector<std::string> colour, dash, title;
+};
+
+SeriesStyle styles(const std::vector<solver::RunRecord>& runs) {
+    std::map<std::string, int> board_number;
+    int beds = 0;
+    for (const auto& r : runs) {
+        board_number.emplace(r.board_name, int(board_number.size()));
+        beds = std::max(beds, r.bed_index + 1);
+    }
+    SeriesStyle s;
+    for (const auto& r : runs) {
+        const int b = board_number[r.board_name];
+        s.colour.push_back(kPalette[b % std::size(kPalette)]);
+        s.dash.push_back(std::to_string(1 + r.bed_index % 5));
+        s.title.push_back(beds > 1 ? r.board_name + ", bed " + std::to_string(r.bed_index + 1) : r.board_name);
+    }
+    return s;
+}
+
+std::ofstream open_for_writing(const std::filesystem::path& path) {
+    std::ofstream out(path, std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + path.string());
+    out.precision(9);
+    return out;
+}
+
+std::string preamble(const ChartSettings& settings, const std::filesystem::path& png) {
+    std::ostringstream gp;
+    gp << "set terminal pngcairo size " << settings.width_px << "," << settings.height_px << " enhanced font "
+       << quote_single(settings.font) << " linewidth 1.5\n"
+       << "set output " << quote_single(png.string()) << "\n"
+       << "set grid lc rgb '#d0d0d0' lw 0.8\n"
+       << "set key outside right top box opaque\n"
+       << "set border lw 1\n";
+    return gp.str();
+}
+
+/// One `plot` clause per run over `data` (blocks by index).
+std::string plot_clauses(const std::filesystem::path& data, const SeriesStyle& st, const std::string& columns,
+                         const std::string& style, bool titles) {
+    std::ostringstream gp;
+    for (std::size_t i = 0; i < st.colour.size(); ++i) {
+        gp << (i ? ", \\\n     " : "plot ") << (i ? "''" : quote_single(data.string())) << " index " << i
+           << " using " << columns << " with " << style << " lc rgb '" << st.colour[i] << "' dt " << st.dash[i];
+        if (titles)
+            gp << " title " << quote_double(st.title[i]) << " noenhanced";
+        else
+            gp << " notitle";
+    }
+    gp << "\n";
+    return gp.str();
+}
+
+std::filesystem::path run_gnuplot(const std::filesystem::path& script, const std::filesystem::path& png) {
+    std::filesystem::remove(png);
+    const ProcessResult r = run_process({"gnuplot", script.string()});
+    if (r.exit_code != 0 || !std::filesystem::exists(png))
+        throw std::runtime_error("gnuplot failed on " + script.string() + " (exit " + std::to_string(r.exit_code) +
+                                 "): " + r.output);
+    return png;
+}
+
+std::filesystem::path trajectory_chart(const std::vector<solver::RunRecord>& runs, const SeriesStyle& st,
+                                       const std::filesystem::path& dir, const ChartSettings& settings) {
+    const auto data = dir / "trajectory.dat", script = dir / "trajectory.gp", png = dir / "trajectory.png";
+    {
+        auto out = open_for_writing(data);
+        for (std::size_t i = 0; i < runs.size(); ++i) {
+            out << "# run " << i << " board " << runs[i].board_name << " bed " << runs[i].bed_index
+                << "\n# t_s dX_m dY_m (from the start, global frame)\n";
+            const auto& s = runs[i].samples;
+            for (const auto& p : s)
+                out << p.t_s << ' ' << p.position_m.x() - s.front().position_m.x() << ' '
+                    << p.position_m.y() - s.front().position_m.y() << '\n';
+            out << "\n\n";
+        }
+    }
+    auto gp = open_for_writing(script);
+    gp << preamble(settings, png)
+       << "set title 'Board centre paths on the slope, X-Y plane (cf. paper Fig. 3)'\n"
+       << "set xlabel 'X - X_0, down the slope (m)'\n"
+       << "set ylabel 'Y - Y_0, across the slope (m)'\n"
+       << "set xzeroaxis lt -1 lw 0.8\n"
+       << plot_clauses(data, st, "2:3", "lines lw 2", true);
+    gp.close();
+    return run_gnuplot(script, png);
+}
+
+void write_averages(const std::vector<solver::RunRecord>& runs, const std::filesystem::path& data) {
+    auto out = open_for_writing(data);
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+        out << "# run " << i << " board " << runs[i].board_name << " bed " << runs[i].bed_index
+            << "\n# t_mid_s F_Y_N f_y_N attack_deg edge_deg (0.1 s bins)\n";
+        for (const auto& b : runs[i].averages)
+            out << 0.5 * (b.t_start_s + b.t_end_s) << ' ' << b.snow_force_N.y() << ' ' << b.snow_force_board_N.y() << ' '
+                << b.attack_angle_rad * kDeg << ' ' << b.edge_angle_rad * kDeg << '\n';
+        out << "\n\n";
+    }
+}
+
+std::filesystem::path lateral_force_chart(const SeriesStyle& st, const std::filesystem::path& data,
+                                          const std::filesystem::path& dir, const ChartSettings& settings) {
+    const auto script = dir / "lateral_force.gp", png = dir / "lateral_force.png";
+    auto gp = open_for_writing(script);
+    gp << preamble(settings, png) << "set multiplot layout 2,1 title 'Lateral snow force, 0.1 s averages'\n"
+       << "set xzeroaxis lt -1 lw 0.8\n"
+       << "set title 'global frame (cf. paper Fig. 4)'\n"
+       << "set xlabel 't (s)'\nset ylabel 'F_Y (N)'\n"
+       << plot_clauses(data, st, "1:2", "linespoints pt 7 ps 0.7 lw 2", true)
+       << "set title 'board frame (cf. paper Fig. 6)'\n"
+       << "set ylabel 'f_y (N)'\n"
+       << plot_clauses(data, st, "1:3", "linespoints pt 7 ps 0.7 lw 2", true) << "unset multiplot\n";
+    gp.close();
+    return run_gnuplot(script, png);
+}
+
+std::filesystem::path attack_angle_chart(const SeriesStyle& st, const std::filesystem::path& data,
+                                         const std::filesystem::path& dir, const ChartSettings& settings) {
+    const auto script = dir / "attack_angle.gp", png = dir / "attack_angle.png";
+    auto gp = open_for_writing(script);
+    gp << preamble(settings, png)
+       << "set title 'Attack angle, 0.1 s averages (cf. paper Fig. 5); + = nose further into the turn than the velocity'\n"
+       << "set xlabel 't (s)'\nset ylabel 'attack angle (deg)'\n"
+       << "set xzeroaxis lt -1 lw 0.8\n"
+       << plot_clauses(data, st, "1:4", "linespoints pt 7 ps 0.7 lw 2", true);
+    gp.close();
+    return run_gnuplot(script, png);
+}
+
+}  // namespace
+
+std::vector<std::filesystem::path> write_study_charts(const std::vector<solver::RunRecord>& runs,
+                                                      const std::filesystem::path& dir, const ChartSettings& settings) {
+    if (runs.empty()) throw std::invalid_argument("write_study_charts: no runs");
+    for (const auto& r : runs)
+        if (r.samples.empty()) throw std::invalid_argument("write_study_charts: run of '" + r.board_name + "' has no samples");
+    if (!find_executable("gnuplot")) throw std::runtime_error("gnuplot is not installed (not on PATH): no charts written");
+    std::filesystem::create_directories(dir);
+    const SeriesStyle st = styles(runs);
+    const auto averages = dir / "averages.dat";
+    write_averages(runs, averages);
+    return {trajectory_chart(runs, st, dir, settings), lateral_force_chart(st, averages, dir, settings),
+            attack_angle_chart(st, averages, dir, settings)};
+}
+
+}  // namespace snowdem::render

@@ -1,0 +1,17 @@
+# Render tests: pixels of a synthetic scene, the board's STL, charts, frame
+# writer, animation. A few seconds in all.
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+add_executable(render_tests
+  frame_renderer_test.cpp
+  board_mesh_test.cpp
+  charts_test.cpp
+  frame_writer_test.cpp
+)
+target_link_libraries(render_tests PRIVATE snowdem_render PkgConfig::STB GTest::gtest_main)
+gtest_discover_tests(render_tests PROPERTIES LABELS render)
+
+# The render benchmark (tests/bench/ has no CMakeLists of its own yet): not a test.
+add_executable(render_bench ${CMAKE_CURRENT_SOURCE_DIR}/../bench/render_bench.cpp)
+target_include_directories(render_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(render_bench PRIVATE snowdem_render)

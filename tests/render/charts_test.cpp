@@ -1,0 +1,81 @@
+// Study charts through gnuplot: they exist, decode, and carry real content.
+#include "render/charts.h"
+
+#include <gtest/gtest.h>
+#include <stb_image.h>
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+namespace snowdem::render {
+namespace {
+
+/// A fake study: four boards curving to +Y by different amounts, 1 ms samples.
+std::vector<solver::RunRecord> fake_study() {
+    std::vector<solver::RunRecord> runs;
+    const char* names[] = {"straight", "R15", "R10", "R5"};
+    for (int b = 0; b < 4; ++b) {
+        solver::RunRecord r;
+        r.board_name = names[b];
+        const double k = 0.2 + 0.03 * b;  // lateral m/s^2-ish
+        for (int i = 0; i <= 1200; ++i) {
+            solver::Sample s;
+            s.t_s = i * 1e-3;
+            s.position_m = Eigen::Vector3d(1.0 + 1.3 * s.t_s, k * s.t_s * s.t_s, 0.1);
+            s.snow_force_N = Eigen::Vector3d(-50, 60 * k * std::sin(3 * s.t_s) + 20, 600);
+            s.snow_force_board_N = Eigen::Vector3d(-40, 55 * k * std::sin(3 * s.t_s) + 25, 610);
+            s.attack_angle_rad = -0.02 * (b + 1) * std::min(1.0, s.t_s / 0.4);
+            r.samples.push_back(s);
+        }
+        for (int j = 0; j < 12; ++j) {
+            solver::AverageBin bin;
+            bin.t_start_s = 0.1 * j, bin.t_end_s = 0.1 * (j + 1);
+            const auto& s = r.samples[100 * j + 50];
+            bin.snow_force_N = s.snow_force_N;
+            bin.snow_force_board_N = s.snow_force_board_N;
+            bin.attack_angle_rad = s.attack_angle_rad;
+            bin.samples = 100;
+            r.averages.push_back(bin);
+        }
+        runs.push_back(std::move(r));
+    }
+    return runs;
+}
+
+TEST(StudyCharts, WritesThreeDecodablePngsWithContent) {
+    const auto dir = std::filesystem::temp_directory_path() / "snowdem_charts_test";
+    std::filesystem::remove_all(dir);
+    const auto paths = write_study_charts(fake_study(), dir);
+    ASSERT_EQ(paths.size(), 3u);
+    EXPECT_EQ(paths[0].filename(), "trajectory.png");
+    EXPECT_EQ(paths[1].filename(), "lateral_force.png");
+    EXPECT_EQ(paths[2].filename(), "attack_angle.png");
+    for (const auto& p : paths) {
+        ASSERT_TRUE(std::filesystem::exists(p)) << p;
+        int w = 0, h = 0, c = 0;
+        unsigned char* data = stbi_load(p.c_str(), &w, &h, &c, 3);
+        ASSERT_NE(data, nullptr) << p;
+        EXPECT_EQ(w, 1280);
+        EXPECT_EQ(h, 720);
+        std::set<int> colours;
+        long non_white = 0;
+        for (long i = 0; i < long(w) * h; ++i) {
+            const int rgb = data[3 * i] << 16 | data[3 * i + 1] << 8 | data[3 * i + 2];
+            colours.insert(rgb);
+            non_white += rgb != 0xffffff;
+        }
+        stbi_image_free(data);
+        EXPECT_GT(colours.size(), 100u) << p;  // four board colours, anti-aliased text and lines
+        EXPECT_GT(non_white, long(w) * h / 50) << p;
+    }
+    std::filesystem::remove_all(dir);
+}
+
+TEST(StudyCharts, NothingToPlotIsAnError) {
+    EXPECT_THROW(write_study_charts({}, std::filesystem::temp_directory_path() / "snowdem_charts_empty"),
+                 std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace snowdem::render
