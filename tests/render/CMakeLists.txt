@@ -9,6 +9,8 @@ add_executable(render_tests
   frame_writer_test.cpp
 )
 target_link_libraries(render_tests PRIVATE snowdem_render PkgConfig::STB GTest::gtest_main)
+# Frames and charts the tests make are kept here for people to look at.
+target_compile_definitions(render_tests PRIVATE SNOWDEM_RENDER_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/render_test_output")
 gtest_discover_tests(render_tests PROPERTIES LABELS render)
 
 # The render benchmark (tests/bench/ has no CMakeLists of its own yet): not a test.

@@ -44,7 +44,7 @@ std::vector<solver::RunRecord> fake_study() {
 }
 
 TEST(StudyCharts, WritesThreeDecodablePngsWithContent) {
-    const auto dir = std::filesystem::temp_directory_path() / "snowdem_charts_test";
+    const auto dir = std::filesystem::path(SNOWDEM_RENDER_TEST_OUT) / "charts";  // kept to look at
     std::filesystem::remove_all(dir);
     const auto paths = write_study_charts(fake_study(), dir);
     ASSERT_EQ(paths.size(), 3u);
@@ -69,7 +69,6 @@ TEST(StudyCharts, WritesThreeDecodablePngsWithContent) {
         EXPECT_GT(colours.size(), 100u) << p;  // four board colours, anti-aliased text and lines
         EXPECT_GT(non_white, long(w) * h / 50) << p;
     }
-    std::filesystem::remove_all(dir);
 }
 
 TEST(StudyCharts, NothingToPlotIsAnError) {

@@ -129,8 +129,11 @@ TEST_F(FrameRendererTest, GrooveBehindTheBoardShowsTheDisplacementColour) {
 }
 
 TEST_F(FrameRendererTest, PngDecodesWithTheSamePixels) {
-    const auto path = std::filesystem::temp_directory_path() / "snowdem_render_test_frame.png";
+    const auto dir = std::filesystem::path(SNOWDEM_RENDER_TEST_OUT);  // kept to look at
+    std::filesystem::create_directories(dir);
+    const auto path = dir / "synthetic_chase.png";
     write_png(chase_image_, path);
+    write_png(top_image_, dir / "synthetic_top.png");
     int w = 0, h = 0, channels = 0;
     unsigned char* data = stbi_load(path.c_str(), &w, &h, &channels, 4);
     ASSERT_NE(data, nullptr) << stbi_failure_reason();
@@ -140,7 +143,6 @@ TEST_F(FrameRendererTest, PngDecodesWithTheSamePixels) {
     for (std::size_t i = 0; i < std::size_t(w) * h * 4; ++i) differing += data[i] != chase_image_.rgba[i];
     EXPECT_EQ(differing, 0);  // PNG is lossless; alpha is opaque on both sides
     stbi_image_free(data);
-    std::filesystem::remove(path);
 }
 
 TEST_F(FrameRendererTest, EdgeAngleTiltsTheBoard) {
