@@ -61,10 +61,14 @@ std::vector<MeshVertex> board_vertices(const solver::BoardShape& shape) {
         const Eigen::Vector3f n = (b - a).cross(c - a).normalized();
         Rgba colour = kBoardEdgeColour;
         switch (mesh.faces[t]) {
-            case BoardFace::kTop:
-                // The nose beyond its contact point in a lighter colour: the heading reads at a glance.
-                colour = (a.x() + b.x() + c.x()) / 3 > half_edge ? kBoardNoseColour : kBoardTopColour;
+            case BoardFace::kTop: {
+                // The nose beyond its contact point in a lighter colour (the heading reads at a
+                // glance) and two darker stance bands (the top's plane reads in perspective).
+                const double x = (a.x() + b.x() + c.x()) / 3;
+                const bool stance = std::abs(std::abs(x) - 0.27 * shape.design().length_m / 1.5) < 0.05;
+                colour = x > half_edge ? kBoardNoseColour : stance ? kBoardStanceColour : kBoardTopColour;
                 break;
+            }
             case BoardFace::kBase: colour = kBoardBaseColour; break;
             case BoardFace::kSide:
             case BoardFace::kCap: colour = kBoardEdgeColour; break;
@@ -283,8 +287,8 @@ Image FrameRenderer::render(const solver::FrameView& view) {
         std::snprintf(buf, sizeof buf, "%s   t = %.3f s", label.c_str(), view.t_s);
         lines.emplace_back(buf);
         const Eigen::Vector3d h = board_heading(view);
-        std::snprintf(buf, sizeof buf, "edge angle %+.1f deg   heading %+.1f deg", edge_angle_rad(view) * 180 / std::numbers::pi,
-                      std::atan2(h.y(), h.x()) * 180 / std::numbers::pi);
+        std::snprintf(buf, sizeof buf, "edge angle %+.1f deg   heading %+.1f deg", edge_angle_rad(view) * 180 / std::numbers::pi + 0.0,
+                      std::atan2(h.y(), h.x()) * 180 / std::numbers::pi + 0.0);  // + 0.0: no "-0.0"
         lines.emplace_back(buf);
         std::snprintf(buf, sizeof buf, "board x %.2f m  y %+.3f m (slope)", view.board_position_m.x(), view.board_position_m.y());
         lines.emplace_back(buf);

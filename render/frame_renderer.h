@@ -38,6 +38,7 @@ struct FrameRendererSettings {
 /// Board colours (before lighting), exposed for tests and documentation.
 inline constexpr Rgba kBoardTopColour{250, 130, 20, 255};
 inline constexpr Rgba kBoardNoseColour{255, 200, 50, 255};
+inline constexpr Rgba kBoardStanceColour{150, 60, 10, 255};
 inline constexpr Rgba kBoardBaseColour{30, 30, 36, 255};
 inline constexpr Rgba kBoardEdgeColour{150, 156, 165, 255};
 

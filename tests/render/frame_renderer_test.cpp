@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <stb_image.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <thread>
@@ -34,7 +35,9 @@ bool is_groove(const Rgba& c) { return c[0] > 2 * c[1] && c[0] > c[2] && c[0] > 
 }
 
 std::string describe(const Rgba& c) {
-    return "(" + std::to_string(c[0]) + "," + std::to_string(c[1]) + "," + std::to_string(c[2]) + ")";
+    char text[32];
+    std::snprintf(text, sizeof text, "(%d,%d,%d)", c[0], c[1], c[2]);
+    return text;
 }
 
 /// Pixel at the projection of p (must be on screen).
