@@ -158,6 +158,32 @@ TEST_F(FrameRendererTest, EdgeAngleTiltsTheBoard) {
     EXPECT_LT(left.z(), 0);
 }
 
+TEST(FrameRendererCloseUp, SpheresWiderThan255PixelsAreWhole) {
+    // llvmpipe stops point sprites at 255 px; the quad billboards must not.
+    solver::Particles p;
+    const double r = 0.8;
+    p.add(2.25, 0.0, r, r, 1.0, solver::kMobile);
+    p.settled_position_m[2] += 1.0;  // displaced: crimson, unlike the slope behind it
+    solver::FrameView view;
+    view.particles = &p;
+    view.board_position_m = Eigen::Vector3d(2.0, 0, 0);
+    view.bed_length_m = 4, view.bed_width_m = 1.5;
+    FrameRendererSettings settings;
+    settings.legend = settings.info = false;
+    FrameRenderer renderer(settings);
+    const Image image = renderer.render(view);
+    const Camera cam = renderer.camera(view);
+    const auto centre = cam.project(Eigen::Vector3d(2.25, 0.0, r));
+    const auto rim = cam.project(Eigen::Vector3d(2.25, 0.0, 2 * r));
+    ASSERT_TRUE(centre && rim);
+    const double radius_px = (*centre - *rim).norm();
+    ASSERT_GT(2 * radius_px, 400);  // well past 255 px across
+    for (double dx : {-0.8, -0.5, 0.0, 0.5, 0.8}) {
+        const Rgba c = image.at(int(centre->x() + dx * radius_px), int(centre->y()));
+        EXPECT_TRUE(is_groove(c)) << dx << " " << describe(c);
+    }
+}
+
 TEST(Colormap, RunsFromSnowToCrimsonAndClamps) {
     EXPECT_EQ(displacement_colour(0.0), displacement_colour(-1.0));
     EXPECT_EQ(displacement_colour(1.0), displacement_colour(7.0));
