@@ -3,6 +3,7 @@ add_library(snowdem_solver STATIC
   scenario.cpp
   particles.cpp
   contact_law.cpp
+  time_step.cpp
   neighbor_list.cpp
   board_shape.cpp
   rigid_body.cpp

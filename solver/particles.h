@@ -34,7 +34,8 @@ struct Particles {
     /// Appends one particle at rest.
     void add(double x, double y, double z, double radius, double mass, ParticleFlag f);
     std::size_t count(ParticleFlag f) const;
-    /// Reorders every array by `order` (new index k takes old index order[k]).
+    /// Reorders every array by `order` (new index k takes old index order[k]);
+    /// indices left out of `order` are dropped.
     void permute(const std::vector<std::uint32_t>& order);
 };
 

@@ -31,7 +31,7 @@ struct BedParams {
     double width_m = 1.5;    ///< bed width across the slope (m)
     int layers = 5;          ///< particle layers deposited above the fixed base
     std::uint64_t seed = 1;  ///< random seed of the first bed (bed k uses seed + k)
-    double settle_max_time_s = 0.6;               ///< settling gives up after this (s)
+    double settle_max_time_s = 1.0;               ///< damped settling stops after this at the latest (s)
     double settle_kinetic_energy_J = 1.0e-7;      ///< settled when mean KE per particle is below (J)
 };
 

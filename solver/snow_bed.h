@@ -11,6 +11,9 @@
 
 namespace snowdem::solver {
 
+/// Version of the checkpoint format; part of every bed key.
+inline constexpr std::uint32_t kBedFormatVersion = 1;
+
 /// One touching pair and its tangential spring, kept in the checkpoint.
 struct ContactRecord {
     std::uint32_t i = 0, j = 0;   ///< particle indices, i < j

@@ -1,0 +1,76 @@
+#pragma once
+// The DEM engine: spheres, an optional rigid board, one time step as named
+// phases (DESIGN.md §3): kick-drift -> neighbours -> forces -> kick.
+// Configuration (DemConfig) is apart from state (DemState).
+#include "board_shape.h"
+#include "contact_law.h"
+#include "neighbor_list.h"
+#include "particles.h"
+#include "rigid_body.h"
+#include "scenario.h"
+
+#include <Eigen/Core>
+
+#include <optional>
+#include <vector>
+
+namespace snowdem::solver {
+
+struct DemConfig {
+    ContactParams particle;           ///< particle-particle law
+    ContactParams board;              ///< particle-board law
+    Eigen::Vector3d gravity_m_s2 = Eigen::Vector3d(0, 0, -9.81);  ///< in the simulation frame (m/s^2)
+    double dt_s = 1e-5;               ///< (s)
+    double skin_m = 1e-3;             ///< Verlet skin (m)
+    double speed_limit_m_s = 30;      ///< faster is a numerical failure (m/s)
+    double lost_below_z_m = -0.3;     ///< particles below this have left the slope (m)
+    double background_damping_per_s = 0;  ///< v, omega decay as exp(-c t); settling only (1/s)
+};
+
+/// The rigid board inside the DEM world.
+struct BoardBody {
+    BoardShape shape;
+    RigidBodyProps props;
+    RigidBodyState state;                  ///< simulation frame
+    std::vector<TorqueSegment> loads;      ///< board-frame torque program
+    // outputs of the last force computation, simulation frame
+    Eigen::Vector3d snow_force_N = Eigen::Vector3d::Zero();
+    Eigen::Vector3d snow_torque_Nm = Eigen::Vector3d::Zero();  ///< about the centre (N m)
+    int contacts = 0;
+    // particles near the board (refreshed with the neighbour list), each with its spring
+    std::vector<std::uint32_t> candidates;
+    std::vector<double> spring_m;          ///< (candidates x 3)
+    RigidBodyState at_list_build;
+    // during the force pass: the second half kick's expected v and L change,
+    // so contacts see the board's velocity at the end of the step
+    Eigen::Vector3d predicted_dv_m_s = Eigen::Vector3d::Zero();
+    Eigen::Vector3d predicted_dl = Eigen::Vector3d::Zero();
+};
+
+struct DemState {
+    Particles particles;
+    NeighborList neighbors;
+    std::optional<BoardBody> board;
+    double t_s = 0;
+    long step = 0;
+    std::vector<std::uint32_t> row_split;        ///< (threads + 1) rows per thread, balanced by pairs
+    std::vector<std::vector<double>> scratch;    ///< per extra thread: (n x 6) force + torque
+    std::vector<double> force_old_N, torque_old_Nm;  ///< (n x 3) forces of the previous step
+};
+
+/// Board-frame load torque at time t: the sum of the active segments (N m).
+Eigen::Vector3d load_torque(const std::vector<TorqueSegment>& loads, double t_s);
+
+/// Contact coefficients from the snow parameters.
+ContactParams particle_contact_params(const SnowParams& snow);
+ContactParams board_contact_params(const SnowParams& snow);
+
+/// Builds the neighbour list and the forces at t; call once before stepping.
+void dem_initialize(const DemConfig& cfg, DemState& s);
+/// Advances one time step. Throws NumericalFailure on divergence.
+void dem_step(const DemConfig& cfg, DemState& s);
+
+/// Mean kinetic energy of mobile particles, translation + rotation (J).
+double mean_kinetic_energy(const Particles& p);
+
+}  // namespace snowdem::solver

@@ -1,0 +1,196 @@
+#include "neighbor_list.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace snowdem::solver {
+
+namespace {
+
+/// Particles binned into cubic cells of edge >= the largest interaction range.
+struct CellGrid {
+    double origin[3] = {0, 0, 0};
+    double cell_m = 1;
+    long dims[3] = {1, 1, 1};
+    std::vector<std::uint32_t> cell_start;  ///< (cells + 1)
+    std::vector<std::uint32_t> members;     ///< particle indices, cell by cell
+
+    long cell_of(const double* x) const {
+        long c[3];
+        for (int d = 0; d < 3; ++d) {
+            c[d] = static_cast<long>((x[d] - origin[d]) / cell_m);
+            c[d] = std::clamp(c[d], 0L, dims[d] - 1);
+        }
+        return (c[0] * dims[1] + c[1]) * dims[2] + c[2];
+    }
+};
+
+CellGrid make_grid(const Particles& p, double cell_m) {
+    CellGrid g;
+    g.cell_m = cell_m;
+    double lo[3], hi[3];
+    for (int d = 0; d < 3; ++d) {
+        lo[d] = std::numeric_limits<double>::infinity();
+        hi[d] = -lo[d];
+    }
+    const std::size_t n = p.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        if (p.flag[i] == kLost) continue;
+        for (int d = 0; d < 3; ++d) {
+            lo[d] = std::min(lo[d], p.position_m[3 * i + d]);
+            hi[d] = std::max(hi[d], p.position_m[3 * i + d]);
+        }
+    }
+    long cells = 1;
+    for (int d = 0; d < 3; ++d) {
+        if (!(hi[d] >= lo[d])) lo[d] = hi[d] = 0;  // no active particle
+        g.origin[d] = lo[d];
+        g.dims[d] = static_cast<long>((hi[d] - lo[d]) / cell_m) + 1;
+        cells *= g.dims[d];
+    }
+    if (cells > (1L << 27))
+        throw std::runtime_error("neighbour grid too large: particles spread over " + std::to_string(cells) +
+                                 " cells");
+    std::vector<std::uint32_t> count(cells + 1, 0);
+    std::vector<std::uint32_t> cell_index(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        if (p.flag[i] == kLost) continue;
+        cell_index[i] = static_cast<std::uint32_t>(g.cell_of(&p.position_m[3 * i]));
+        ++count[cell_index[i] + 1];
+    }
+    for (long c = 0; c < cells; ++c) count[c + 1] += count[c];
+    g.cell_start = count;
+    g.members.resize(count[cells]);
+    for (std::size_t i = 0; i < n; ++i) {
+        if (p.flag[i] == kLost) continue;
+        g.members[count[cell_index[i]]++] = static_cast<std::uint32_t>(i);
+    }
+    return g;
+}
+
+double max_radius(const Particles& p) {
+    double r = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (p.flag[i] != kLost) r = std::max(r, p.radius_m[i]);
+    return r;
+}
+
+struct Row {
+    std::vector<std::uint32_t> neighbor;
+    std::vector<std::uint32_t> row_length;  // per particle of the thread's block
+};
+
+}  // namespace
+
+void rebuild_neighbor_list(const Particles& p, double skin_m, NeighborList& list) {
+    const std::size_t n = p.size();
+    const double cell_m = 2.0 * max_radius(p) + skin_m;
+    const CellGrid grid = make_grid(p, cell_m > 0 ? cell_m : 1.0);
+
+    // Each thread finds the rows of a contiguous block of particles; blocks
+    // are concatenated in thread order, so the list does not depend on timing.
+    const int threads = n >= 4096 ? omp_get_max_threads() : 1;  // small systems: one thread
+    std::vector<Row> rows(threads);
+#pragma omp parallel num_threads(threads)
+    {
+        const int t = omp_get_thread_num();
+        const int nt = omp_get_num_threads();
+        const std::size_t begin = n * t / nt, end = n * (t + 1) / nt;
+        Row& row = rows[t];
+        row.row_length.assign(end - begin, 0);
+        std::vector<std::uint32_t> found;
+        for (std::size_t i = begin; i < end; ++i) {
+            if (p.flag[i] == kLost) continue;
+            const double* xi = &p.position_m[3 * i];
+            long c[3];
+            for (int d = 0; d < 3; ++d)
+                c[d] = std::clamp(static_cast<long>((xi[d] - grid.origin[d]) / grid.cell_m), 0L, grid.dims[d] - 1);
+            found.clear();
+            for (long a = std::max(c[0] - 1, 0L); a <= std::min(c[0] + 1, grid.dims[0] - 1); ++a)
+                for (long b = std::max(c[1] - 1, 0L); b <= std::min(c[1] + 1, grid.dims[1] - 1); ++b)
+                    for (long e = std::max(c[2] - 1, 0L); e <= std::min(c[2] + 1, grid.dims[2] - 1); ++e) {
+                        const long cell = (a * grid.dims[1] + b) * grid.dims[2] + e;
+                        for (std::uint32_t k = grid.cell_start[cell]; k < grid.cell_start[cell + 1]; ++k) {
+                            const std::uint32_t j = grid.members[k];
+                            if (j <= i || !pair_interacts(p.flag[i], p.flag[j])) continue;
+                            const double* xj = &p.position_m[3 * j];
+                            const double dx = xi[0] - xj[0], dy = xi[1] - xj[1], dz = xi[2] - xj[2];
+                            const double cut = p.radius_m[i] + p.radius_m[j] + skin_m;
+                            if (dx * dx + dy * dy + dz * dz < cut * cut) found.push_back(j);
+                        }
+                    }
+            std::sort(found.begin(), found.end());
+            row.neighbor.insert(row.neighbor.end(), found.begin(), found.end());
+            row.row_length[i - begin] = static_cast<std::uint32_t>(found.size());
+        }
+    }
+
+    NeighborList next;
+    next.skin_m = skin_m;
+    next.builds = list.builds + 1;
+    next.row_start.assign(n + 1, 0);
+    {
+        std::size_t i = 0;
+        for (const Row& row : rows)
+            for (std::uint32_t len : row.row_length) {
+                next.row_start[i + 1] = next.row_start[i] + len;
+                ++i;
+            }
+        next.neighbor.reserve(next.row_start[n]);
+        for (const Row& row : rows) next.neighbor.insert(next.neighbor.end(), row.neighbor.begin(), row.neighbor.end());
+    }
+    next.spring_m.assign(3 * next.neighbor.size(), 0.0);
+
+    // Hand the springs over: old and new rows are both sorted by neighbour.
+    const bool have_old = list.row_start.size() == n + 1;
+#pragma omp parallel for schedule(static) num_threads(threads) if (have_old)
+    for (std::size_t i = 0; i < (have_old ? n : 0); ++i) {
+        std::uint32_t a = list.row_start[i], a_end = list.row_start[i + 1];
+        for (std::uint32_t b = next.row_start[i]; b < next.row_start[i + 1] && a < a_end; ++b) {
+            while (a < a_end && list.neighbor[a] < next.neighbor[b]) ++a;
+            if (a < a_end && list.neighbor[a] == next.neighbor[b])
+                for (int d = 0; d < 3; ++d) next.spring_m[3 * b + d] = list.spring_m[3 * a + d];
+        }
+    }
+    next.reference_position_m = p.position_m;
+    list = std::move(next);
+}
+
+double max_displacement_since_build(const Particles& p, const NeighborList& list) {
+    if (list.reference_position_m.size() != p.position_m.size()) return std::numeric_limits<double>::infinity();
+    double max2 = 0;
+    const std::size_t n = p.size();
+#pragma omp parallel for reduction(max : max2) schedule(static) if (n >= 4096)
+    for (std::size_t i = 0; i < n; ++i) {
+        if (p.flag[i] != kMobile) continue;
+        double d2 = 0;
+        for (int d = 0; d < 3; ++d) {
+            const double dx = p.position_m[3 * i + d] - list.reference_position_m[3 * i + d];
+            d2 += dx * dx;
+        }
+        max2 = std::max(max2, d2);
+    }
+    return std::sqrt(max2);
+}
+
+std::vector<std::pair<std::uint32_t, std::uint32_t>> brute_force_pairs(const Particles& p, double skin_m) {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+    for (std::uint32_t i = 0; i < p.size(); ++i)
+        for (std::uint32_t j = i + 1; j < p.size(); ++j) {
+            if (!pair_interacts(p.flag[i], p.flag[j])) continue;
+            double d2 = 0;
+            for (int d = 0; d < 3; ++d) {
+                const double dx = p.position_m[3 * i + d] - p.position_m[3 * j + d];
+                d2 += dx * dx;
+            }
+            const double cut = p.radius_m[i] + p.radius_m[j] + skin_m;
+            if (d2 < cut * cut) pairs.emplace_back(i, j);
+        }
+    return pairs;
+}
+
+}  // namespace snowdem::solver

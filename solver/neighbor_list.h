@@ -1,0 +1,41 @@
+#pragma once
+// Verlet neighbour list built on a uniform cell grid (DESIGN.md §3): every
+// pair closer than r_i + r_j + skin, stored once under its lower index (a
+// half list, CSR rows sorted by neighbour). Each entry carries the pair's
+// tangential spring, handed over to the new list at every rebuild.
+#include "particles.h"
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace snowdem::solver {
+
+struct NeighborList {
+    std::vector<std::uint32_t> row_start;     ///< (n + 1) offsets into neighbor
+    std::vector<std::uint32_t> neighbor;      ///< (pairs) j > i, sorted within a row
+    std::vector<double> spring_m;             ///< (pairs x 3) tangential spring xi for the force on i (m)
+    std::vector<double> reference_position_m; ///< (n x 3) positions at the last build (m)
+    double skin_m = 0;                        ///< (m)
+    long builds = 0;
+
+    std::size_t pairs() const { return neighbor.size(); }
+};
+
+/// Whether a pair may interact: neither lost, not both fixed.
+inline bool pair_interacts(std::uint8_t fi, std::uint8_t fj) {
+    return fi != kLost && fj != kLost && !(fi == kFixed && fj == kFixed);
+}
+
+/// Rebuilds `list` for the current positions; springs of pairs present in the
+/// old list are kept, new pairs start with a zero spring.
+void rebuild_neighbor_list(const Particles& particles, double skin_m, NeighborList& list);
+
+/// Largest displacement of any mobile particle since the last build (m).
+double max_displacement_since_build(const Particles& particles, const NeighborList& list);
+
+/// Reference implementation: every interacting pair (i < j) within r_i + r_j + skin, by brute force.
+std::vector<std::pair<std::uint32_t, std::uint32_t>> brute_force_pairs(const Particles& particles,
+                                                                       double skin_m);
+
+}  // namespace snowdem::solver

@@ -1,0 +1,140 @@
+#include "recorder.h"
+
+#include <Eigen/SVD>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace snowdem::solver {
+
+using Eigen::Vector3d;
+
+Eigen::Quaterniond slope_to_global(double slope_angle_rad) {
+    return Eigen::Quaterniond(Eigen::AngleAxisd(slope_angle_rad, Vector3d::UnitY()));
+}
+
+namespace {
+
+double wrap_angle(double a) {
+    while (a > std::numbers::pi) a -= 2 * std::numbers::pi;
+    while (a < -std::numbers::pi) a += 2 * std::numbers::pi;
+    return a;
+}
+
+}  // namespace
+
+Sample make_sample(const BoardBody& b, double t_s, double slope_angle_rad) {
+    const Eigen::Quaterniond g = slope_to_global(slope_angle_rad);
+    const Eigen::Matrix3d r = b.state.attitude.toRotationMatrix();  // body -> slope
+    Sample s;
+    s.t_s = t_s;
+    s.position_m = g * b.state.position_m;
+    s.velocity_m_s = g * b.state.velocity_m_s;
+    s.attitude = (g * b.state.attitude).normalized();
+    // Z-Y-X angles of the board relative to the slope frame
+    s.roll_pitch_yaw_rad = {std::atan2(r(2, 1), r(2, 2)), std::asin(std::clamp(-r(2, 0), -1.0, 1.0)),
+                            std::atan2(r(1, 0), r(0, 0))};
+    s.angular_velocity_rad_s = g * angular_velocity(b.props, b.state);
+    s.snow_force_N = g * b.snow_force_N;
+    s.snow_force_board_N = b.state.attitude.conjugate() * b.snow_force_N;
+    s.snow_torque_Nm = g * b.snow_torque_Nm;
+    // attack angle: heading of the board's x axis minus the direction of
+    // travel, both projected onto the slope plane (+ : nose further to +Y)
+    const Vector3d v = b.state.velocity_m_s;
+    const Vector3d ex = r.col(0), ey = r.col(1);
+    const double heading = std::atan2(ex.y(), ex.x());
+    const double travel = std::atan2(v.y(), v.x());
+    s.attack_angle_rad = v.head<2>().norm() > 1e-6 ? wrap_angle(heading - travel) : 0.0;
+    // edge angle: board y axis against the slope plane (+ : the +y edge is down)
+    s.edge_angle_rad = -std::asin(std::clamp(ey.z(), -1.0, 1.0));
+    s.contacts = b.contacts;
+    return s;
+}
+
+std::vector<AverageBin> bin_averages(const std::vector<Sample>& samples, double window_s) {
+    std::vector<AverageBin> bins;
+    for (const Sample& s : samples) {
+        const auto k = static_cast<std::size_t>(std::floor(s.t_s / window_s + 1e-9));
+        while (bins.size() <= k) {
+            AverageBin b;
+            b.t_start_s = bins.size() * window_s;
+            b.t_end_s = b.t_start_s + window_s;
+            bins.push_back(b);
+        }
+        AverageBin& b = bins[k];
+        b.snow_force_N += s.snow_force_N;
+        b.snow_force_board_N += s.snow_force_board_N;
+        b.attack_angle_rad += s.attack_angle_rad;
+        b.edge_angle_rad += s.edge_angle_rad;
+        b.y_m += s.position_m.y();
+        ++b.samples;
+    }
+    for (AverageBin& b : bins)
+        if (b.samples) {
+            const double inv = 1.0 / b.samples;
+            b.snow_force_N *= inv;
+            b.snow_force_board_N *= inv;
+            b.attack_angle_rad *= inv;
+            b.edge_angle_rad *= inv;
+            b.y_m *= inv;
+        }
+    return bins;
+}
+
+double fit_circle_radius(const std::vector<Eigen::Vector2d>& pts) {
+    if (pts.size() < 3) return std::numeric_limits<double>::infinity();
+    // Kasa: minimise sum (x^2 + y^2 + D x + E y + F)^2, centred for conditioning
+    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+    for (const auto& p : pts) mean += p;
+    mean /= static_cast<double>(pts.size());
+    Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+    for (const auto& p0 : pts) {
+        const Eigen::Vector2d p = p0 - mean;
+        const Eigen::Vector3d row(p.x(), p.y(), 1.0);
+        a += row * row.transpose();
+        rhs -= row * p.squaredNorm();
+    }
+    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(a);
+    const auto sv = svd.singularValues();
+    if (!(sv[2] > 1e-12 * sv[0])) return std::numeric_limits<double>::infinity();  // collinear: no circle
+    const Eigen::Vector3d sol = a.ldlt().solve(rhs);
+    const double cx = -sol[0] / 2, cy = -sol[1] / 2;
+    const double r2 = cx * cx + cy * cy - sol[2];
+    if (!(r2 > 0) || !std::isfinite(r2) || r2 > 1e8) return std::numeric_limits<double>::infinity();
+    return std::sqrt(r2);
+}
+
+RunSummary summarize(const std::vector<Sample>& samples, const std::vector<AverageBin>& averages, const RunParams& run,
+                     double slope_angle_rad, double surface_height_m, double thickness_m) {
+    RunSummary sum;
+    if (samples.empty()) return sum;
+    const double y0 = samples.front().position_m.y();
+    sum.final_lateral_m = samples.back().position_m.y() - y0;
+    for (const Sample& s : samples) sum.max_lateral_m = std::max(sum.max_lateral_m, std::abs(s.position_m.y() - y0));
+    for (const AverageBin& b : averages)
+        if (b.samples) sum.max_abs_force_Y_N = std::max(sum.max_abs_force_Y_N, std::abs(b.snow_force_N.y()));
+    const Eigen::Quaterniond to_slope = slope_to_global(slope_angle_rad).conjugate();
+    std::vector<Eigen::Vector2d> path;
+    double attack = 0, edge = 0, sink = 0;
+    for (const Sample& s : samples) {
+        if (s.t_s < run.steering_end_s) continue;
+        const Vector3d p = to_slope * s.position_m;
+        path.emplace_back(p.x(), p.y());
+        attack += s.attack_angle_rad;
+        edge += s.edge_angle_rad;
+        sink += surface_height_m - (p.z() - thickness_m / 2);
+    }
+    if (!path.empty()) {
+        const double inv = 1.0 / static_cast<double>(path.size());
+        sum.mean_attack_angle_rad = attack * inv;
+        sum.mean_edge_angle_rad = edge * inv;
+        sum.sink_m = sink * inv;
+    }
+    sum.turn_radius_m = fit_circle_radius(path);
+    sum.skid = std::abs(sum.mean_attack_angle_rad) > run.skid_threshold_deg * std::numbers::pi / 180;
+    return sum;
+}
+
+}  // namespace snowdem::solver

@@ -1,0 +1,13 @@
+#pragma once
+#include "scenario.h"
+
+namespace snowdem::solver {
+
+/// Duration of the stiffest contact of the snow (DESIGN.md §3): particle-particle
+/// between the two smallest spheres, m* = m_min / 2 (s).
+double shortest_contact_time(const SnowParams& snow);
+
+/// Mass of a sphere of diameter d (kg).
+double sphere_mass(const SnowParams& snow, double diameter_m);
+
+}  // namespace snowdem::solver

@@ -1,0 +1,13 @@
+add_executable(solver_tests
+  test_scenes.cpp
+  contact_law_test.cpp
+  impact_test.cpp
+  rigid_body_test.cpp
+  neighbor_list_test.cpp
+  board_shape_test.cpp
+  board_run_test.cpp
+  snow_bed_test.cpp
+  recorder_test.cpp
+)
+target_link_libraries(solver_tests PRIVATE snowdem_solver GTest::gtest_main)
+gtest_discover_tests(solver_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,131 @@
+#include "solver/board_run.h"
+#include "solver/errors.h"
+#include "solver/time_step.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace snowdem {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180;
+
+// A "bed" that is only the rough floor: fixed 20 mm spheres in a square
+// lattice, tops level, on the slope plane. The board slides on it like a block.
+solver::SnowBed floor_bed(double length_m, double width_m) {
+    solver::SnowBed bed;
+    bed.bed.length_m = length_m;
+    bed.bed.width_m = width_m;
+    const double d = bed.snow.particle_diameter_m;
+    for (double x = d / 2; x < length_m; x += d)
+        for (double y = -width_m / 2 + d / 2; y < width_m / 2; y += d)
+            bed.particles.add(x, y, d / 2, d / 2, solver::sphere_mass(bed.snow, d), solver::kFixed);
+    bed.surface_height_m = d;
+    bed.key = "floor";
+    return bed;
+}
+
+solver::Study sliding_study(double duration_s) {
+    solver::Study s;
+    s.bed.length_m = 2.0;
+    s.bed.width_m = 0.4;
+    s.run.duration_s = duration_s;
+    s.run.torques.clear();
+    s.run.start_from_uphill_m = 0.9;
+    return s;
+}
+
+// Least-squares slope of v_x(t) over [t0, t1] in the slope frame.
+double acceleration(const solver::RunRecord& r, double theta, double t0, double t1) {
+    double st = 0, sv = 0, stt = 0, stv = 0;
+    int n = 0;
+    for (const auto& s : r.samples) {
+        if (s.t_s < t0 || s.t_s > t1) continue;
+        const Eigen::Vector3d v = Eigen::AngleAxisd(-theta, Eigen::Vector3d::UnitY()) * s.velocity_m_s;
+        st += s.t_s, sv += v.x(), stt += s.t_s * s.t_s, stv += s.t_s * v.x();
+        ++n;
+    }
+    return (n * stv - st * sv) / (n * stt - st * st);
+}
+
+TEST(BoardRun, BoardSlidesDownTheInclineAtGSinMinusMuCos) {
+    // a = g (sin theta - mu cos theta): 0.7386 m/s^2 at 10 deg, mu_pb = 0.1
+    const solver::Study study = sliding_study(0.3);
+    const solver::SnowBed bed = floor_bed(2.0, 0.4);
+    const double theta = bed.bed.slope_angle_rad;
+    const double expected = 9.81 * (std::sin(theta) - study.snow.friction_board * std::cos(theta));
+    for (double dt_fraction : {20.0, 40.0}) {
+        solver::Study s = study;
+        s.run.dt_s = solver::shortest_contact_time(s.snow) / dt_fraction;
+        const solver::RunRecord r = solver::run_board(s, s.boards[0], bed, 0);
+        EXPECT_NEAR(acceleration(r, theta, 0.1, 0.3), expected, 0.02 * expected) << "dt = t_c/" << dt_fraction;
+        EXPECT_NEAR(r.samples.back().position_m.y(), 0, 1e-6);  // no sideways drift
+        EXPECT_GT(r.samples.back().contacts, 100);
+    }
+}
+
+TEST(BoardRun, RerunIsBitIdentical) {
+    const solver::Study study = sliding_study(0.05);
+    const solver::SnowBed bed = floor_bed(2.0, 0.4);
+    const auto a = solver::run_board(study, study.boards[0], bed, 0);
+    const auto b = solver::run_board(study, study.boards[0], bed, 0);
+    ASSERT_EQ(a.samples.size(), b.samples.size());
+    for (std::size_t k = 0; k < a.samples.size(); ++k) {
+        EXPECT_EQ(a.samples[k].position_m, b.samples[k].position_m);
+        EXPECT_EQ(a.samples[k].snow_force_N, b.samples[k].snow_force_N);
+    }
+}
+
+TEST(BoardRun, BoardThatLeavesTheBedEndsItsRun) {
+    solver::Study study = sliding_study(2.0);
+    study.run.start_from_uphill_m = 1.7;
+    const solver::SnowBed bed = floor_bed(2.0, 0.4);
+    const auto r = solver::run_board(study, study.boards[0], bed, 0);
+    EXPECT_TRUE(r.summary.left_slope);
+    EXPECT_GT(r.summary.left_slope_t_s, 0.2);
+    EXPECT_LT(r.summary.left_slope_t_s, 0.4);  // 0.3 m at ~1.1 m/s
+    EXPECT_LT(r.samples.back().t_s, 0.5);
+}
+
+TEST(BoardRun, TimeStepAboveATenthOfTheContactTimeIsRefused) {
+    solver::Study study = sliding_study(0.01);
+    const double t_c = solver::shortest_contact_time(study.snow);
+    EXPECT_NEAR(solver::choose_time_step(study.snow, study.boards[0], study.run), t_c / 20, 1e-15);
+    study.run.dt_s = t_c / 9;
+    EXPECT_THROW(solver::choose_time_step(study.snow, study.boards[0], study.run), solver::InvalidScenario);
+    EXPECT_THROW(solver::run_board(study, study.boards[0], floor_bed(2.0, 0.4), 0), solver::InvalidScenario);
+}
+
+TEST(BoardRun, DivergenceStopsWithAnErrorNamingStepAndTime) {
+    solver::Study study = sliding_study(0.05);
+    study.run.speed_limit_m_s = 0.5;  // the board starts at 1 m/s
+    try {
+        solver::run_board(study, study.boards[0], floor_bed(2.0, 0.4), 0);
+        FAIL() << "no NumericalFailure";
+    } catch (const solver::NumericalFailure& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("step 1"), std::string::npos) << what;
+        EXPECT_NE(what.find("t = "), std::string::npos) << what;
+        EXPECT_NE(what.find("board"), std::string::npos) << what;
+    }
+}
+
+TEST(BoardRun, EdgingTorqueTipsTheBoardOnlyBeyondTheWeightsRestoringTorque) {
+    // On a hard floor the board pivots about its edge only when |tau_x| exceeds
+    // the weight's moment m g cos(theta) w/2 = 92 N m: -30 N m leaves it flat,
+    // -150 N m tips it with the +y edge going down (roll < 0).
+    const solver::SnowBed floor = floor_bed(2.0, 0.4);
+    solver::Study study = sliding_study(0.05);
+    study.run.torques = {{0, 1, Eigen::Vector3d(-30, 0, 0)}};
+    const auto flat = solver::run_board(study, study.boards[0], floor, 0);
+    EXPECT_LT(std::abs(flat.samples.back().edge_angle_rad), 0.05 * kDeg);
+    study.run.torques = {{0, 1, Eigen::Vector3d(-150, 0, 0)}};
+    const auto tipped = solver::run_board(study, study.boards[0], floor, 0);
+    EXPECT_GT(tipped.samples.back().edge_angle_rad, 1.0 * kDeg);
+    EXPECT_LT(tipped.samples.back().roll_pitch_yaw_rad.x(), 0);
+}
+
+}  // namespace
+}  // namespace snowdem
