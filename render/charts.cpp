@@ -146,7 +146,7 @@ std::filesystem::path lateral_force_chart(const SeriesStyle& st, const std::file
     gp << preamble(settings, png) << "set multiplot layout 2,1 title 'Lateral snow force, 0.1 s averages'\n"
        << "set xzeroaxis lt -1 lw 0.8\n"
        << "set title 'global frame (cf. paper Fig. 4)'\n"
-       << "set xlabel 't (s)'\nset ylabel 'F_Y (N)'\n"
+       << "set xlabel 't (s)'\nset ylabel 'F_Y (N)'\nset xrange [0:*]\n"
        << plot_clauses(data, st, "1:2", "linespoints pt 7 ps 0.7 lw 2", true)
        << "set title 'board frame (cf. paper Fig. 6)'\n"
        << "set ylabel 'f_y (N)'\n"
@@ -161,7 +161,7 @@ std::filesystem::path attack_angle_chart(const SeriesStyle& st, const std::files
     auto gp = open_for_writing(script);
     gp << preamble(settings, png)
        << "set title 'Attack angle, 0.1 s averages (cf. paper Fig. 5); + = nose further into the turn than the velocity'\n"
-       << "set xlabel 't (s)'\nset ylabel 'attack angle (deg)'\n"
+       << "set xlabel 't (s)'\nset ylabel 'attack angle (deg)'\nset xrange [0:*]\n"
        << "set xzeroaxis lt -1 lw 0.8\n"
        << plot_clauses(data, st, "1:4", "linespoints pt 7 ps 0.7 lw 2", true);
     gp.close();

@@ -13,6 +13,7 @@ struct Stop {
 // board's orange top.
 constexpr Stop kStops[] = {
     {0.00, 0.94, 0.96, 1.00},  // snow
+    {0.06, 0.94, 0.96, 1.00},  // still snow: a settled bed creeps a little everywhere
     {0.15, 0.62, 0.84, 0.98},  // light blue
     {0.40, 0.18, 0.45, 0.90},  // blue
     {0.70, 0.52, 0.18, 0.72},  // violet

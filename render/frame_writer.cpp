@@ -33,8 +33,9 @@ struct FrameWriter::Snapshot {
 };
 
 FrameWriter::FrameWriter(const std::filesystem::path& dir, const FrameWriterSettings& settings)
-    : frames_dir_(dir / "frames"), settings_(settings) {
+    : frames_dir_(dir / "frames"), top_frames_dir_(dir / "frames_top"), settings_(settings) {
     std::filesystem::create_directories(frames_dir_);
+    if (settings_.top_view) std::filesystem::create_directories(top_frames_dir_);
     if (settings_.background_thread) worker_ = std::thread([this] { worker_loop(); });
 }
 
@@ -52,7 +53,12 @@ void FrameWriter::render_and_write(const solver::FrameView& view, int index) {
     char name[32];
     std::snprintf(name, sizeof name, "%04d.png", index);
     const std::filesystem::path path = frames_dir_ / name;
+    renderer_->set_view_mode(settings_.renderer.view);
     renderer_->render_png(view, path);
+    if (settings_.top_view) {
+        renderer_->set_view_mode(ViewMode::kTop);
+        renderer_->render_png(view, top_frames_dir_ / name);
+    }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::lock_guard lock(mutex_);
     frames_.push_back({index, view.t_s, path});

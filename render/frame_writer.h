@@ -23,6 +23,9 @@ namespace snowdem::render {
 
 struct FrameWriterSettings {
     FrameRendererSettings renderer;
+    /// Also write the fixed top view of the whole bed, dir/frames_top/NNNN.png
+    /// (doubles the rendering time).
+    bool top_view = false;
     /// Render on a worker thread from a copy of the particles, so the solver
     /// does not wait for the frame. Off by default: a frame costs < 1 % of a
     /// default run's time (see tests/bench/render_bench.cpp).
@@ -32,7 +35,8 @@ struct FrameWriterSettings {
     std::size_t max_queued = 2;
 };
 
-/// One written frame: the nth call to operator() is frame n, file NNNN.png.
+/// One written frame: the nth call to operator() is frame n, file NNNN.png
+/// (and frames_top/NNNN.png with the top view on).
 struct FrameRecord {
     int index = 0;
     double t_s = 0;                  ///< simulated time of the frame (s)
@@ -61,6 +65,8 @@ public:
     /// Frames written so far, in order of index.
     std::vector<FrameRecord> frames() const;
     std::filesystem::path frames_dir() const { return frames_dir_; }
+    /// dir/frames_top (written only with settings.top_view).
+    std::filesystem::path top_frames_dir() const { return top_frames_dir_; }
     /// Wall time spent rendering and encoding so far (s), on whichever thread.
     double render_seconds() const;
 
@@ -70,7 +76,7 @@ private:
     void worker_loop();
     void rethrow_worker_error();
 
-    std::filesystem::path frames_dir_;
+    std::filesystem::path frames_dir_, top_frames_dir_;
     FrameWriterSettings settings_;
     std::unique_ptr<FrameRenderer> renderer_;  ///< made in the rendering thread
     int next_index_ = 0;

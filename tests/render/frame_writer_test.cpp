@@ -86,6 +86,21 @@ TEST(FrameWriter, BackgroundThreadWritesTheSameFrames) {
     std::filesystem::remove_all(b);
 }
 
+TEST(FrameWriter, TopViewFramesBesideTheChaseFrames) {
+    const auto dir = std::filesystem::temp_directory_path() / "snowdem_writer_top";
+    std::filesystem::remove_all(dir);
+    testing::SyntheticScene scene;
+    FrameWriterSettings s = small(false);
+    s.top_view = true;
+    FrameWriter writer(dir, s);
+    writer(scene.view);
+    writer.finish();
+    EXPECT_TRUE(std::filesystem::exists(dir / "frames" / "0000.png"));
+    EXPECT_TRUE(std::filesystem::exists(writer.top_frames_dir() / "0000.png"));
+    EXPECT_NE(read_bytes(dir / "frames" / "0000.png"), read_bytes(dir / "frames_top" / "0000.png"));
+    std::filesystem::remove_all(dir);
+}
+
 TEST(FrameWriter, UnwritableDirectoryThrows) {
     EXPECT_ANY_THROW(FrameWriter("/proc/snowdem-no-such-dir"));
 }
