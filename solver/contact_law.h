@@ -6,14 +6,21 @@
 
 namespace snowdem::solver {
 
-/// Coefficients of one kind of contact, validated once.
+/// Coefficients of one kind of contact; make with make_contact_params().
 struct ContactParams {
     double normal_stiffness_N_m = 0;      ///< k_n (N/m)
     double tangential_stiffness_N_m = 0;  ///< k_t (N/m)
     double damping_ratio = 0;             ///< zeta, from the restitution
     double friction = 0;                  ///< Coulomb mu
     double rolling_friction = 0;          ///< mu_r
+    // derived once: eta = 2 zeta sqrt(m* k) = c sqrt(m*)
+    double normal_damping_per_sqrt_kg = 0;      ///< 2 zeta sqrt(k_n)
+    double tangential_damping_per_sqrt_kg = 0;  ///< 2 zeta sqrt(k_t)
 };
+
+/// Validated coefficients with their derived constants.
+ContactParams make_contact_params(double normal_stiffness_N_m, double tangential_stiffness_N_m,
+                                  double damping_ratio, double friction, double rolling_friction = 0);
 
 /// zeta = -ln e / sqrt(pi^2 + ln^2 e): the damping ratio of a linear
 /// spring-dashpot whose restitution (contact ending at zero overlap) is e.
@@ -47,8 +54,8 @@ inline ContactForce contact_force(const ContactGeometry& g, const ContactParams&
     const Eigen::Vector3d vt = g.relative_velocity - vn * n;
     const double sqrt_m = std::sqrt(g.effective_mass_kg);
     // eta = 2 zeta sqrt(m* k)  (critical damping scaled by zeta)
-    const double eta_n = 2.0 * p.damping_ratio * sqrt_m * std::sqrt(p.normal_stiffness_N_m);
-    const double eta_t = 2.0 * p.damping_ratio * sqrt_m * std::sqrt(p.tangential_stiffness_N_m);
+    const double eta_n = p.normal_damping_per_sqrt_kg * sqrt_m;
+    const double eta_t = p.tangential_damping_per_sqrt_kg * sqrt_m;
 
     // Voigt normal: F_n = k_n delta - eta_n v_n, never pulling (F_n >= 0).
     double fn = p.normal_stiffness_N_m * g.overlap_m - eta_n * vn;
@@ -56,20 +63,23 @@ inline ContactForce contact_force(const ContactGeometry& g, const ContactParams&
 
     // Cundall-Strack spring: rotate xi into the current tangent plane keeping
     // its length, then add the tangential displacement of this step.
-    const double xi_len0 = spring_m.norm();
-    spring_m -= spring_m.dot(n) * n;
-    const double xi_len1 = spring_m.norm();
-    if (xi_len1 > 0) spring_m *= xi_len0 / xi_len1;
+    const double xi_n = spring_m.dot(n);
+    if (xi_n != 0) {
+        const double len2_before = spring_m.squaredNorm();
+        spring_m -= xi_n * n;
+        const double len2_after = spring_m.squaredNorm();
+        if (len2_after > 0) spring_m *= std::sqrt(len2_before / len2_after);
+    }
     spring_m += vt * dt_s;
 
     // F_t = -k_t xi - eta_t v_t, capped at mu F_n (sliding: xi shrinks to match).
     Eigen::Vector3d ft = -p.tangential_stiffness_N_m * spring_m - eta_t * vt;
-    const double ft_len = ft.norm();
+    const double ft2 = ft.squaredNorm();
     const double cap = p.friction * fn;
     bool sliding = false;
-    if (ft_len > cap) {
+    if (ft2 > cap * cap) {
         sliding = true;
-        ft *= ft_len > 0 ? cap / ft_len : 0.0;
+        ft *= cap / std::sqrt(ft2);
         spring_m = -(ft + eta_t * vt) / p.tangential_stiffness_N_m;
     }
     return {fn * n, ft, sliding};

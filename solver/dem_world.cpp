@@ -22,8 +22,9 @@ Vector3d load_torque(const std::vector<TorqueSegment>& loads, double t_s) {
 }
 
 ContactParams particle_contact_params(const SnowParams& snow) {
-    return {snow.normal_stiffness_N_m, snow.normal_stiffness_N_m * snow.tangential_stiffness_ratio,
-            damping_ratio_from_restitution(snow.restitution), snow.friction_particle, snow.rolling_friction};
+    return make_contact_params(snow.normal_stiffness_N_m, snow.normal_stiffness_N_m * snow.tangential_stiffness_ratio,
+                               damping_ratio_from_restitution(snow.restitution), snow.friction_particle,
+                               snow.rolling_friction);
 }
 
 ContactParams board_contact_params(const SnowParams& snow) {

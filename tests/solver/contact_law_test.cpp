@@ -98,7 +98,7 @@ TEST_P(HeadOn, DurationMatchesClampedClosedForm) {
 INSTANTIATE_TEST_SUITE_P(Restitutions, HeadOn, ::testing::Values(0.1, 0.3, 0.5, 0.8));
 
 TEST(ContactLaw, CoulombCapHoldsAndSpringShrinksWhenSliding) {
-    solver::ContactParams p{1e5, 2e4, 0.3, 0.2, 0};
+    const auto p = solver::make_contact_params(1e5, 2e4, 0.3, 0.2);
     solver::ContactGeometry g{Vector3d::UnitZ(), 1e-4, Vector3d(1.0, 0, 0), 1e-3};
     Vector3d spring(0, 0, 0);
     const auto f = solver::contact_force(g, p, 1e-4, spring);
@@ -111,7 +111,7 @@ TEST(ContactLaw, CoulombCapHoldsAndSpringShrinksWhenSliding) {
 }
 
 TEST(ContactLaw, NormalForceNeverPulls) {
-    solver::ContactParams p{1e5, 2e4, 0.5, 0.3, 0};
+    const auto p = solver::make_contact_params(1e5, 2e4, 0.5, 0.3);
     // separating fast with small overlap: the dashpot would pull
     solver::ContactGeometry g{Vector3d::UnitZ(), 1e-6, Vector3d(0, 0, 5.0), 1e-3};
     Vector3d spring(0, 0, 0);
@@ -121,7 +121,7 @@ TEST(ContactLaw, NormalForceNeverPulls) {
 }
 
 TEST(ContactLaw, SpringIsRotatedIntoTheTangentPlaneKeepingItsLength) {
-    solver::ContactParams p{1e5, 2e4, 0.0, 10.0, 0};
+    const auto p = solver::make_contact_params(1e5, 2e4, 0.0, 10.0);
     const Vector3d n = Vector3d(0, 0.6, 0.8);
     solver::ContactGeometry g{n, 1e-4, Vector3d::Zero(), 1e-3};
     Vector3d spring(1e-5, 0, 1e-5);  // partly along the normal
