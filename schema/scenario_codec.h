@@ -39,12 +39,17 @@ Decoded<solver::Study> decode_run_request(const nlohmann::json& doc);
 Decoded<solver::Study> decode_run_request_text(std::string_view text);
 
 /// The fully resolved study (every default filled), in the schema's form:
-/// decode_study(encode_study(s)) gives s back.
+/// decode_study(encode_study(s)) gives s back, exactly for any study that was
+/// decoded and for the solver's defaults (angles are written as the shortest
+/// degrees that convert back to the same radians); a slope angle set directly
+/// in radians that no degree value maps to comes back within one ulp.
 nlohmann::json encode_study(const solver::Study& study);
 /// One board in the schema's form.
 nlohmann::json encode_board(const solver::BoardDesign& board);
 
 /// Errors as a JSON array of {"pointer", "message"}.
 nlohmann::json encode_errors(const std::vector<FieldError>& errors);
+/// Errors as text, one "pointer: message" a line ("(document)" for the empty pointer).
+std::string format_errors(const std::vector<FieldError>& errors);
 
 }  // namespace snowdem::schema

@@ -1,0 +1,13 @@
+# The contracts: JSON Schemas, example studies, and the codec that turns JSON
+# into validated solver types (and results back into JSON/CSV).
+add_library(snowdem_schema STATIC
+  field_rules.cpp
+  error_list.cpp
+  json_text.cpp
+  scenario_codec.cpp
+  results_codec.cpp
+)
+target_include_directories(snowdem_schema PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(snowdem_schema PUBLIC snowdem_solver nlohmann_json::nlohmann_json)
+# Where scenario.schema.json and examples/ live, for tests and for serving the schema.
+target_compile_definitions(snowdem_schema PUBLIC SNOWDEM_SCHEMA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

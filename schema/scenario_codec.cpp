@@ -1,0 +1,391 @@
+#include "scenario_codec.h"
+
+#include "error_list.h"
+#include "field_rules.h"
+#include "json_text.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <optional>
+#include <string>
+
+namespace snowdem::schema {
+
+namespace {
+
+using nlohmann::json;
+using solver::BoardDesign;
+using solver::Study;
+using solver::TorqueSegment;
+
+constexpr std::string_view kNameRule =
+    "must be 1 to 64 letters, digits, '_', '.' or '-' (and not \".\" or \"..\")";
+
+/// Where the parts of a study sit in the document being decoded.
+struct Layout {
+    std::string scenario;     ///< pointer of the shared settings: "" in a study, "/scenario" in a run request
+    bool single_board = false;  ///< the board is at /board (run request), not /boards/k
+
+    std::string board(std::size_t k) const { return single_board ? "/board" : child_pointer("/boards", k); }
+};
+
+std::string allowed_range(const FieldRule& r) {
+    std::string s = (r.exclusive_minimum ? "(" : "[") + format_number(r.minimum) + ", " + format_number(r.maximum) +
+                    (r.exclusive_maximum ? ")" : "]");
+    if (r.type == FieldType::number_or_null) s += " or null (infinity)";
+    return s;
+}
+
+/// JSON type name with its article, for "expected a number, got a string".
+std::string a_type(const json& v) {
+    switch (v.type()) {
+        case json::value_t::object: return "an object";
+        case json::value_t::array: return "an array";
+        case json::value_t::null: return "null";
+        case json::value_t::boolean: return "a boolean";
+        case json::value_t::string: return "a string";
+        case json::value_t::number_integer:
+        case json::value_t::number_unsigned:
+        case json::value_t::number_float: return "a number";
+        default: return "something else";
+    }
+}
+
+/// Checks every field of the document against the tables and fills a Study.
+class Decoder {
+public:
+    ErrorList errors;
+
+    bool expect_object(const json& v, const std::string& ptr) {
+        if (v.is_object()) return true;
+        errors.add(ptr, "expected an object, got " + a_type(v));
+        return false;
+    }
+
+    bool expect_array(const json& v, const std::string& ptr) {
+        if (v.is_array()) return true;
+        errors.add(ptr, "expected an array, got " + a_type(v));
+        return false;
+    }
+
+    /// Decodes the table's keys of `obj` into `out`; keys neither in the table
+    /// nor in `structural` (handled by the caller) are errors.
+    template <class T>
+    void leaves(const json& obj, const std::string& ptr, std::span<const Field<T>> table, T& out,
+                std::initializer_list<std::string_view> structural) {
+        for (const auto& [key, value] : obj.items()) {
+            const std::string p = child_pointer(ptr, key);
+            const auto field = std::find_if(table.begin(), table.end(), [&](const auto& f) { return f.rule.key == key; });
+            if (field != table.end()) {
+                leaf(value, p, *field, out);
+            } else if (std::find(structural.begin(), structural.end(), key) == structural.end()) {
+                std::string allowed;
+                for (const auto& f : table) allowed += (allowed.empty() ? "" : ", ") + std::string(f.rule.key);
+                for (auto k : structural) allowed += ", " + std::string(k);
+                errors.add(p, "unknown key; allowed keys here: " + allowed);
+            }
+        }
+    }
+
+    void study(const json& doc, const Layout& at, Study& s, bool with_boards) {
+        if (!expect_object(doc, at.scenario)) return;
+        if (with_boards) leaves(doc, at.scenario, study_fields(), s, {"snow", "bed", "run", "boards"});
+        else leaves(doc, at.scenario, study_fields(), s, {"snow", "bed", "run"});
+        if (doc.contains("snow") && expect_object(doc["snow"], at.scenario + "/snow"))
+            leaves(doc["snow"], at.scenario + "/snow", snow_fields(), s.snow, {});
+        if (doc.contains("bed") && expect_object(doc["bed"], at.scenario + "/bed"))
+            leaves(doc["bed"], at.scenario + "/bed", bed_fields(), s.bed, {});
+        if (doc.contains("run") && expect_object(doc["run"], at.scenario + "/run")) run(doc["run"], at, s.run);
+        if (with_boards) boards(doc, s);
+    }
+
+    bool board(const json& doc, const std::string& ptr, BoardDesign& b) {
+        const std::size_t before = errors.size();
+        if (expect_object(doc, ptr)) leaves(doc, ptr, board_fields(), b, {});
+        return errors.size() == before;
+    }
+
+private:
+    template <class T>
+    void leaf(const json& v, const std::string& ptr, const Field<T>& field, T& out) {
+        const FieldRule& r = field.rule;
+        std::visit(
+            [&](auto member) {
+                auto& target = out.*member;
+                using V = std::decay_t<decltype(target)>;
+                if constexpr (std::is_same_v<V, std::string>) {
+                    if (!v.is_string()) return errors.add(ptr, "expected a string, got " + a_type(v));
+                    if (!valid_name(v.get_ref<const std::string&>()))
+                        return errors.add(ptr, describe_value(v) + " " + std::string(kNameRule));
+                    target = v.get<std::string>();
+                } else if constexpr (std::is_same_v<V, Eigen::Vector3d>) {
+                    if (!expect_array(v, ptr)) return;
+                    if (v.size() != 3) return errors.add(ptr, "expected 3 numbers [x, y, z], got " + std::to_string(v.size()));
+                    Eigen::Vector3d value;
+                    bool ok = true;
+                    for (int i = 0; i < 3; ++i) {
+                        const auto x = number(v[i], child_pointer(ptr, static_cast<std::size_t>(i)), r);
+                        ok = ok && x.has_value();
+                        if (x) value[i] = *x;
+                    }
+                    if (ok) target = value;
+                } else if constexpr (std::is_same_v<V, double>) {
+                    if (r.type == FieldType::number_or_null && v.is_null()) {
+                        target = std::numeric_limits<double>::infinity();
+                        return;
+                    }
+                    if (const auto x = number(v, ptr, r)) target = r.unit == FieldUnit::degrees ? to_radians(*x) : *x;
+                } else {  // int, std::uint64_t
+                    const auto x = number(v, ptr, r);
+                    if (!x) return;
+                    if (std::floor(*x) != *x) return errors.add(ptr, describe_value(v) + " is not a whole number");
+                    target = static_cast<V>(*x);
+                }
+            },
+            field.member);
+    }
+
+    /// The value as a finite number within the rule's range, or an error.
+    std::optional<double> number(const json& v, const std::string& ptr, const FieldRule& r) {
+        if (!v.is_number()) {
+            const char* expected = r.type == FieldType::integer         ? "a whole number"
+                                   : r.type == FieldType::number_or_null ? "a number or null"
+                                                                         : "a number";
+            errors.add(ptr, std::string("expected ") + expected + ", got " + a_type(v));
+            return std::nullopt;
+        }
+        const double x = v.get<double>();
+        const std::string shown = describe_value(v);
+        const std::string range = " (allowed " + allowed_range(r) + ")";
+        if (!std::isfinite(x)) errors.add(ptr, shown + " is not a finite number" + range);
+        else if (r.exclusive_minimum && !(x > r.minimum))
+            errors.add(ptr, shown + " is not above the exclusive minimum " + format_number(r.minimum) + range);
+        else if (!r.exclusive_minimum && x < r.minimum)
+            errors.add(ptr, shown + " is below the minimum " + format_number(r.minimum) + range);
+        else if (r.exclusive_maximum && !(x < r.maximum))
+            errors.add(ptr, shown + " is not below the exclusive maximum " + format_number(r.maximum) + range);
+        else if (!r.exclusive_maximum && x > r.maximum)
+            errors.add(ptr, shown + " is above the maximum " + format_number(r.maximum) + range);
+        else return x;
+        return std::nullopt;
+    }
+
+    void run(const json& doc, const Layout& at, solver::RunParams& run) {
+        const std::string ptr = at.scenario + "/run";
+        leaves(doc, ptr, run_fields(), run, {"torques"});
+        if (!doc.contains("torques")) return;
+        const json& list = doc["torques"];
+        const std::string list_ptr = ptr + "/torques";
+        if (!expect_array(list, list_ptr)) return;
+        if (list.size() > kMaxTorqueSegments)
+            return errors.add(list_ptr, "has " + std::to_string(list.size()) + " segments; at most " +
+                                            std::to_string(kMaxTorqueSegments) + " are allowed");
+        std::vector<TorqueSegment> segments(list.size());
+        for (std::size_t k = 0; k < list.size(); ++k) {
+            const std::string p = child_pointer(list_ptr, k);
+            if (expect_object(list[k], p)) leaves(list[k], p, torque_fields(), segments[k], {});
+        }
+        run.torques = std::move(segments);
+    }
+
+    void boards(const json& doc, Study& s) {
+        if (!doc.contains("boards"))
+            return errors.add("/boards", "is required: a list of 1 to " + std::to_string(kMaxBoards) + " boards");
+        const json& list = doc["boards"];
+        if (!expect_array(list, "/boards")) return;
+        if (list.size() < kMinBoards || list.size() > kMaxBoards)
+            return errors.add("/boards", "has " + std::to_string(list.size()) + " boards; 1 to " +
+                                             std::to_string(kMaxBoards) + " are allowed");
+        s.boards.assign(list.size(), BoardDesign{});
+        std::map<std::string, std::size_t> first_with_name;
+        for (std::size_t k = 0; k < list.size(); ++k) {
+            const std::string p = child_pointer("/boards", k);
+            board(list[k], p, s.boards[k]);
+            const auto [it, fresh] = first_with_name.emplace(s.boards[k].name, k);
+            if (!fresh)
+                errors.add(p + "/name", "duplicate board name \"" + s.boards[k].name + "\" (also at /boards/" +
+                                            std::to_string(it->second) + "/name)");
+        }
+    }
+};
+
+/// "boards[2].sidecut_radius_m" (solver::check's field names) -> JSON pointer in `at`.
+std::string pointer_of_check_field(const std::string& field, const Layout& at, std::size_t board_index) {
+    std::vector<std::string> tokens;
+    std::string token;
+    for (char c : field) {
+        if (c == '.' || c == '[' || c == ']') {
+            if (!token.empty()) tokens.push_back(token);
+            token.clear();
+        } else {
+            token += c;
+        }
+    }
+    if (!token.empty()) tokens.push_back(token);
+    std::string ptr;
+    std::size_t i = 0;
+    if (tokens.size() == 1 && tokens[0] == "boards") {
+        ptr = at.single_board ? "/board" : "/boards";
+        i = 1;
+    } else if (!tokens.empty() && tokens[0] == "boards") {
+        ptr = at.board(board_index);
+        i = tokens.size() > 1 ? 2 : 1;  // the board's own index in the check copy is replaced
+    } else {
+        ptr = at.scenario;
+    }
+    for (; i < tokens.size(); ++i) {
+        if (tokens[i] == "slope_angle") ptr = child_pointer(ptr, "slope_angle_deg");
+        else if (tokens[i] != "mass") ptr = child_pointer(ptr, tokens[i]);  // "mass" is two keys: name the board
+    }
+    return ptr;
+}
+
+/// Appends " (value: ...)" when `ptr` names a value of the encoded study.
+std::string with_value(const std::string& message, const json& encoded, const std::string& ptr_in_study) {
+    try {
+        const json::json_pointer p(ptr_in_study);
+        if (!ptr_in_study.empty() && encoded.contains(p)) {
+            const json& v = encoded.at(p);
+            if (!v.is_object() && !v.is_array()) return message + " (value: " + describe_value(v) + ")";
+        }
+    } catch (const std::exception&) {
+    }
+    return message;
+}
+
+/// Cross-field rules: solver::check, per board (so every board's problem is
+/// reported, not only the first) and for the shared settings.
+void check_study(const Study& s, const Layout& at, ErrorList& errors) {
+    const auto report = [&](const std::string& message, std::size_t board_index) {
+        const std::size_t colon = message.find(": ");
+        const std::string field = colon == std::string::npos ? "" : message.substr(0, colon);
+        const std::string text = colon == std::string::npos ? message : message.substr(colon + 2);
+        const std::string ptr = pointer_of_check_field(field, at, board_index);
+        Layout plain;  // the same pointer in encode_study's document, for the value
+        const std::string ptr_in_study = pointer_of_check_field(field, plain, board_index);
+        errors.add(ptr, with_value(text, encode_study(s), ptr_in_study));
+    };
+    Study shared = s;
+    shared.boards = {BoardDesign{}};  // a valid board: only the shared settings can fail
+    if (const std::string m = solver::check(shared); !m.empty()) report(m, 0);
+    for (std::size_t k = 0; k < s.boards.size(); ++k) {
+        Study one;  // valid shared settings: only this board can fail
+        one.boards = {s.boards[k]};
+        if (const std::string m = solver::check(one); !m.empty()) report(m, k);
+    }
+    // the whole study, in case a rule spans both parts
+    if (errors.empty())
+        if (const std::string m = solver::check(s); !m.empty()) report(m, 0);
+}
+
+template <class F>
+Decoded<Study> guarded(F&& decode) {
+    try {
+        return decode();
+    } catch (const std::exception& e) {
+        return {std::nullopt, {{"", valid_utf8(std::string("internal error while decoding: ") + e.what())}}};
+    } catch (...) {
+        return {std::nullopt, {{"", "internal error while decoding"}}};
+    }
+}
+
+Decoded<Study> finish(Study&& s, Decoder& d, const Layout& at) {
+    if (d.errors.empty()) check_study(s, at, d.errors);
+    if (!d.errors.empty()) return {std::nullopt, d.errors.take()};
+    return {std::move(s), {}};
+}
+
+}  // namespace
+
+Decoded<Study> decode_study(const json& doc) {
+    return guarded([&] {
+        Decoder d;
+        Study s;
+        const Layout at;
+        d.study(doc, at, s, true);
+        return finish(std::move(s), d, at);
+    });
+}
+
+Decoded<Study> decode_study_text(std::string_view text) {
+    return guarded([&] {
+        ParsedJson parsed = parse_json_text(text);
+        if (!parsed.ok()) return Decoded<Study>{std::nullopt, std::move(parsed.errors)};
+        return decode_study(parsed.value);
+    });
+}
+
+Decoded<Study> decode_run_request(const json& doc) {
+    return guarded([&] {
+        Decoder d;
+        Study s;
+        const Layout at{"/scenario", true};
+        if (!d.expect_object(doc, "")) return Decoded<Study>{std::nullopt, d.errors.take()};
+        for (const auto& [key, value] : doc.items()) {
+            if (key == "boards")
+                d.errors.add("/boards", "unknown key: a run request has one board, at /board");
+            else if (key != "board" && key != "scenario")
+                d.errors.add(child_pointer("", key), "unknown key; allowed keys here: board, scenario");
+        }
+        if (doc.contains("scenario")) {
+            Study shared;
+            d.study(doc["scenario"], at, shared, false);
+            s = shared;
+        }
+        BoardDesign b;
+        if (!doc.contains("board")) d.errors.add("/board", "is required: the board design to run");
+        else d.board(doc["board"], "/board", b);
+        s.boards = {b};
+        return finish(std::move(s), d, at);
+    });
+}
+
+Decoded<Study> decode_run_request_text(std::string_view text) {
+    return guarded([&] {
+        ParsedJson parsed = parse_json_text(text);
+        if (!parsed.ok()) return Decoded<Study>{std::nullopt, std::move(parsed.errors)};
+        return decode_run_request(parsed.value);
+    });
+}
+
+namespace {
+
+template <class T>
+json encode_object(std::span<const Field<T>> table, const T& object) {
+    json out = json::object();
+    for (const auto& f : table) out[std::string(f.rule.key)] = encode_field(f, object);
+    return out;
+}
+
+}  // namespace
+
+json encode_board(const BoardDesign& board) { return encode_object(board_fields(), board); }
+
+json encode_study(const Study& study) {
+    json doc = encode_object(study_fields(), study);
+    doc["snow"] = encode_object(snow_fields(), study.snow);
+    doc["bed"] = encode_object(bed_fields(), study.bed);
+    json run = encode_object(run_fields(), study.run);
+    run["torques"] = json::array();
+    for (const auto& seg : study.run.torques) run["torques"].push_back(encode_object(torque_fields(), seg));
+    doc["run"] = std::move(run);
+    doc["boards"] = json::array();
+    for (const auto& b : study.boards) doc["boards"].push_back(encode_board(b));
+    return doc;
+}
+
+json encode_errors(const std::vector<FieldError>& errors) {
+    json out = json::array();
+    for (const auto& e : errors) out.push_back({{"pointer", valid_utf8(e.pointer)}, {"message", valid_utf8(e.message)}});
+    return out;
+}
+
+std::string format_errors(const std::vector<FieldError>& errors) {
+    std::string out;
+    for (const auto& e : errors) out += (e.pointer.empty() ? std::string("(document)") : e.pointer) + ": " + e.message + "\n";
+    return out;
+}
+
+}  // namespace snowdem::schema
