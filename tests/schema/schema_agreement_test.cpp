@@ -13,6 +13,11 @@ namespace {
 
 using nlohmann::json;
 
+/// The solver's defaults, as its structs initialise them. At namespace scope:
+/// GCC 12 warns falsely (maybe-uninitialized) on aggregate-initialised Study{}.
+template <class T>
+const T kDefault;
+
 json load_schema(const std::string& file) {
     const std::string text = test::schema_file(file);
     EXPECT_FALSE(text.empty()) << file << " not found under " << SNOWDEM_SCHEMA_DIR;
@@ -72,8 +77,8 @@ void expect_agreement(const json& def, std::span<const Field<T>> table, const st
             expect_bound(holder, "maximum", "exclusiveMaximum", f.rule.maximum, f.rule.exclusive_maximum, at);
         }
         ASSERT_TRUE(p.contains("default")) << at << " has no default";
-        EXPECT_EQ(p["default"], encode_field(f, T{})) << at << ": schema default " << p["default"].dump()
-                                                      << ", solver default " << encode_field(f, T{}).dump();
+        EXPECT_EQ(p["default"], encode_field(f, kDefault<T>)) << at << ": schema default " << p["default"].dump()
+                                                      << ", solver default " << encode_field(f, kDefault<T>).dump();
     }
     for (const auto& [key, value] : props.items()) {
         const bool in_table = std::any_of(table.begin(), table.end(), [&](const auto& f) { return f.rule.key == key; });
@@ -118,7 +123,7 @@ TEST(SchemaAgreement, StructureAndListLimitsMatchTheCodec) {
     EXPECT_EQ(torques["maxItems"].get<std::size_t>(), kMaxTorqueSegments);
     EXPECT_EQ(torques["items"]["$ref"], "#/$defs/torque_segment");
     // the default load program is the solver's
-    EXPECT_EQ(torques["default"], encode_study(solver::Study{})["run"]["torques"]);
+    EXPECT_EQ(torques["default"], encode_study(kDefault<solver::Study>)["run"]["torques"]);
 }
 
 TEST(SchemaAgreement, EncodedStudyUsesOnlySchemaKeys) {
