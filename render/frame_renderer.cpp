@@ -276,7 +276,7 @@ Image FrameRenderer::render(const solver::FrameView& view) {
     Image image = image_from_bottom_up(gl.context.pixels(), settings_.width, settings_.height);
 
     // annotations
-    const int s = settings_.text_scale;
+    const int s = settings_.text_scale > 0 ? settings_.text_scale : std::clamp(settings_.height / 360, 1, 4);
     if (settings_.legend) draw_displacement_legend(image, settings_.displacement_full_scale_m, s);
     if (settings_.info) {
         std::vector<std::string> lines;

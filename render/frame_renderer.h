@@ -28,7 +28,8 @@ struct FrameRendererSettings {
     double displacement_full_scale_m = 0.04;  ///< top of the colour scale (m)
     bool legend = true;                   ///< colour bar of the displacement scale
     bool info = true;                     ///< panel: board, time, edge angle, heading
-    int text_scale = 2;                   ///< of the 7 px segment font
+    int text_scale = 0;                   ///< of the 7 px segment font; 0 = height / 360 (2 at 720 p).
+                                          ///< The panels need about 640 x 360 px at scale 1.
     std::string label;                    ///< shown in the panel; "" = the board design's name
     Rgba background{34, 40, 52, 255};     ///< clear colour (sky)
     double slope_margin_m = 2.0;          ///< the slope plane reaches this far around the bed (m)

@@ -7,6 +7,7 @@ add_executable(render_tests
   board_mesh_test.cpp
   charts_test.cpp
   frame_writer_test.cpp
+  run_frames_test.cpp
 )
 target_link_libraries(render_tests PRIVATE snowdem_render PkgConfig::STB GTest::gtest_main)
 # Frames and charts the tests make are kept here for people to look at.
