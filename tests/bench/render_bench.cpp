@@ -11,6 +11,7 @@
 #include "synthetic_scene.h"
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -42,6 +43,7 @@ int run_cases(int threads, int frames) {
         render::FrameRenderer renderer;  // 1280 x 720 chase view
         render::write_png(renderer.render(scene.view), out / ("bench_" + std::to_string(c.particles) + ".png"));  // warm-up
         double render_s = 0, png_s = 0;
+        const std::clock_t cpu0 = std::clock();  // all threads: robust to a loaded machine
         for (int k = 0; k < frames; ++k) {
             scene.view.board_position_m.x() += 0.01;
             const auto t0 = Clock::now();
@@ -51,6 +53,7 @@ int run_cases(int threads, int frames) {
             render::write_png(image, out / "bench_frame.png");
             png_s += seconds_since(t1);
         }
+        const double cpu_s = double(std::clock() - cpu0) / CLOCKS_PER_SEC / frames;
         // What a background-thread FrameWriter costs the solver thread: the copy.
         const auto t2 = Clock::now();
         for (int k = 0; k < frames; ++k) {
@@ -61,8 +64,8 @@ int run_cases(int threads, int frames) {
             copy.flag = scene.particles.flag;
         }
         const double snapshot_s = seconds_since(t2) / frames;
-        std::printf("ROW %d %ld %.4f %.4f %.5f\n", threads, long(scene.particles.size()), render_s / frames,
-                    png_s / frames, snapshot_s);
+        std::printf("ROW %d %ld %.4f %.4f %.5f %.4f\n", threads, long(scene.particles.size()), render_s / frames,
+                    png_s / frames, snapshot_s, cpu_s);
         std::fflush(stdout);
     }
     return 0;
@@ -91,8 +94,8 @@ int main(int argc, char** argv) {
     }
 
     std::printf("render_bench: 1280x720 chase view, synthetic bed 4.0 x 1.5 m, %d frames a case\n", frames);
-    std::printf("%-8s %-10s %-11s %-11s %-11s %-13s %-s\n", "threads", "particles", "render_s", "png_s", "frame_s",
-                "snapshot_s", "run_share");
+    std::printf("%-8s %-10s %-11s %-11s %-11s %-11s %-13s %-s\n", "threads", "particles", "render_s", "png_s", "frame_s",
+                "frame_cpu_s", "snapshot_s", "run_share");
     for (int t : {1, 2}) {
         const std::string command = std::string(argv[0]) + " --threads " + std::to_string(t) + " --frames " + std::to_string(frames);
         std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
@@ -101,15 +104,17 @@ int main(int argc, char** argv) {
         while (std::fgets(line, sizeof line, pipe.get())) {
             int th = 0;
             long n = 0;
-            double render_s = 0, png_s = 0, snapshot_s = 0;
-            if (std::sscanf(line, "ROW %d %ld %lf %lf %lf", &th, &n, &render_s, &png_s, &snapshot_s) != 5) continue;
+            double render_s = 0, png_s = 0, snapshot_s = 0, cpu_s = 0;
+            if (std::sscanf(line, "ROW %d %ld %lf %lf %lf %lf", &th, &n, &render_s, &png_s, &snapshot_s, &cpu_s) != 6)
+                continue;
             // A frame every interval_s of simulated time = interval_s / dt steps of n particles.
             const double solver_s = interval_s / dt_s * double(n) / solver_rate;
             const double frame_s = render_s + png_s;
-            std::printf("%-8d %-10ld %-11.4f %-11.4f %-11.4f %-13.5f %.2f %%\n", th, n, render_s, png_s, frame_s, snapshot_s,
-                        100 * frame_s / (solver_s + frame_s));
+            std::printf("%-8d %-10ld %-11.4f %-11.4f %-11.4f %-11.4f %-13.5f %.2f %%\n", th, n, render_s, png_s, frame_s,
+                        cpu_s, snapshot_s, 100 * frame_s / (solver_s + frame_s));
         }
     }
+    std::printf("frame_s: wall seconds a frame (render + PNG); frame_cpu_s: CPU seconds a frame, all threads\n");
     std::printf("run_share: frame_s / (solver time per %.3g s frame interval + frame_s), solver at %.3g particle-steps/s,"
                 " dt %.3g s\n", interval_s, solver_rate, dt_s);
     return 0;
