@@ -75,17 +75,21 @@ Camera chase_camera(const solver::FrameView& view, const ChaseCameraSettings& se
 }
 
 Camera top_camera(const solver::FrameView& view, const TopCameraSettings& settings, int width, int height) {
-    const double cx = view.bed_length_m / 2;
-    const double half_x = view.bed_length_m / 2 + settings.margin_m;
-    const double half_y = view.bed_width_m / 2 + settings.margin_m;
-    const double aspect = double(width) / height;
-    // Fit the bed in the viewport, keeping square pixels.
-    const double hw = std::max(half_x, half_y * aspect);
-    const double hh = hw / aspect;
+    const double bed_x = view.bed_length_m + 2 * settings.margin_m;
+    const double bed_y = view.bed_width_m + 2 * settings.margin_m;
+    const double region_w = (settings.region_right - settings.region_left) * width;
+    const double region_h = (settings.region_bottom - settings.region_top) * height;
+    // metres a pixel: the bed fits the region, pixels stay square
+    const double m_px = std::max(bed_x / region_w, bed_y / region_h);
+    // The image centre sits this many pixels right of / above the region's centre.
+    const double right_px = width / 2.0 - (settings.region_left * width + region_w / 2);
+    const double up_px = (settings.region_top * height + region_h / 2) - height / 2.0;
+    const Eigen::Vector3d centre(view.bed_length_m / 2 + right_px * m_px, up_px * m_px, 0);
     Camera c;
     c.orthographic = true;
-    c.eye_m = Eigen::Vector3d(cx, 0, 5.0);
-    c.view = look_at(c.eye_m, Eigen::Vector3d(cx, 0, 0), Eigen::Vector3d::UnitY()).cast<float>();
+    c.eye_m = centre + Eigen::Vector3d(0, 0, 5.0);
+    c.view = look_at(c.eye_m, centre, Eigen::Vector3d::UnitY()).cast<float>();
+    const double hw = m_px * width / 2, hh = m_px * height / 2;
     c.projection = orthographic(-hw, hw, -hh, hh, 0.1, 10.0).cast<float>();
     c.width = width;
     c.height = height;

@@ -20,9 +20,13 @@ struct ChaseCameraSettings {
     double fov_y_deg = 50.0;    ///< vertical field of view (deg); the groove shows ~1.3 m behind the centre
 };
 
-/// The top view shows the whole bed, x to the right, y up in the image.
+/// The top view shows the whole bed, x to the right, y up in the image,
+/// fitted into a region of the image (fractions of its width and height, top
+/// = 0) that leaves the panels (top left) and the legend (right) free.
 struct TopCameraSettings {
-    double margin_m = 0.15;  ///< around the bed (m)
+    double margin_m = 0.10;  ///< around the bed (m)
+    double region_left = 0.01, region_right = 0.75;
+    double region_top = 0.32, region_bottom = 0.99;
 };
 
 struct Camera {

@@ -11,6 +11,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -64,7 +65,8 @@ std::vector<MeshVertex> board_vertices(const solver::BoardShape& shape) {
             case BoardFace::kTop: {
                 // The nose beyond its contact point in a lighter colour (the heading reads at a
                 // glance) and two darker stance bands (the top's plane reads in perspective).
-                const double x = (a.x() + b.x() + c.x()) / 3;
+                // mid x of the quad between two stations: both its triangles get the same colour
+                const double x = 0.5 * (std::min({a.x(), b.x(), c.x()}) + std::max({a.x(), b.x(), c.x()}));
                 const bool stance = std::abs(std::abs(x) - 0.27 * shape.design().length_m / 1.5) < 0.05;
                 colour = x > half_edge ? kBoardNoseColour : stance ? kBoardStanceColour : kBoardTopColour;
                 break;

@@ -105,9 +105,10 @@ void draw_line(Image& image, double x0, double y0, double x1, double y1, double 
 }
 
 void draw_edge_gauge(Image& image, int x, int y, double edge_angle_rad, int scale) {
-    const int w = 110 * scale, h = 44 * scale;
+    const std::string title = "edge, seen from behind";
+    const int w = std::max(110 * scale, text_width(title, scale) + 10 * scale), h = 44 * scale;
     image.fill_rect(x, y, x + w, y + h, kPanel);
-    draw_text(image, x + 4 * scale, y + 3 * scale, "edge, seen from behind", scale, kText);
+    draw_text(image, x + 4 * scale, y + 3 * scale, title, scale, kText);
     const double cx = x + w / 2.0, cy = y + 30 * scale, half = 40.0 * scale;
     draw_line(image, x + 6.0 * scale, cy + 3 * scale, x + w - 6.0 * scale, cy + 3 * scale, 1.5 * scale, {150, 160, 175, 255});
     // image y grows downward: +y edge (image left) down for a positive angle
