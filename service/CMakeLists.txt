@@ -6,6 +6,10 @@ add_library(snowdem_cli STATIC
   cli_args.cpp
   cli_run.cpp
   cli_bench.cpp
+  lammps_export.cpp
+  progress_printer.cpp
+  run_outputs.cpp
+  vtk_writer.cpp
 )
 target_include_directories(snowdem_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(snowdem_cli PUBLIC snowdem_solver snowdem_schema snowdem_render)

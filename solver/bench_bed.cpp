@@ -1,5 +1,6 @@
 #include "bench_bed.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
@@ -17,8 +18,15 @@ SnowBed make_bench_bed(const SnowParams& snow, long mobile_particles, const BedC
     // tiles in a near-square grid, longer along x
     const long ny = std::max(1L, static_cast<long>(std::floor(std::sqrt(tiles / 2.0))));
     const long nx = (tiles + ny - 1) / ny;
-    const double pitch_x = patch_params.length_m + 0.2 * snow.particle_diameter_m;
-    const double pitch_y = patch_params.width_m + 0.2 * snow.particle_diameter_m;
+    // pitch from the patch's true extent: its open edges slumped outwards
+    double lo[2] = {1e9, 1e9}, hi[2] = {-1e9, -1e9};
+    for (std::size_t i = 0; i < patch.particles.size(); ++i)
+        for (int d = 0; d < 2; ++d) {
+            lo[d] = std::min(lo[d], patch.particles.position_m[3 * i + d] - patch.particles.radius_m[i]);
+            hi[d] = std::max(hi[d], patch.particles.position_m[3 * i + d] + patch.particles.radius_m[i]);
+        }
+    const double pitch_x = hi[0] - lo[0] + 0.2 * snow.particle_diameter_m;
+    const double pitch_y = hi[1] - lo[1] + 0.2 * snow.particle_diameter_m;
 
     SnowBed bed;
     bed.snow = snow;

@@ -29,23 +29,6 @@ double choose_time_step(const SnowParams& snow, const BoardDesign&, const RunPar
 
 namespace {
 
-// Springs of the bed's settled contacts as a neighbour list to hand over.
-NeighborList list_from_contacts(std::size_t n, const std::vector<ContactRecord>& contacts) {
-    NeighborList nl;
-    nl.row_start.assign(n + 1, 0);
-    for (const auto& c : contacts) ++nl.row_start[c.i + 1];
-    for (std::size_t i = 0; i < n; ++i) nl.row_start[i + 1] += nl.row_start[i];
-    nl.neighbor.resize(contacts.size());
-    nl.spring_m.resize(3 * contacts.size());
-    std::vector<std::uint32_t> fill(nl.row_start.begin(), nl.row_start.end() - 1);
-    for (const auto& c : contacts) {  // contacts are sorted by (i, j)
-        const std::uint32_t k = fill[c.i]++;
-        nl.neighbor[k] = c.j;
-        for (int d = 0; d < 3; ++d) nl.spring_m[3 * k + d] = c.spring_m[d];
-    }
-    return nl;
-}
-
 // Height (slope frame z) of the highest snow under the board's footprint (m).
 double snow_top_under(const Particles& p, const BoardShape& shape, const Vector3d& centre) {
     double top = 0;
@@ -83,7 +66,7 @@ RunRecord run_board(const Study& study, const BoardDesign& board, const SnowBed&
 
     DemState s;
     s.particles = bed.particles;
-    s.neighbors = list_from_contacts(s.particles.size(), bed.contacts);
+    s.neighbors = neighbor_list_from_contacts(s.particles.size(), bed.contacts);
 
     BoardBody body{BoardShape(board), {}, {}, run.torques, {}, {}, 0, {}, {}, {}};
     body.props.mass_kg = board.board_mass_kg + board.rider_mass_kg;  // the rider is a point mass at the centre

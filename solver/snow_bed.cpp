@@ -173,6 +173,23 @@ double interior_kinetic_energy(const Particles& p, const BedParams& bed, double 
 
 }  // namespace
 
+// Springs of the bed's settled contacts as a neighbour list to hand over.
+NeighborList neighbor_list_from_contacts(std::size_t n, const std::vector<ContactRecord>& contacts) {
+    NeighborList nl;
+    nl.row_start.assign(n + 1, 0);
+    for (const auto& c : contacts) ++nl.row_start[c.i + 1];
+    for (std::size_t i = 0; i < n; ++i) nl.row_start[i + 1] += nl.row_start[i];
+    nl.neighbor.resize(contacts.size());
+    nl.spring_m.resize(3 * contacts.size());
+    std::vector<std::uint32_t> fill(nl.row_start.begin(), nl.row_start.end() - 1);
+    for (const auto& c : contacts) {  // contacts are sorted by (i, j)
+        const std::uint32_t k = fill[c.i]++;
+        nl.neighbor[k] = c.j;
+        for (int d = 0; d < 3; ++d) nl.spring_m[3 * k + d] = c.spring_m[d];
+    }
+    return nl;
+}
+
 ParticleCount estimate_particle_count(const SnowParams& snow, const BedParams& bed) {
     const Lattice l = lattice(snow, bed);
     ParticleCount c;

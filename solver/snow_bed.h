@@ -1,6 +1,7 @@
 #pragma once
 // A settled snow bed: built by deposition and settling (DESIGN.md §4), kept
 // as a checkpoint so every board of a study starts from the identical bed.
+#include "neighbor_list.h"
 #include "observer.h"
 #include "particles.h"
 #include "scenario.h"
@@ -37,6 +38,10 @@ struct ParticleCount {
     long mobile = 0, fixed = 0;
 };
 ParticleCount estimate_particle_count(const SnowParams& snow, const BedParams& bed);
+
+/// The bed's settled springs as a neighbour list, for the first rebuild to
+/// hand over (so a run starts with the bed loaded as it settled).
+NeighborList neighbor_list_from_contacts(std::size_t particles, const std::vector<ContactRecord>& contacts);
 
 /// Hash of everything a bed depends on (bed, snow, seed, checkpoint format), hex.
 std::string bed_key(const SnowParams& snow, const BedParams& bed, std::uint64_t seed);

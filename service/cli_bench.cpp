@@ -1,0 +1,99 @@
+// snowdem bench: times stepping of a settled bed and prints particle-steps/s,
+// contacts per particle and peak memory. Optionally writes the same bed for
+// LAMMPS (tests/bench/lammps_compare.sh runs both).
+#include "cli_args.h"
+#include "commands.h"
+#include "lammps_export.h"
+#include "progress_printer.h"
+
+#include "solver/bench_bed.h"
+#include "solver/dem_world.h"
+#include "solver/time_step.h"
+
+#include <omp.h>
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+namespace snowdem::service {
+
+namespace {
+
+constexpr const char* kBenchUsage =
+    "usage: snowdem bench [--particles N] [--steps S] [--threads T] [--bed-cache DIR] [--lammps-data FILE]\n";
+
+long touching_pairs(const solver::NeighborList& nl) {
+    long n = 0;
+    for (std::size_t k = 0; k < nl.pairs(); ++k)
+        n += nl.spring_m[3 * k] != 0 || nl.spring_m[3 * k + 1] != 0 || nl.spring_m[3 * k + 2] != 0;
+    return n;
+}
+
+}  // namespace
+
+int cmd_bench(const Args& argv) {
+    std::unique_ptr<CliArgs> args;
+    long particles = 0, steps = 0, threads = 0;
+    try {
+        args = std::make_unique<CliArgs>(argv, std::set<std::string>{"particles", "steps", "threads", "bed-cache", "lammps-data"},
+                                         std::set<std::string>{});
+        if (!args->positionals().empty()) throw UsageError("unexpected argument " + args->positionals()[0]);
+        particles = args->get_long("particles", 100000, 1000, 50000000);
+        steps = args->get_long("steps", 2000, 1, 100000000);
+        threads = args->get_long("threads", omp_get_max_threads(), 1, 256);
+    } catch (const UsageError& e) {
+        std::fprintf(stderr, "snowdem bench: %s\n%s", e.what(), kBenchUsage);
+        return 2;
+    }
+    omp_set_num_threads(static_cast<int>(threads));
+    const char* env_cache = std::getenv("SNOWDEM_BED_CACHE");
+    const solver::BedCache cache(args->get("bed-cache", env_cache ? env_cache : "bed-cache"));
+    const solver::SnowParams snow;  // the default snow
+    ProgressPrinter printer;
+    solver::Observer observer;
+    observer.on_progress = [&](const solver::Progress& p) { return printer(p); };
+    solver::SnowBed bed = solver::make_bench_bed(snow, particles, cache, observer);
+    printer.finish();
+
+    solver::DemConfig cfg;
+    cfg.particle = solver::particle_contact_params(snow);
+    cfg.board = solver::board_contact_params(snow);
+    const double theta = bed.bed.slope_angle_rad;
+    cfg.gravity_m_s2 = 9.81 * Eigen::Vector3d(std::sin(theta), 0, -std::cos(theta));
+    cfg.dt_s = solver::shortest_contact_time(snow) / 20;
+    cfg.skin_m = 0.1 * snow.particle_diameter_m;
+    const long mobile = static_cast<long>(bed.particles.count(solver::kMobile));
+    const long total = static_cast<long>(bed.particles.size());
+    if (args->has("lammps-data")) {
+        write_lammps_bed(bed, cfg, args->get("lammps-data", ""));
+        std::printf("lammps data: %s\n", args->get("lammps-data", "").c_str());
+    }
+
+    solver::DemState s;
+    s.particles = std::move(bed.particles);
+    s.neighbors = solver::neighbor_list_from_contacts(s.particles.size(), bed.contacts);  // settled springs
+    solver::dem_initialize(cfg, s);
+    for (int k = 0; k < 50; ++k) solver::dem_step(cfg, s);  // warm-up
+    const long builds0 = s.neighbors.builds;
+    const auto start = std::chrono::steady_clock::now();
+    for (long k = 0; k < steps; ++k) solver::dem_step(cfg, s);
+    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double rate = mobile * static_cast<double>(steps) / wall_s;
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    const double peak_bytes = usage.ru_maxrss * 1024.0;
+    std::printf("bed: %ld mobile + %ld fixed particles (tiled %s), dt %.3g s, skin %.3g m\n", mobile, total - mobile,
+                bed.key.c_str(), cfg.dt_s, cfg.skin_m);
+    std::printf("threads %ld, steps %ld, wall %.3f s, neighbour rebuilds %ld\n", threads, steps, wall_s,
+                s.neighbors.builds - builds0);
+    std::printf("pairs in list per particle %.2f, contacts per particle %.2f\n",
+                static_cast<double>(s.neighbors.pairs()) / total, 2.0 * touching_pairs(s.neighbors) / total);
+    std::printf("peak memory %.1f MiB, %.0f bytes per particle\n", peak_bytes / (1 << 20), peak_bytes / total);
+    std::printf("particle_steps_per_s=%.0f\n", rate);
+    return 0;
+}
+
+}  // namespace snowdem::service

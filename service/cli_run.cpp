@@ -1,0 +1,134 @@
+// snowdem run STUDY.json --out DIR: one study, no server. Every board's
+// results are written as soon as the board finishes, so an interrupted study
+// keeps what it has done.
+#include "cli_args.h"
+#include "commands.h"
+#include "progress_printer.h"
+#include "run_outputs.h"
+#include "vtk_writer.h"
+
+#include "schema/results_codec.h"
+#include "schema/scenario_codec.h"
+#include "solver/errors.h"
+#include "solver/study.h"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+namespace snowdem::service {
+
+namespace {
+
+constexpr const char* kRunUsage =
+    "usage: snowdem run STUDY.json --out DIR [--threads N] [--bed-cache DIR] [--frames] [--vtk-every S]\n";
+
+std::string read_file(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw UsageError("cannot read " + path);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+}  // namespace
+
+int cmd_run(const Args& argv) {
+    std::unique_ptr<CliArgs> args;
+    try {
+        args = std::make_unique<CliArgs>(argv, std::set<std::string>{"out", "threads", "bed-cache", "vtk-every"},
+                                         std::set<std::string>{"frames"});
+        if (args->positionals().size() != 1 || !args->has("out")) throw UsageError("need STUDY.json and --out DIR");
+    } catch (const UsageError& e) {
+        std::fprintf(stderr, "snowdem run: %s\n%s", e.what(), kRunUsage);
+        return 2;
+    }
+    const std::string study_path = args->positionals()[0];
+    const std::string out_dir = args->get("out", "");
+    const auto decoded = [&] {
+        try {
+            return schema::decode_study_text(read_file(study_path));
+        } catch (const UsageError& e) {
+            schema::Decoded<solver::Study> d;
+            d.errors.push_back({"", e.what()});
+            return d;
+        }
+    }();
+    if (!decoded.ok()) {
+        std::fprintf(stderr, "snowdem run: %s is not a valid study:\n", study_path.c_str());
+        for (const auto& e : decoded.errors)
+            std::fprintf(stderr, "  %s: %s\n", e.pointer.empty() ? "(document)" : e.pointer.c_str(), e.message.c_str());
+        return 2;
+    }
+    const solver::Study& study = *decoded.value;
+    long threads = 0;
+    double vtk_every_s = 0;
+    try {
+        threads = args->get_long("threads", omp_get_max_threads(), 1, 256);
+        vtk_every_s = args->get_double("vtk-every", 0, 0, 1e3);
+    } catch (const UsageError& e) {
+        std::fprintf(stderr, "snowdem run: %s\n%s", e.what(), kRunUsage);
+        return 2;
+    }
+    omp_set_num_threads(static_cast<int>(threads));
+    const char* env_cache = std::getenv("SNOWDEM_BED_CACHE");
+    const solver::BedCache cache(args->get("bed-cache", env_cache ? env_cache : "bed-cache"));
+    std::filesystem::create_directories(out_dir);
+
+    ProgressPrinter printer;
+    solver::Observer observer;
+    observer.on_progress = [&](const solver::Progress& p) { return printer(p); };
+    const auto start = std::chrono::steady_clock::now();
+    std::fprintf(stderr, "snowdem run: study '%s', %zu boards x %d beds, %d threads, bed cache %s\n",
+                 study.name.c_str(), study.boards.size(), study.bed_count, static_cast<int>(threads),
+                 cache.directory().c_str());
+
+    StudyOutputs outputs(out_dir, study);
+    try {
+        std::vector<solver::SnowBed> beds;
+        for (int k = 0; k < study.bed_count; ++k) {
+            beds.push_back(cache.get(study.snow, study.bed, study.bed.seed + k, observer));
+            printer.finish();
+            std::fprintf(stderr, "bed %d: %zu mobile + %zu fixed particles, surface %.1f mm, key %s\n", k + 1,
+                         beds.back().particles.count(solver::kMobile), beds.back().particles.count(solver::kFixed),
+                         1e3 * beds.back().surface_height_m, beds.back().key.c_str());
+        }
+        for (const auto& board : study.boards)
+            for (int k = 0; k < study.bed_count; ++k) {
+                solver::Observer run_observer = observer;
+                std::unique_ptr<VtkWriter> vtk;
+                const std::string board_dir = outputs.run_directory(board.name, k);
+                if (vtk_every_s > 0) {
+                    vtk = std::make_unique<VtkWriter>(board_dir + "/vtk");
+                    run_observer.frame_interval_s = vtk_every_s;
+                    run_observer.on_frame = [&](const solver::FrameView& v) { vtk->write(v); };
+                }
+                outputs.add(solver::run_board(study, board, beds[k], k, run_observer));
+                printer.finish();
+                const auto& s = outputs.runs().back().summary;
+                std::fprintf(stderr, "%s bed %d: final Y %+.3f m, attack %+.2f deg, %.0f s wall\n", board.name.c_str(),
+                             k + 1, s.final_lateral_m, s.mean_attack_angle_rad * 180 / 3.141592653589793, s.wall_s);
+            }
+    } catch (const solver::NumericalFailure& e) {
+        printer.finish();
+        outputs.fail(e.what());
+        std::fprintf(stderr, "snowdem run: %s\n", e.what());
+        return 3;
+    } catch (const solver::InvalidScenario& e) {
+        printer.finish();
+        std::fprintf(stderr, "snowdem run: %s\n", e.what());
+        return 2;
+    }
+    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    outputs.finish(wall_s);
+    std::printf("%s", schema::format_table(solver::study_table(study, outputs.runs())).c_str());
+    std::printf("study wall time %.0f s; results in %s\n", wall_s, out_dir.c_str());
+    return 0;
+}
+
+}  // namespace snowdem::service

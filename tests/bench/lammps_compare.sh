@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# snowdem vs Debian's LAMMPS (pair gran/hooke/history) on the same settled bed,
+# same physics, dt, skin and step count, at 1 and 2 threads / MPI ranks.
+# usage: tests/bench/lammps_compare.sh [PARTICLES=100000] [STEPS=2000] [BUILD_DIR=build]
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+root="$(cd "$here/../.." && pwd)"
+particles="${1:-100000}"
+steps="${2:-2000}"
+build="${3:-$root/build}"
+snowdem="$build/service/snowdem"
+command -v lmp >/dev/null || { echo "lammps_compare: Debian's lammps is not installed (apt-get install lammps)"; exit 2; }
+[ -x "$snowdem" ] || { echo "lammps_compare: build snowdem first ($snowdem)"; exit 2; }
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+cache="${SNOWDEM_BED_CACHE:-$root/bed-cache}"
+
+rate_snowdem() {  # threads
+  "$snowdem" bench --particles "$particles" --steps "$steps" --threads "$1" --bed-cache "$cache" \
+    --lammps-data "$work/bed.data" > "$work/snowdem-$1.txt"
+  grep '^particle_steps_per_s=' "$work/snowdem-$1.txt" | cut -d= -f2
+}
+rate_lammps() {  # ranks
+  (cd "$work" && OMP_NUM_THREADS=1 mpirun --allow-run-as-root --oversubscribe -np "$1" \
+     lmp -in "$here/lammps_bench.in" -var data "$work/bed.data" -var steps "$steps" -log none -screen "$work/lammps-$1.txt" >/dev/null)
+  # "Loop time of T on P procs for S steps with N atoms" (the second run is the timed one)
+  local loop mobile
+  loop=$(grep '^Loop time' "$work/lammps-$1.txt" | tail -1 | awk '{print $4}')
+  mobile=$(awk '$2 == 1' "$work/bed.data" | wc -l)
+  awk -v m="$mobile" -v s="$steps" -v t="$loop" 'BEGIN { printf "%.0f", m * s / t }'
+}
+
+echo "bed: $particles loose particles, $steps steps (bed cache $cache)"
+printf '%-8s %22s %22s %8s\n' threads "snowdem p-steps/s" "LAMMPS p-steps/s" ratio
+for t in 1 2; do
+  s=$(rate_snowdem "$t")
+  l=$(rate_lammps "$t")
+  printf '%-8s %22s %22s %8s\n' "$t" "$s" "$l" "$(awk -v a="$s" -v b="$l" 'BEGIN { printf "%.2f", a / b }')"
+done
+grep -E '^(bed|pairs|peak)' "$work/snowdem-1.txt"
