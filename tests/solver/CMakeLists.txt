@@ -8,6 +8,8 @@ add_executable(solver_tests
   board_run_test.cpp
   snow_bed_test.cpp
   recorder_test.cpp
+  determinism_test.cpp
 )
 target_link_libraries(solver_tests PRIVATE snowdem_solver GTest::gtest_main)
-gtest_discover_tests(solver_tests DISCOVERY_TIMEOUT 60)
+# passive OpenMP waits: the tests must not crawl on a busy machine
+gtest_discover_tests(solver_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")

@@ -1,0 +1,72 @@
+// Force summation runs in a fixed order (rows split by thread, per-thread
+// buffers summed in thread order): a rerun is bit-identical for a given
+// thread count, and 1 vs 2 threads differ only by round-off.
+#include "solver/dem_world.h"
+#include "solver/snow_bed.h"
+#include "solver/time_step.h"
+
+#include <gtest/gtest.h>
+
+#include <omp.h>
+
+#include <cmath>
+
+namespace snowdem {
+namespace {
+
+// A bed large enough (> 4096 particles) that the step runs multi-threaded.
+const solver::SnowBed& bed() {
+    static const solver::SnowBed b = [] {
+        solver::SnowParams s;
+        s.normal_stiffness_N_m = 1e4;
+        solver::BedParams p;
+        p.length_m = 1.2;
+        p.width_m = 0.6;
+        p.layers = 3;
+        p.settle_max_time_s = 0.15;  // a bed in motion is the harder test
+        return solver::build_bed(s, p, 5);
+    }();
+    return b;
+}
+
+std::vector<double> positions_after(int threads, int steps) {
+    const int before = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    const auto& b = bed();
+    solver::DemConfig cfg;
+    cfg.particle = solver::particle_contact_params(b.snow);
+    cfg.board = solver::board_contact_params(b.snow);
+    cfg.gravity_m_s2 = Eigen::Vector3d(1.7, 0, -9.6);
+    cfg.dt_s = solver::shortest_contact_time(b.snow) / 20;
+    cfg.skin_m = 0.002;
+    solver::DemState s;
+    s.particles = b.particles;
+    // kick every particle so that contacts slide and rebuilds happen
+    for (std::size_t i = 0; i < s.particles.size(); ++i)
+        if (s.particles.flag[i] == solver::kMobile) s.particles.velocity_m_s[3 * i] = 0.3 * std::sin(0.37 * i);
+    s.neighbors = solver::neighbor_list_from_contacts(s.particles.size(), b.contacts);
+    solver::dem_initialize(cfg, s);
+    for (int k = 0; k < steps; ++k) solver::dem_step(cfg, s);
+    omp_set_num_threads(before);
+    EXPECT_GT(s.neighbors.builds, 1);
+    return s.particles.position_m;
+}
+
+TEST(Determinism, RerunWithTwoThreadsIsBitIdentical) {
+    ASSERT_GT(bed().particles.size(), 4096u);
+    const auto a = positions_after(2, 200);
+    const auto b = positions_after(2, 200);
+    EXPECT_EQ(a, b);
+}
+
+TEST(Determinism, OneAndTwoThreadsAgreeToRoundOff) {
+    const auto a = positions_after(1, 100);
+    const auto b = positions_after(2, 100);
+    ASSERT_EQ(a.size(), b.size());
+    double worst = 0;
+    for (std::size_t k = 0; k < a.size(); ++k) worst = std::max(worst, std::abs(a[k] - b[k]));
+    EXPECT_LT(worst, 1e-9);  // chaos amplifies round-off, but not in 100 steps
+}
+
+}  // namespace
+}  // namespace snowdem
