@@ -12,7 +12,7 @@ add_executable(render_tests
 target_link_libraries(render_tests PRIVATE snowdem_render PkgConfig::STB GTest::gtest_main)
 # Frames and charts the tests make are kept here for people to look at.
 target_compile_definitions(render_tests PRIVATE SNOWDEM_RENDER_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/render_test_output")
-gtest_discover_tests(render_tests PROPERTIES LABELS render)
+gtest_discover_tests(render_tests TEST_PREFIX "render." PROPERTIES LABELS render)
 
 # The render benchmark (tests/bench/ has no CMakeLists of its own yet): not a test.
 add_executable(render_bench ${CMAKE_CURRENT_SOURCE_DIR}/../bench/render_bench.cpp)
