@@ -47,7 +47,7 @@ struct ContactForce {
 
 /// One step of the contact law. `spring_m` is the tangential spring
 /// displacement xi kept for this contact (updated in place).
-inline ContactForce contact_force(const ContactGeometry& g, const ContactParams& p, double dt_s,
+[[gnu::always_inline]] inline ContactForce contact_force(const ContactGeometry& g, const ContactParams& p, double dt_s,
                                   Eigen::Vector3d& spring_m) {
     const Eigen::Vector3d& n = g.normal;
     const double vn = g.relative_velocity.dot(n);  // < 0 while approaching
