@@ -7,6 +7,8 @@
 #include "run_outputs.h"
 #include "vtk_writer.h"
 
+#include "render/render.h"
+
 #include "schema/results_codec.h"
 #include "schema/scenario_codec.h"
 #include "solver/errors.h"
@@ -26,7 +28,8 @@ namespace snowdem::service {
 namespace {
 
 constexpr const char* kRunUsage =
-    "usage: snowdem run STUDY.json --out DIR [--threads N] [--bed-cache DIR] [--frames] [--vtk-every S]\n";
+    "usage: snowdem run STUDY.json --out DIR [--threads N] [--bed-cache DIR]\n"
+    "                   [--frames [--frame-interval S] [--top-view]] [--vtk-every S]\n";
 
 std::string read_file(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
@@ -41,8 +44,8 @@ std::string read_file(const std::string& path) {
 int cmd_run(const Args& argv) {
     std::unique_ptr<CliArgs> args;
     try {
-        args = std::make_unique<CliArgs>(argv, std::set<std::string>{"out", "threads", "bed-cache", "vtk-every"},
-                                         std::set<std::string>{"frames"});
+        args = std::make_unique<CliArgs>(argv, std::set<std::string>{"out", "threads", "bed-cache", "vtk-every", "frame-interval"},
+                                         std::set<std::string>{"frames", "top-view"});
         if (args->positionals().size() != 1 || !args->has("out")) throw UsageError("need STUDY.json and --out DIR");
     } catch (const UsageError& e) {
         std::fprintf(stderr, "snowdem run: %s\n%s", e.what(), kRunUsage);
@@ -67,10 +70,12 @@ int cmd_run(const Args& argv) {
     }
     const solver::Study& study = *decoded.value;
     long threads = 0;
-    double vtk_every_s = 0;
+    double vtk_every_s = 0, frame_interval_s = 0.05;
+    const bool frames = args->has("frames");
     try {
         threads = args->get_long("threads", omp_get_max_threads(), 1, 256);
         vtk_every_s = args->get_double("vtk-every", 0, 0, 1e3);
+        frame_interval_s = args->get_double("frame-interval", 0.05, 1e-4, 1e3);
     } catch (const UsageError& e) {
         std::fprintf(stderr, "snowdem run: %s\n%s", e.what(), kRunUsage);
         return 2;
@@ -101,14 +106,34 @@ int cmd_run(const Args& argv) {
         for (const auto& board : study.boards)
             for (int k = 0; k < study.bed_count; ++k) {
                 solver::Observer run_observer = observer;
-                std::unique_ptr<VtkWriter> vtk;
                 const std::string board_dir = outputs.run_directory(board.name, k);
-                if (vtk_every_s > 0) {
-                    vtk = std::make_unique<VtkWriter>(board_dir + "/vtk");
-                    run_observer.frame_interval_s = vtk_every_s;
-                    run_observer.on_frame = [&](const solver::FrameView& v) { vtk->write(v); };
+                std::unique_ptr<VtkWriter> vtk;
+                std::unique_ptr<render::FrameWriter> png;
+                if (vtk_every_s > 0) vtk = std::make_unique<VtkWriter>(board_dir + "/vtk");
+                if (frames) {
+                    render::FrameWriterSettings settings;
+                    if (args->has("top-view")) settings.top_view = true;
+                    png = std::make_unique<render::FrameWriter>(board_dir, settings);
+                    render::write_board_stl(solver::BoardShape(board), board_dir + "/board.stl");
                 }
+                // one frame clock: PNG frames every frame_interval_s, VTK frames
+                // at the first frame time past each multiple of vtk_every_s
+                run_observer.frame_interval_s = frames ? frame_interval_s : vtk_every_s;
+                long vtk_written = 0;
+                run_observer.on_frame = [&](const solver::FrameView& v) {
+                    if (png) (*png)(v);
+                    if (vtk && v.t_s + 1e-9 >= vtk_written * vtk_every_s) {
+                        vtk->write(v);
+                        ++vtk_written;
+                    }
+                };
+                if (!frames && !vtk) run_observer.on_frame = nullptr, run_observer.frame_interval_s = 0;
                 outputs.add(solver::run_board(study, board, beds[k], k, run_observer));
+                if (png) {
+                    png->finish();
+                    const auto anim = render::make_animation(png->frames_dir(), board_dir + "/run.mp4");
+                    if (!anim.written) std::fprintf(stderr, "snowdem run: no animation: %s\n", anim.message.c_str());
+                }
                 printer.finish();
                 const auto& s = outputs.runs().back().summary;
                 std::fprintf(stderr, "%s bed %d: final Y %+.3f m, attack %+.2f deg, %.0f s wall\n", board.name.c_str(),
@@ -125,6 +150,13 @@ int cmd_run(const Args& argv) {
         return 2;
     }
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (frames) {
+        try {
+            render::write_study_charts(outputs.runs(), out_dir + "/charts");
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "snowdem run: no charts: %s\n", e.what());
+        }
+    }
     outputs.finish(wall_s);
     std::printf("%s", schema::format_table(solver::study_table(study, outputs.runs())).c_str());
     std::printf("study wall time %.0f s; results in %s\n", wall_s, out_dir.c_str());
