@@ -133,6 +133,7 @@ std::string pad(const std::string& s, std::size_t width, bool left_align) {
 
 /// "0.288 ± 0.005" (the spread only when there is more than one bed).
 std::string mean_sd(const solver::Stat& s, double scale, int decimals) {
+    if (s.n == 0) return "-";  // e.g. no finite turn radius on any bed
     if (!std::isfinite(s.mean)) return "inf";
     char text[80];
     if (s.n > 1 && std::isfinite(s.stddev))
