@@ -12,3 +12,8 @@ target_link_libraries(snowdem_cli PUBLIC snowdem_solver snowdem_schema snowdem_r
 
 add_executable(snowdem main.cpp)
 target_link_libraries(snowdem PRIVATE snowdem_cli)
+
+
+# The batch service (issue 3): its own file so the library can be built alone.
+include(${CMAKE_CURRENT_SOURCE_DIR}/snowdem_service.cmake)
+target_link_libraries(snowdem PRIVATE snowdem_service)

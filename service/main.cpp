@@ -17,7 +17,8 @@ constexpr const char* kUsage =
     "                          time stepping of a settled bed\n"
     "  serve [--listen 127.0.0.1:8080] [--db snowdem.db] [--workers N] [--bed-cache DIR] [--token-file F]\n"
     "                          HTTP API and in-process workers\n"
-    "  worker --db snowdem.db  a worker process on the same store\n";
+    "  worker --db snowdem.db [--bed-cache DIR] [--id NAME]\n"
+    "                          a worker process on the same store\n";
 
 }  // namespace
 
@@ -32,7 +33,8 @@ int main(int argc, char** argv) {
     try {
         if (command == "run") return cmd_run(args);
         if (command == "bench") return cmd_bench(args);
-        // serve and worker: added with the service (issue 3)
+        if (command == "serve") return cmd_serve(args);
+        if (command == "worker") return cmd_worker(args);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "snowdem %s: %s\n", command.c_str(), e.what());
         return 1;

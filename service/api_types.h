@@ -1,0 +1,47 @@
+#pragma once
+// The HTTP API as plain data, apart from the HTTP library: a handler turns an
+// ApiRequest into an ApiResponse. http_server.cpp adapts cpp-httplib to it,
+// and tests or fuzzers may call handlers directly.
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace snowdem::service {
+
+struct ApiRequest {
+    std::string method;                          ///< "GET", "POST"
+    std::string path;                            ///< without the query
+    std::vector<std::string> path_params;        ///< the route's {placeholders}, in order
+    std::map<std::string, std::string> headers;  ///< names lower-case
+    std::multimap<std::string, std::string> query;
+    std::string body;
+
+    std::optional<std::string> header(const std::string& lower_name) const;
+    /// The single value of a query parameter (the first when repeated).
+    std::optional<std::string> query_param(const std::string& name) const;
+};
+
+struct ApiResponse {
+    int status = 200;
+    std::string content_type = "application/json";
+    std::string body;
+    std::vector<std::pair<std::string, std::string>> headers;
+};
+
+using ApiHandler = std::function<ApiResponse(const ApiRequest&)>;
+
+/// One route: OpenAPI path template ("/v1/runs/{id}:cancel") and its handler.
+struct Route {
+    std::string method;
+    std::string path_template;
+    bool write = false;  ///< needs the bearer token when one is configured
+    ApiHandler handler;
+};
+
+/// "^/v1/runs/([^/]+):cancel$" for "/v1/runs/{id}:cancel": placeholders match one segment.
+std::string route_regex(const std::string& path_template);
+
+}  // namespace snowdem::service

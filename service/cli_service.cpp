@@ -1,0 +1,126 @@
+// `snowdem serve` and `snowdem worker`.
+#include "auth.h"
+#include "cli_flags.h"
+#include "commands.h"
+#include "log.h"
+#include "service_app.h"
+#include "signals.h"
+#include "solver_runner.h"
+#include "store.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+namespace snowdem::service {
+namespace {
+
+/// The bed cache beside the database unless named.
+std::string bed_cache_for(const CliFlags& f, const std::string& db) {
+    if (auto d = f.get("--bed-cache")) return *d;
+    const auto dir = std::filesystem::path(db).parent_path();
+    return (dir.empty() ? std::filesystem::path("bed-cache") : dir / "bed-cache").string();
+}
+
+void read_worker_flags(const CliFlags& f, WorkerOptions& w) {
+    w.lease_s = f.number_or("--lease-s", w.lease_s, 0.5, 3600);
+    w.renew_interval_s = f.number_or("--renew-s", std::min(w.renew_interval_s, w.lease_s / 3), 0.05, 3600);
+    w.poll_interval_s = f.number_or("--poll-s", w.poll_interval_s, 0.01, 60);
+    if (w.renew_interval_s >= w.lease_s)
+        throw std::invalid_argument("--renew-s must be shorter than --lease-s");
+}
+
+const std::set<std::string> kWorkerFlags = {"--db", "--bed-cache", "--lease-s", "--renew-s", "--poll-s"};
+
+int usage_error(const char* command, const std::exception& e) {
+    std::fprintf(stderr, "snowdem %s: %s\n", command, e.what());
+    return 2;
+}
+
+}  // namespace
+
+int cmd_serve(const Args& args) {
+    ServeOptions o;
+    std::string bed_cache;
+    try {
+        std::set<std::string> valued = kWorkerFlags;
+        valued.insert({"--listen", "--workers", "--token-file", "--max-queued", "--http-threads", "--max-particles",
+                       "--max-duration-s", "--max-attempts"});
+        const CliFlags f(args, valued);
+        parse_listen(f.get_or("--listen", "127.0.0.1:8080"), &o.host, &o.port);
+        o.db_path = f.get_or("--db", "snowdem.db");
+        o.workers = f.int_or("--workers", 1, 0, 64);
+        if (auto t = f.get("--token-file")) o.token = read_token_file(*t);
+        o.limits.max_queued = f.int_or("--max-queued", static_cast<int>(o.limits.max_queued), 1, 1'000'000);
+        o.limits.max_particles = f.int_or("--max-particles", static_cast<int>(o.limits.max_particles), 1, 100'000'000);
+        o.limits.max_duration_s = f.number_or("--max-duration-s", o.limits.max_duration_s, 0.001, 3600);
+        o.limits.max_attempts = f.int_or("--max-attempts", o.limits.max_attempts, 1, 100);
+        o.http_threads = f.int_or("--http-threads", o.http_threads, 1, 256);
+        read_worker_flags(f, o.worker);
+        bed_cache = bed_cache_for(f, o.db_path);
+    } catch (const std::exception& e) {
+        return usage_error("serve", e);
+    }
+    // Block the signals before any thread starts; the watcher turns them into a stop.
+    ServiceApp* app_ptr = nullptr;
+    std::atomic<bool> stopping{false};
+    SignalWatcher signals([&](int sig) {
+        log_line("serve", std::string(sig == SIGINT ? "SIGINT" : "SIGTERM") +
+                              (stopping ? ": already stopping" : ": stopping (running jobs go back to the queue)"));
+        stopping = true;
+        if (app_ptr) app_ptr->request_stop();
+    });
+    try {
+        ServiceApp app(o, make_solver_runner(bed_cache));
+        app_ptr = &app;
+        log_line("serve", "listening on http://" + o.host + ":" + std::to_string(app.port()) + " (db " + o.db_path +
+                              ", " + std::to_string(o.workers) + " worker(s), bed cache " + bed_cache +
+                              (o.token ? ", token required for writes" : "") + ")");
+        if (!stopping) app.serve();
+        app.stop();
+        app_ptr = nullptr;
+    } catch (const std::invalid_argument& e) {
+        app_ptr = nullptr;
+        return usage_error("serve", e);
+    } catch (...) {
+        app_ptr = nullptr;
+        throw;
+    }
+    log_line("serve", "stopped");
+    return 0;
+}
+
+int cmd_worker(const Args& args) {
+    WorkerOptions w;
+    std::string bed_cache;
+    try {
+        std::set<std::string> valued = kWorkerFlags;
+        valued.insert("--id");
+        const CliFlags f(args, valued);
+        w.db_path = f.get_or("--db", "snowdem.db");
+        char host[256] = "host";
+        gethostname(host, sizeof host - 1);
+        w.name = f.get_or("--id", std::string("worker-") + host + "-" + std::to_string(getpid()));
+        read_worker_flags(f, w);
+        bed_cache = bed_cache_for(f, w.db_path);
+    } catch (const std::exception& e) {
+        return usage_error("worker", e);
+    }
+    StopSignal stop;
+    SignalWatcher signals([&](int) {
+        log_line(w.name, "signal: stopping (a running job goes back to the queue)");
+        stop.stop();
+    });
+    Store(w.db_path, w.busy_timeout_ms);  // migrate and fail early on a bad path
+    Worker worker(w, make_solver_runner(bed_cache));
+    log_line(w.name, "working on " + w.db_path + " (bed cache " + bed_cache + ")");
+    worker.run(stop);
+    log_line(w.name, "stopped");
+    return 0;
+}
+
+}  // namespace snowdem::service

@@ -1,0 +1,84 @@
+#include "solver_runner.h"
+
+#include "schema/scenario_codec.h"
+#include "solver/board_run.h"
+#include "solver/errors.h"
+#include "solver/snow_bed.h"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+namespace snowdem::service {
+namespace {
+
+/// An exclusive flock on `path`, taken while checking for cancellation.
+class FileLock {
+public:
+    FileLock(const std::string& path, const JobControl& control, const std::string& phase) {
+        fd_ = ::open(path.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
+        if (fd_ < 0) return;  // no lock possible: building twice is only wasteful
+        while (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+            if (!control.progress(0.0, phase)) {
+                ::close(fd_);
+                throw solver::Cancelled();
+            }
+            std::this_thread::sleep_for(std::chrono::milliseconds(200));
+        }
+    }
+    ~FileLock() {
+        if (fd_ >= 0) ::close(fd_);  // closing releases the lock
+    }
+    FileLock(const FileLock&) = delete;
+    FileLock& operator=(const FileLock&) = delete;
+
+private:
+    int fd_ = -1;
+};
+
+// Progress of a job: the bed phase takes the first fifth, the run the rest.
+constexpr double kBedShare = 0.2;
+
+}  // namespace
+
+JobRunner make_solver_runner(const std::string& bed_cache_dir) {
+    std::filesystem::create_directories(bed_cache_dir);
+    return [bed_cache_dir](const ClaimedJob& job, const JobControl& control) {
+        const auto decoded = schema::decode_study(nlohmann::json::parse(job.scenario_json));
+        if (!decoded.ok())
+            throw solver::InvalidScenario("stored scenario does not decode: " +
+                                          (decoded.errors.empty() ? std::string("?") : decoded.errors[0].pointer + " " +
+                                                                                           decoded.errors[0].message));
+        const solver::Study& study = *decoded.value;
+        if (study.boards.size() != 1) throw solver::InvalidScenario("a run holds exactly one board");
+        const std::uint64_t seed = study.bed.seed + static_cast<std::uint64_t>(job.bed_index);
+        const solver::BedCache cache(bed_cache_dir);
+        const std::string key = solver::bed_key(study.snow, study.bed, seed);
+
+        solver::Observer bed_observer;
+        bed_observer.on_progress = [&](const solver::Progress& p) {
+            return control.progress(kBedShare * p.fraction, p.phase);
+        };
+        solver::SnowBed bed;
+        {
+            // One builder per key across processes; the others then load its checkpoint.
+            FileLock lock(cache.path_for(key) + ".lock", control, "waiting for bed " + key.substr(0, 12));
+            bed = cache.get(study.snow, study.bed, seed, bed_observer);
+        }
+        solver::Observer run_observer;
+        run_observer.on_progress = [&](const solver::Progress& p) {
+            return control.progress(kBedShare + (1.0 - kBedShare) * p.fraction, p.phase);
+        };
+        // Frames (issue 4) attach here: set run_observer.frame_interval_s / on_frame and
+        // append the PNGs to results.frames; the store writes them with the results.
+        RunResults results;
+        results.record = solver::run_board(study, study.boards[0], bed, job.bed_index, run_observer);
+        return results;
+    };
+}
+
+}  // namespace snowdem::service

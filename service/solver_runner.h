@@ -1,0 +1,13 @@
+#pragma once
+// The JobRunner that runs the real solver: the bed from the shared bed cache
+// (built once per key, even across worker processes), then the board on it.
+#include "worker.h"
+
+#include <string>
+
+namespace snowdem::service {
+
+/// `bed_cache_dir` is created when missing.
+JobRunner make_solver_runner(const std::string& bed_cache_dir);
+
+}  // namespace snowdem::service

@@ -1,0 +1,98 @@
+#pragma once
+// The SQLite store of studies and runs: one connection, migrated on open.
+// Not thread-safe: give each thread its own Store (see StorePool).
+#include "sqlite.h"
+#include "store_types.h"
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace snowdem::service {
+
+/// What a submission answers, stored with its Idempotency-Key for replay.
+struct StoredResponse {
+    int status = 202;
+    std::string body;      ///< JSON text
+    std::string location;  ///< Location header ("" for none)
+};
+
+/// A POST to enqueue: an optional study with its runs, or a single run.
+struct Submission {
+    std::string route;                           ///< "POST /v1/runs", "POST /v1/studies"
+    std::optional<std::string> idempotency_key;
+    std::string request_json;                    ///< canonical text of the body, compared on replay
+    std::optional<NewStudy> study;
+    std::vector<NewRun> runs;
+    int max_attempts = 3;
+    long max_queued = 0;                         ///< refuse when queued + new runs exceed this (0 = no bound)
+    /// Builds the response from the new ids (study id 0 when there is no study).
+    std::function<StoredResponse(std::int64_t study_id, const std::vector<std::int64_t>& run_ids)> respond;
+};
+
+struct SubmitOutcome {
+    enum class Kind { created, replayed, key_conflict, queue_full } kind = Kind::created;
+    StoredResponse response;  ///< created, replayed
+    long queued = 0;          ///< queue length seen (queue_full)
+};
+
+class Store {
+public:
+    /// Opens the file (creating it) and applies the migrations.
+    explicit Store(const std::string& path, int busy_timeout_ms = 5000);
+
+    Db& db() { return db_; }
+
+    /// Enqueues atomically: the idempotency check, the queue bound, every row.
+    SubmitOutcome submit(const Submission& s);
+
+    std::optional<RunRow> get_run(std::int64_t id);
+    std::optional<StudyRow> get_study(std::int64_t id);
+    /// Runs of a study in board-major order.
+    std::vector<RunRow> study_runs(std::int64_t study_id);
+    RunPage list_runs(const RunQuery& q);
+    StatusCounts count_by_status();
+
+    /// queued -> cancelled now; running -> cancel_requested (the worker stops it).
+    /// Returns the row after the change, or nothing when there is no such run.
+    std::optional<RunRow> request_cancel(std::int64_t id);
+
+    /// A cheap read that proves the file answers.
+    void ping();
+
+private:
+    Db db_;
+};
+
+/// Stores for the HTTP handler threads: one connection per concurrent user.
+class StorePool {
+public:
+    explicit StorePool(std::string path, int busy_timeout_ms = 5000);
+    ~StorePool();
+
+    /// RAII loan of a Store; returned to the pool on destruction.
+    class Lease {
+    public:
+        Lease(StorePool& pool, std::unique_ptr<Store> store) : pool_(&pool), store_(std::move(store)) {}
+        Lease(Lease&&) = default;
+        ~Lease();
+        Store& operator*() { return *store_; }
+        Store* operator->() { return store_.get(); }
+
+    private:
+        StorePool* pool_;
+        std::unique_ptr<Store> store_;
+    };
+    Lease acquire();
+    const std::string& path() const { return path_; }
+
+private:
+    struct Impl;
+    std::string path_;
+    int busy_timeout_ms_;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace snowdem::service

@@ -1,0 +1,76 @@
+#pragma once
+// Rows of the store as plain structs (no SQLite, no solver types).
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace snowdem::service {
+
+enum class RunStatus { queued, running, succeeded, failed, cancelled };
+std::string_view to_string(RunStatus s);
+std::optional<RunStatus> parse_run_status(std::string_view s);
+inline bool is_terminal(RunStatus s) {
+    return s == RunStatus::succeeded || s == RunStatus::failed || s == RunStatus::cancelled;
+}
+
+/// One run: one board on one bed; also the job in the queue.
+struct RunRow {
+    std::int64_t id = 0;
+    std::optional<std::int64_t> study_id;
+    int board_index = 0, bed_index = 0;
+    std::string board_name, bed_key;
+    std::string request_json, scenario_json;
+    RunStatus status = RunStatus::queued;
+    double progress = 0;  ///< 0..1
+    std::optional<std::string> phase;
+    int attempts = 0, max_attempts = 0;
+    bool cancel_requested = false;
+    std::optional<std::string> lease_owner;
+    std::optional<double> lease_expires_at;  ///< unix s
+    double created_at = 0;                   ///< unix s
+    std::optional<double> started_at, finished_at;
+    std::optional<std::string> error;
+};
+
+struct StudyRow {
+    std::int64_t id = 0;
+    std::string name;
+    std::string request_json, scenario_json;
+    int bed_count = 1;
+    double created_at = 0;
+};
+
+/// A run to enqueue.
+struct NewRun {
+    int board_index = 0, bed_index = 0;
+    std::string board_name, bed_key;
+    std::string request_json, scenario_json;
+};
+
+/// A study to enqueue with its runs (board-major: board b, bed k at b * bed_count + k).
+struct NewStudy {
+    std::string name, request_json, scenario_json;
+    int bed_count = 1;
+};
+
+/// Filter and position of one page of GET /v1/runs.
+struct RunQuery {
+    std::optional<RunStatus> status;
+    std::optional<std::int64_t> study_id;
+    std::int64_t after_id = 0;  ///< runs with id > after_id
+    int limit = 20;
+};
+
+struct RunPage {
+    std::vector<RunRow> runs;
+    std::optional<std::int64_t> next_after_id;  ///< set when more rows follow
+};
+
+/// Count of runs per status.
+struct StatusCounts {
+    long queued = 0, running = 0, succeeded = 0, failed = 0, cancelled = 0;
+};
+
+}  // namespace snowdem::service
