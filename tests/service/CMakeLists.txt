@@ -1,0 +1,20 @@
+# The service suite: real SQLite files in temp dirs, a real server on a loopback
+# port, real `snowdem worker` processes, the real solver on a tiny scenario.
+add_executable(service_tests
+  test_support.cpp
+  store_test.cpp
+  job_queue_test.cpp
+  api_submit_test.cpp
+  api_query_test.cpp
+  api_guard_test.cpp
+  process_test.cpp
+)
+target_link_libraries(service_tests PRIVATE snowdem_service PkgConfig::HTTPLIB GTest::gtest_main)
+target_compile_definitions(service_tests PRIVATE
+  SNOWDEM_BINARY="$<TARGET_FILE:snowdem>"
+  SNOWDEM_TEST_BED_CACHE="${CMAKE_CURRENT_BINARY_DIR}/bed-cache"
+  SNOWDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(service_tests snowdem)
+gtest_discover_tests(service_tests
+  PROPERTIES LABELS service TIMEOUT 120
+  DISCOVERY_TIMEOUT 30)
