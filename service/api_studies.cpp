@@ -4,6 +4,8 @@
 #include "problem.h"
 #include "routes.h"
 
+#include <cstdio>
+
 namespace snowdem::service {
 
 namespace {
@@ -23,7 +25,16 @@ ApiResponse get_study(ServiceContext& ctx, const ApiRequest& req) {
         r.content_type = "text/plain; charset=utf-8";
         r.body = "study " + std::to_string(*id) + " '" + study->name + "': " + view["status"].get<std::string>() +
                  " (" + std::to_string(view["succeeded"].get<int>()) + " of " +
-                 std::to_string(view["runs"].size()) + " runs succeeded)\n" + table_text;
+                 std::to_string(view["runs"].size()) + " runs succeeded)\n";
+        for (const auto& run : view["runs"]) {
+            char line[200];
+            std::snprintf(line, sizeof line, "  run %lld  %-16s bed %d  %-9s %3.0f%%\n",
+                          static_cast<long long>(run["id"].get<std::int64_t>()),
+                          run["board"].get<std::string>().c_str(), run["bed_index"].get<int>(),
+                          run["status"].get<std::string>().c_str(), 100.0 * run["progress"].get<double>());
+            r.body += line;
+        }
+        if (!table_text.empty()) r.body += "\n" + table_text;
         return r;
     }
     return json_response(200, view);

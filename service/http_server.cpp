@@ -39,10 +39,22 @@ HttpServer::HttpServer(std::vector<Route> routes, HttpOptions options, std::shar
     const int threads = impl_->options.threads;
     svr.new_task_queue = [threads] { return new httplib::ThreadPool(static_cast<std::size_t>(threads)); };
     svr.set_payload_max_length(impl_->options.max_body_bytes);
+    // Without TCP_NODELAY small responses wait for the peer's delayed ACK (~40 ms each).
+    svr.set_tcp_nodelay(true);
+    svr.set_keep_alive_max_count(100);
+    svr.set_keep_alive_timeout(5);
     svr.set_read_timeout(10, 0);
     svr.set_write_timeout(10, 0);
     const Impl* impl = impl_.get();
     auto handler = [impl](const httplib::Request& in, httplib::Response& out) { impl->serve(in, out); };
+    // A POST without a body (curl -X POST .../runs/1:cancel) has no Content-Length;
+    // httplib would refuse it as unreadable, so it is answered before the body is read.
+    svr.set_pre_routing_handler([impl](const httplib::Request& in, httplib::Response& out) {
+        const bool bodiless = !in.has_header("Content-Length") && !in.has_header("Transfer-Encoding");
+        if (!bodiless || in.method == "GET" || in.method == "HEAD") return httplib::Server::HandlerResponse::Unhandled;
+        impl->serve(in, out);
+        return httplib::Server::HandlerResponse::Handled;
+    });
     svr.Get(".*", handler);
     svr.Post(".*", handler);
     svr.Put(".*", handler);

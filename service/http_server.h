@@ -16,7 +16,7 @@ struct HttpOptions {
     int port = 8080;                       ///< 0 = any free port
     std::optional<std::string> token;      ///< writes need "Authorization: Bearer <token>"
     std::size_t max_body_bytes = 1 << 20;  ///< above: 413
-    int threads = 8;
+    int threads = 64;
     int retry_after_s = 30;                ///< Retry-After of a 503
 };
 

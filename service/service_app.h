@@ -21,7 +21,7 @@ struct ServeOptions {
     std::optional<std::string> token;  ///< from --token-file
     Limits limits;
     WorkerOptions worker;  ///< db_path and name are filled in
-    int http_threads = 8;
+    int http_threads = 64;  ///< a keep-alive connection holds a thread while open
 };
 
 /// "host:port", "[v6]:port" or ":port"; throws std::invalid_argument.
