@@ -62,20 +62,24 @@ TEST_F(GuardTest, MalformedWrongTypedUnknownAndOutOfRangeBodiesAreRefused) {
 }
 
 TEST_F(GuardTest, ServiceLimitsNameTheField) {
-    start_server(0);
+    auto options = test_serve_options(db(), 0);
+    options.limits.max_duration_s = 1.0;
+    options.limits.max_particles = 50'000;
+    start_server(options);
     json long_run = tiny_study();
-    long_run["run"]["duration_s"] = 60.0;
+    long_run["run"]["duration_s"] = 2.0;
     expect_refused("/v1/studies", long_run.dump(), 422, "/run/duration_s");
 
     json huge_bed = tiny_study();
-    huge_bed["bed"]["length_m"] = 400.0;
-    huge_bed["bed"]["width_m"] = 100.0;
+    huge_bed["bed"]["length_m"] = 10.0;
+    huge_bed["bed"]["width_m"] = 5.0;
+    huge_bed["bed"]["layers"] = 5;
     expect_refused("/v1/studies", huge_bed.dump(), 422, "/bed");
 
     expect_refused("/v1/studies", tiny_study(17).dump(), 422, "/boards");
-
-    json run_long = tiny_run(60.0);
-    expect_refused("/v1/runs", run_long.dump(), 422, "/scenario/run/duration_s");
+    expect_refused("/v1/runs", json{{"board", tiny_study()["boards"][0]}, {"scenario", {{"bed_count", 2}}}}.dump(), 422,
+                   "/scenario/bed_count");
+    expect_refused("/v1/runs", tiny_run(2.0).dump(), 422, "/scenario/run/duration_s");
 }
 
 TEST_F(GuardTest, OversizedBodyIs413AndWrongContentTypeIs415) {

@@ -42,9 +42,11 @@ nlohmann::json tiny_study(int boards, double duration_s) {
         {"boards", nlohmann::json::array()},
     };
     const double radii[] = {5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 35.0, 40.0};
-    for (int b = 0; b < boards; ++b)
-        study["boards"].push_back({{"name", "R" + std::to_string(static_cast<int>(radii[b % 8]))},
+    for (int b = 0; b < boards; ++b) {
+        const std::string copy = b >= 8 ? "-" + std::to_string(b / 8) : "";
+        study["boards"].push_back({{"name", "R" + std::to_string(static_cast<int>(radii[b % 8])) + copy},
                                    {"sidecut_radius_m", radii[b % 8]}});
+    }
     return study;
 }
 
