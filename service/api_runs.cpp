@@ -112,7 +112,8 @@ ApiResponse results(ServiceContext& ctx, const ApiRequest& req, bool timeseries)
         r.body = timeseries ? schema::timeseries_csv(record) : schema::averages_csv(record);
         return r;
     }
-    return json_response(200, timeseries ? schema::timeseries_json(record) : schema::averages_json(record));
+    return json_response(200, timeseries ? schema::timeseries_json(record) : schema::averages_json(record),
+                         /*compact=*/true);
 }
 
 ApiResponse list_frames_route(ServiceContext& ctx, const ApiRequest& req) {

@@ -42,10 +42,10 @@ ApiResponse validation_problem(const std::string& detail, const nlohmann::json& 
     return problem(422, "validation", "The request body is not a valid scenario", detail, errors);
 }
 
-ApiResponse json_response(int status, const nlohmann::json& body) {
+ApiResponse json_response(int status, const nlohmann::json& body, bool compact) {
     ApiResponse r;
     r.status = status;
-    r.body = body.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+    r.body = body.dump(compact ? -1 : 2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
     return r;
 }
 

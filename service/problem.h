@@ -21,7 +21,7 @@ ApiResponse validation_problem(const std::string& detail, const nlohmann::json& 
 /// The standard title of an HTTP status ("Not Found").
 const char* status_title(int status);
 
-/// A JSON response (pretty enough to read with curl).
-ApiResponse json_response(int status, const nlohmann::json& body);
+/// A JSON response, indented to read with curl unless `compact` (bulk results).
+ApiResponse json_response(int status, const nlohmann::json& body, bool compact = false);
 
 }  // namespace snowdem::service

@@ -22,19 +22,24 @@ for _ in $(seq 100); do curl -fs "$base/healthz" >/dev/null 2>&1 && break; sleep
 tiny='"snow": {"particle_diameter_m": 0.03, "normal_stiffness_N_m": 1e4},
       "bed": {"length_m": 0.6, "width_m": 0.5, "layers": 1, "settle_max_time_s": 0.1},
       "run": {"duration_s": DURATION, "start_from_uphill_m": 0.3}'
-post_run() {
+# the quick bed of schema/examples/quick_study.json: a job of a minute or more on 2 cores
+quick='"snow": {"particle_diameter_m": 0.03, "normal_stiffness_N_m": 1e4},
+       "bed": {"length_m": 3.0, "width_m": 1.5, "layers": 3},
+       "run": {"duration_s": DURATION}'
+post_run() {  # NAME DURATION_S SCENARIO
+    local scenario="${3/DURATION/$2}"
     curl -fsS -X POST "$base/v1/runs" -H 'Content-Type: application/json' \
-        -d "{\"board\": {\"name\": \"$1\", \"sidecut_radius_m\": 10}, \"scenario\": {${tiny/DURATION/$2}}}" |
+        -d "{\"board\": {\"name\": \"$1\", \"sidecut_radius_m\": 10}, \"scenario\": {$scenario}}" |
         sed -n 's/^  "id": \([0-9]*\),*$/\1/p' | head -n1
 }
 status_of() { curl -fsS "$base/v1/runs/$1" | sed -n 's/^  "status": "\([a-z]*\)",*$/\1/p'; }
 
-done_id="$(post_run finished 0.2)"
+done_id="$(post_run finished 0.2 "$tiny")"
 until [ "$(status_of "$done_id")" = succeeded ]; do
     case "$(status_of "$done_id")" in failed|cancelled) echo "api_load: seed run failed" >&2; exit 1 ;; esac
     sleep 0.5
 done
-busy_id="$(post_run busy 5.0)"   # keeps the worker (and the CPUs) busy during the load
+busy_id="$(post_run busy 3.0 "$quick")"   # keeps the worker (and the CPUs) busy during the load
 until [ "$(status_of "$busy_id")" = running ]; do sleep 0.2; done
 rows="$(curl -fsS -H 'Accept: text/csv' "$base/v1/runs/$done_id/timeseries" | wc -l)"
 echo "load: $duration s, $connections connections, GET /v1/runs/$done_id and its timeseries ($((rows - 1)) rows), run $busy_id running"

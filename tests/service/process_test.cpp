@@ -55,7 +55,7 @@ TEST_F(ProcessTest, TwoWorkerProcessesNeverClaimTheSameJob) {
 
 TEST_F(ProcessTest, JobOfAKilledWorkerIsRerunByAnotherAndSucceeds) {
     start_server(0);
-    auto res = post_json("/v1/runs", tiny_run(0.6));
+    auto res = post_json("/v1/runs", tiny_run(2.0));
     ASSERT_TRUE(res);
     ASSERT_EQ(res->status, 202);
     const long id = json::parse(res->body)["id"];
