@@ -41,7 +41,11 @@ struct Route {
     ApiHandler handler;
 };
 
-/// "^/v1/runs/([^/]+):cancel$" for "/v1/runs/{id}:cancel": placeholders match one segment.
-std::string route_regex(const std::string& path_template);
+/// Matches `path` against a template such as "/v1/runs/{id}:cancel" or
+/// "/v1/runs/{id}/frames/{n}.png": literal text must match exactly, and each
+/// {placeholder} matches one or more characters of one segment (no '/'), up to
+/// the literal text that follows it in the template. The captured values are
+/// appended to `params`. Linear in the path length (no regex backtracking).
+bool match_route(const std::string& path_template, const std::string& path, std::vector<std::string>* params);
 
 }  // namespace snowdem::service

@@ -8,16 +8,11 @@
 #include <httplib.h>
 
 #include <chrono>
-#include <regex>
 
 namespace snowdem::service {
 
 struct HttpServer::Impl {
-    struct CompiledRoute {
-        Route route;
-        std::regex regex;
-    };
-    std::vector<CompiledRoute> routes;
+    std::vector<Route> routes;
     HttpOptions options;
     std::shared_ptr<Metrics> metrics;
     httplib::Server server;
@@ -29,10 +24,7 @@ struct HttpServer::Impl {
 
 HttpServer::HttpServer(std::vector<Route> routes, HttpOptions options, std::shared_ptr<Metrics> metrics)
     : impl_(std::make_unique<Impl>()) {
-    for (Route& r : routes) {
-        std::regex re(route_regex(r.path_template));
-        impl_->routes.push_back({std::move(r), std::move(re)});
-    }
+    impl_->routes = std::move(routes);
     impl_->options = std::move(options);
     impl_->metrics = std::move(metrics);
     auto& svr = impl_->server;
@@ -96,22 +88,22 @@ bool HttpServer::is_running() const { return impl_->server.is_running(); }
 
 ApiResponse HttpServer::Impl::route(ApiRequest& req, std::string* matched) const {
     std::string allowed;
-    for (const CompiledRoute& r : routes) {
-        std::smatch m;
-        if (!std::regex_match(req.path, m, r.regex)) continue;
-        if (r.route.method != req.method) {
-            allowed += (allowed.empty() ? "" : ", ") + r.route.method;
+    for (const Route& r : routes) {
+        std::vector<std::string> params;
+        if (!match_route(r.path_template, req.path, &params)) continue;
+        if (r.method != req.method) {
+            allowed += (allowed.empty() ? "" : ", ") + r.method;
             continue;
         }
-        *matched = r.route.path_template;
-        for (std::size_t i = 1; i < m.size(); ++i) req.path_params.push_back(m[i].str());
-        if (r.route.write && options.token && !bearer_matches(req.header("authorization"), *options.token)) {
+        *matched = r.path_template;
+        req.path_params = std::move(params);
+        if (r.write && options.token && !bearer_matches(req.header("authorization"), *options.token)) {
             ApiResponse res = problem(401, "unauthorized", "Unauthorized",
                                       "this server needs 'Authorization: Bearer <token>' for writes");
             res.headers.emplace_back("WWW-Authenticate", "Bearer");
             return res;
         }
-        return r.route.handler(req);
+        return r.handler(req);
     }
     if (!allowed.empty()) {
         ApiResponse res = problem(405, "method-not-allowed", "Method Not Allowed",

@@ -9,6 +9,7 @@ add_executable(service_tests
   api_guard_test.cpp
   process_test.cpp
   disk_full_test.cpp
+  route_match_test.cpp
 )
 target_link_libraries(service_tests PRIVATE snowdem_service PkgConfig::HTTPLIB GTest::gtest_main)
 target_compile_definitions(service_tests PRIVATE
