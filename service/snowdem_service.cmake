@@ -12,6 +12,9 @@ add_custom_command(
   COMMENT "Embedding schema/sql migrations")
 
 find_package(Threads REQUIRED)
+if(NOT TARGET PkgConfig::HTTPLIB)
+  pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+endif()
 add_library(snowdem_service STATIC
   ${SNOWDEM_SERVICE_DIR}/sqlite.cpp
   ${SNOWDEM_SERVICE_DIR}/migrations.cpp

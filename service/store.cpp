@@ -8,7 +8,9 @@
 
 namespace snowdem::service {
 
-Store::Store(const std::string& path, int busy_timeout_ms) : db_(path, busy_timeout_ms) { migrate(db_); }
+Store::Store(const std::string& path, int busy_timeout_ms, bool migrate_schema) : db_(path, busy_timeout_ms) {
+    if (migrate_schema) migrate(db_);
+}
 
 void Store::ping() {
     auto st = db_.prepare("SELECT count(*) FROM sqlite_schema");
@@ -185,7 +187,7 @@ StorePool::Lease StorePool::acquire() {
             return Lease(*this, std::move(s));
         }
     }
-    return Lease(*this, std::make_unique<Store>(path_, busy_timeout_ms_));
+    return Lease(*this, std::make_unique<Store>(path_, busy_timeout_ms_, /*migrate_schema=*/false));
 }
 
 StorePool::Lease::~Lease() {

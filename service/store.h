@@ -40,8 +40,9 @@ struct SubmitOutcome {
 
 class Store {
 public:
-    /// Opens the file (creating it) and applies the migrations.
-    explicit Store(const std::string& path, int busy_timeout_ms = 5000);
+    /// Opens the file (creating it) and applies the migrations unless `migrate_schema`
+    /// is false (a further connection to a file already migrated).
+    explicit Store(const std::string& path, int busy_timeout_ms = 5000, bool migrate_schema = true);
 
     Db& db() { return db_; }
 

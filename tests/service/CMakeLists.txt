@@ -1,5 +1,10 @@
 # The service suite: real SQLite files in temp dirs, a real server on a loopback
 # port, real `snowdem worker` processes, the real solver on a tiny scenario.
+# The test client is httplib too; its imported target is local to service/, so find it here.
+if(NOT TARGET PkgConfig::HTTPLIB)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+endif()
 add_executable(service_tests
   test_support.cpp
   store_test.cpp
