@@ -58,7 +58,7 @@ json study_view(Store& store, const StudyRow& s, std::string* table_text) {
     const std::vector<RunRow> rows = store.study_runs(s.id);
     json runs = json::array();
     json run_ids = json::array();
-    int succeeded = 0, active = 0, failed = 0, cancelled = 0;
+    int succeeded = 0, active = 0, running = 0, failed = 0, cancelled = 0;
     for (const RunRow& r : rows) {
         run_ids.push_back(r.id);
         runs.push_back({{"id", r.id}, {"board", r.board_name}, {"bed_index", r.bed_index},
@@ -66,13 +66,13 @@ json study_view(Store& store, const StudyRow& s, std::string* table_text) {
                         {"href", "/v1/runs/" + std::to_string(r.id)}});
         switch (r.status) {
             case RunStatus::succeeded: ++succeeded; break;
-            case RunStatus::queued:
-            case RunStatus::running: ++active; break;
+            case RunStatus::queued: ++active; break;
+            case RunStatus::running: ++active, ++running; break;
             case RunStatus::failed: ++failed; break;
             case RunStatus::cancelled: ++cancelled; break;
         }
     }
-    const char* status = active ? (succeeded + failed + cancelled ? "running" : "queued")
+    const char* status = active ? (running + succeeded + failed + cancelled ? "running" : "queued")
                          : failed ? "failed"
                          : cancelled ? "cancelled"
                                      : "succeeded";

@@ -10,20 +10,29 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
+#include <thread>
 
 namespace snowdem::service {
 namespace {
 
-/// The bed cache beside the database unless named.
-std::string bed_cache_for(const CliFlags& f, const std::string& db) {
+/// --bed-cache, else $SNOWDEM_BED_CACHE, else ./bed-cache: the same cache as `snowdem run`.
+std::string bed_cache_for(const CliFlags& f) {
     if (auto d = f.get("--bed-cache")) return *d;
-    const auto dir = std::filesystem::path(db).parent_path();
-    return (dir.empty() ? std::filesystem::path("bed-cache") : dir / "bed-cache").string();
+    const char* env = std::getenv("SNOWDEM_BED_CACHE");
+    return env && *env ? env : "bed-cache";
+}
+
+/// Solver threads of one job: --threads, else the cores shared among the workers.
+int solver_threads(const CliFlags& f, int workers) {
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    return f.int_or("--threads", std::max(1, cores / std::max(1, workers)), 1, 1024);
 }
 
 void read_worker_flags(const CliFlags& f, WorkerOptions& w) {
@@ -34,7 +43,7 @@ void read_worker_flags(const CliFlags& f, WorkerOptions& w) {
         throw std::invalid_argument("--renew-s must be shorter than --lease-s");
 }
 
-const std::set<std::string> kWorkerFlags = {"--db", "--bed-cache", "--lease-s", "--renew-s", "--poll-s"};
+const std::set<std::string> kWorkerFlags = {"--db", "--bed-cache", "--lease-s", "--renew-s", "--poll-s", "--threads"};
 
 int usage_error(const char* command, const std::exception& e) {
     std::fprintf(stderr, "snowdem %s: %s\n", command, e.what());
@@ -46,6 +55,7 @@ int usage_error(const char* command, const std::exception& e) {
 int cmd_serve(const Args& args) {
     ServeOptions o;
     std::string bed_cache;
+    int threads = 1;
     try {
         std::set<std::string> valued = kWorkerFlags;
         valued.insert({"--listen", "--workers", "--token-file", "--max-queued", "--http-threads", "--max-particles",
@@ -61,7 +71,8 @@ int cmd_serve(const Args& args) {
         o.limits.max_attempts = f.int_or("--max-attempts", o.limits.max_attempts, 1, 100);
         o.http_threads = f.int_or("--http-threads", o.http_threads, 1, 256);
         read_worker_flags(f, o.worker);
-        bed_cache = bed_cache_for(f, o.db_path);
+        bed_cache = bed_cache_for(f);
+        threads = solver_threads(f, o.workers);
     } catch (const std::exception& e) {
         return usage_error("serve", e);
     }
@@ -75,10 +86,11 @@ int cmd_serve(const Args& args) {
         if (app_ptr) app_ptr->request_stop();
     });
     try {
-        ServiceApp app(o, make_solver_runner(bed_cache));
+        ServiceApp app(o, make_solver_runner(bed_cache, threads));
         app_ptr = &app;
         log_line("serve", "listening on http://" + o.host + ":" + std::to_string(app.port()) + " (db " + o.db_path +
-                              ", " + std::to_string(o.workers) + " worker(s), bed cache " + bed_cache +
+                              ", " + std::to_string(o.workers) + " worker(s) of " + std::to_string(threads) +
+                              " thread(s), bed cache " + bed_cache +
                               (o.token ? ", token required for writes" : "") + ")");
         if (!stopping) app.serve();
         app.stop();
@@ -97,6 +109,7 @@ int cmd_serve(const Args& args) {
 int cmd_worker(const Args& args) {
     WorkerOptions w;
     std::string bed_cache;
+    int threads = 1;
     try {
         std::set<std::string> valued = kWorkerFlags;
         valued.insert("--id");
@@ -106,7 +119,8 @@ int cmd_worker(const Args& args) {
         gethostname(host, sizeof host - 1);
         w.name = f.get_or("--id", std::string("worker-") + host + "-" + std::to_string(getpid()));
         read_worker_flags(f, w);
-        bed_cache = bed_cache_for(f, w.db_path);
+        bed_cache = bed_cache_for(f);
+        threads = solver_threads(f, 1);
     } catch (const std::exception& e) {
         return usage_error("worker", e);
     }
@@ -116,7 +130,7 @@ int cmd_worker(const Args& args) {
         stop.stop();
     });
     Store(w.db_path, w.busy_timeout_ms);  // migrate and fail early on a bad path
-    Worker worker(w, make_solver_runner(bed_cache));
+    Worker worker(w, make_solver_runner(bed_cache, threads));
     log_line(w.name, "working on " + w.db_path + " (bed cache " + bed_cache + ")");
     worker.run(stop);
     log_line(w.name, "stopped");

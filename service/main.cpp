@@ -17,7 +17,7 @@ constexpr const char* kUsage =
     "                          time stepping of a settled bed\n"
     "  serve [--listen 127.0.0.1:8080] [--db snowdem.db] [--workers N] [--bed-cache DIR] [--token-file F]\n"
     "                          HTTP API and in-process workers\n"
-    "  worker --db snowdem.db [--bed-cache DIR] [--id NAME]\n"
+    "  worker --db snowdem.db [--bed-cache DIR] [--id NAME] [--threads N]\n"
     "                          a worker process on the same store\n";
 
 }  // namespace

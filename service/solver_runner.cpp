@@ -6,6 +6,7 @@
 #include "solver/snow_bed.h"
 
 #include <fcntl.h>
+#include <omp.h>
 #include <sys/file.h>
 #include <unistd.h>
 
@@ -45,9 +46,10 @@ constexpr double kBedShare = 0.2;
 
 }  // namespace
 
-JobRunner make_solver_runner(const std::string& bed_cache_dir) {
+JobRunner make_solver_runner(const std::string& bed_cache_dir, int threads) {
     std::filesystem::create_directories(bed_cache_dir);
-    return [bed_cache_dir](const ClaimedJob& job, const JobControl& control) {
+    return [bed_cache_dir, threads](const ClaimedJob& job, const JobControl& control) {
+        if (threads > 0) omp_set_num_threads(threads);  // this worker thread's parallel regions
         const auto decoded = schema::decode_study(nlohmann::json::parse(job.scenario_json));
         if (!decoded.ok())
             throw solver::InvalidScenario("stored scenario does not decode: " +

@@ -7,7 +7,8 @@
 
 namespace snowdem::service {
 
-/// `bed_cache_dir` is created when missing.
-JobRunner make_solver_runner(const std::string& bed_cache_dir);
+/// `bed_cache_dir` is created when missing. `threads` > 0 sets the OpenMP threads of
+/// each job (per worker thread); 0 leaves the OpenMP default.
+JobRunner make_solver_runner(const std::string& bed_cache_dir, int threads = 0);
 
 }  // namespace snowdem::service

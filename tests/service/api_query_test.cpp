@@ -1,4 +1,5 @@
 // Reading back: pagination, results formats, restart, frames, ops routes, OpenAPI.
+#include "service/routes.h"
 #include "server_fixture.h"
 
 #include <regex>
@@ -154,7 +155,18 @@ TEST_F(QueryTest, EveryOpenApiRouteAnswers) {
             ++checked;
         }
     }
-    EXPECT_EQ(checked, 14);
+    // the document lists exactly the served routes
+    service::ServiceContext ctx;
+    std::set<std::string> served, documented;
+    for (const auto& r : service::all_routes(ctx)) served.insert(r.method + " " + r.path_template);
+    for (const auto& [path, item] : doc["paths"].items())
+        for (const auto& [method, op] : item.items()) {
+            std::string upper = method;
+            for (char& ch : upper) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+            documented.insert(upper + " " + path);
+        }
+    EXPECT_EQ(documented, served);
+    EXPECT_EQ(checked, static_cast<int>(served.size()));
 }
 
 }  // namespace
