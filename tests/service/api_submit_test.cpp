@@ -122,7 +122,7 @@ TEST_F(SubmitTest, CancelQueuedRunIsImmediate) {
 
 TEST_F(SubmitTest, CancelRunningRunStopsAtTheNextCheck) {
     start_server(1);
-    auto res = post_json("/v1/runs", tiny_run(2.0));  // long enough to be caught running
+    auto res = post_json("/v1/runs", long_run());
     ASSERT_TRUE(res);
     ASSERT_EQ(res->status, 202);
     const long id = json::parse(res->body)["id"];
@@ -138,7 +138,7 @@ TEST_F(SubmitTest, CancelRunningRunStopsAtTheNextCheck) {
 
 TEST_F(SubmitTest, StopPutsARunningJobBackInTheQueue) {
     start_server(1);
-    auto res = post_json("/v1/runs", tiny_run(2.0));
+    auto res = post_json("/v1/runs", long_run());
     ASSERT_TRUE(res);
     ASSERT_EQ(res->status, 202);
     const long id = json::parse(res->body)["id"];

@@ -55,7 +55,7 @@ TEST_F(ProcessTest, TwoWorkerProcessesNeverClaimTheSameJob) {
 
 TEST_F(ProcessTest, JobOfAKilledWorkerIsRerunByAnotherAndSucceeds) {
     start_server(0);
-    auto res = post_json("/v1/runs", tiny_run(2.0));
+    auto res = post_json("/v1/runs", long_run());
     ASSERT_TRUE(res);
     ASSERT_EQ(res->status, 202);
     const long id = json::parse(res->body)["id"];
@@ -96,7 +96,7 @@ TEST_F(ProcessTest, SigtermStopsTheServerAndRequeuesItsRunningJob) {
                  shared_bed_cache(), "--lease-s", "3", "--renew-s", "0.1", "--poll-s", "0.05"});
     httplib::Client c("127.0.0.1", port);
     ASSERT_TRUE(wait_for([&] { return static_cast<bool>(c.Get("/healthz")); }, 10)) << "serve did not start";
-    auto res = c.Post("/v1/runs", tiny_run(2.0).dump(), "application/json");
+    auto res = c.Post("/v1/runs", long_run().dump(), "application/json");
     ASSERT_TRUE(res);
     ASSERT_EQ(res->status, 202);
     const long id = json::parse(res->body)["id"];

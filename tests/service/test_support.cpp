@@ -56,6 +56,13 @@ nlohmann::json tiny_run(double duration_s, const std::string& name) {
     return {{"board", {{"name", name}, {"sidecut_radius_m", 10.0}}}, {"scenario", scenario}};
 }
 
+nlohmann::json long_run() {
+    nlohmann::json run = tiny_run(3.0, "long");
+    run["scenario"]["bed"]["length_m"] = 1.2;
+    run["scenario"]["run"]["initial_speed_m_s"] = 0.2;
+    return run;
+}
+
 bool wait_for(const std::function<bool()>& done, double timeout_s) {
     const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
     while (std::chrono::steady_clock::now() < end) {

@@ -35,6 +35,9 @@ std::string shared_bed_cache();
 nlohmann::json tiny_study(int boards = 1, double duration_s = 0.05);
 /// POST /v1/runs body of one tiny board.
 nlohmann::json tiny_run(double duration_s = 0.05, const std::string& name = "tiny");
+/// A run that lasts a few seconds of wall time (a longer bed, a slow start), to be
+/// caught while running: cancelled, killed, stopped.
+nlohmann::json long_run();
 
 /// Polls `done` every 20 ms until true or `timeout_s`; returns its last value.
 bool wait_for(const std::function<bool()>& done, double timeout_s);
