@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# Command 1 of the README: install what is missing, build, and run the main
-# job on its embedded defaults: the paper's four-board study.
+# Command 1 of the README: install what is missing, build, and run the main job
+# on its embedded defaults: `snowdem serve` on 127.0.0.1:8080 with ./snowdem.db,
+# the paper's four-board study submitted over HTTP, progress until it finishes,
+# then the side-by-side table (scripts/demo-service.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
-exec build/service/snowdem run schema/examples/paper_study.json --out out/paper_study --bed-cache bed-cache
+exec bash scripts/demo-service.sh build/service/snowdem schema/examples/paper_study.json

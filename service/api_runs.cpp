@@ -145,6 +145,18 @@ ApiResponse get_frame(ServiceContext& ctx, const ApiRequest& req) {
     return r;
 }
 
+ApiResponse get_file(ServiceContext& ctx, const ApiRequest& req, const std::string& name) {
+    const auto id = parse_id(req.path_params.at(0));
+    if (!id) return not_found(run_name(req));
+    auto store = ctx.stores->acquire();
+    auto file = read_run_file(store->db(), *id, name);
+    if (!file) return not_found(name + " of run " + std::to_string(*id));
+    ApiResponse r;
+    r.content_type = file->content_type;
+    r.body = std::move(file->data);
+    return r;
+}
+
 }  // namespace
 
 std::vector<Route> run_routes(ServiceContext& ctx) {
@@ -158,6 +170,9 @@ std::vector<Route> run_routes(ServiceContext& ctx) {
         {"GET", "/v1/runs/{id}/averages", false, [c](const ApiRequest& r) { return results(*c, r, false); }},
         {"GET", "/v1/runs/{id}/frames", false, [c](const ApiRequest& r) { return list_frames_route(*c, r); }},
         {"GET", "/v1/runs/{id}/frames/{n}.png", false, [c](const ApiRequest& r) { return get_frame(*c, r); }},
+        {"GET", "/v1/runs/{id}/board.stl", false, [c](const ApiRequest& r) { return get_file(*c, r, "board.stl"); }},
+        {"GET", "/v1/runs/{id}/animation", false,
+         [c](const ApiRequest& r) { return get_file(*c, r, "animation.mp4"); }},
     };
 }
 

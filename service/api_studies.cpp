@@ -3,8 +3,17 @@
 #include "api_views.h"
 #include "problem.h"
 #include "routes.h"
+#include "run_results.h"
+
+#include "render/charts.h"
+
+#include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
 
 namespace snowdem::service {
 
@@ -40,6 +49,41 @@ ApiResponse get_study(ServiceContext& ctx, const ApiRequest& req) {
     return json_response(200, view);
 }
 
+// A chart of the study's succeeded runs, drawn by gnuplot on request.
+ApiResponse get_chart(ServiceContext& ctx, const ApiRequest& req) {
+    const auto id = parse_id(req.path_params.at(0));
+    if (!id) return not_found("study '" + req.path_params.at(0) + "'");
+    const std::string& name = req.path_params.at(1);
+    if (name != "trajectory" && name != "lateral_force" && name != "attack_angle")
+        return not_found("chart '" + name + "' (trajectory, lateral_force or attack_angle)");
+    std::vector<solver::RunRecord> records;
+    {
+        auto store = ctx.stores->acquire();
+        if (!store->get_study(*id)) return not_found("study " + std::to_string(*id));
+        for (const RunRow& r : store->study_runs(*id))
+            if (auto rec = read_record(store->db(), r.id, /*with_samples=*/true)) records.push_back(std::move(*rec));
+    }
+    if (records.empty()) return problem(409, "not-ready", "No run of the study has succeeded yet", "charts need results");
+    const auto dir = std::filesystem::temp_directory_path() /
+                     ("snowdem-chart-" + std::to_string(::getpid()) + "-" +
+                      std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id())));
+    std::error_code ec;
+    std::filesystem::remove_all(dir, ec);
+    ApiResponse r;
+    try {
+        render::write_study_charts(records, dir);
+        std::ifstream in(dir / (name + ".png"), std::ios::binary);
+        std::ostringstream bytes;
+        bytes << in.rdbuf();
+        r.content_type = "image/png";
+        r.body = bytes.str();
+    } catch (const std::exception& e) {
+        r = problem(503, "charts-unavailable", "Charts cannot be drawn here", e.what());
+    }
+    std::filesystem::remove_all(dir, ec);
+    return r;
+}
+
 }  // namespace
 
 std::vector<Route> study_routes(ServiceContext& ctx) {
@@ -47,6 +91,7 @@ std::vector<Route> study_routes(ServiceContext& ctx) {
     return {
         {"POST", "/v1/studies", true, [c](const ApiRequest& r) { return submit(*c, r, true); }},
         {"GET", "/v1/studies/{id}", false, [c](const ApiRequest& r) { return get_study(*c, r); }},
+        {"GET", "/v1/studies/{id}/charts/{name}.png", false, [c](const ApiRequest& r) { return get_chart(*c, r); }},
     };
 }
 

@@ -43,7 +43,11 @@ void read_worker_flags(const CliFlags& f, WorkerOptions& w) {
         throw std::invalid_argument("--renew-s must be shorter than --lease-s");
 }
 
-const std::set<std::string> kWorkerFlags = {"--db", "--bed-cache", "--lease-s", "--renew-s", "--poll-s", "--threads"};
+const std::set<std::string> kWorkerFlags = {"--db", "--bed-cache", "--lease-s", "--renew-s", "--poll-s", "--threads",
+                                            "--frame-interval-s"};
+
+/// Simulated seconds between stored frames (0: none), DESIGN.md §9.
+double frame_interval(const CliFlags& f) { return f.number_or("--frame-interval-s", 0.05, 0, 1000); }
 
 int usage_error(const char* command, const std::exception& e) {
     std::fprintf(stderr, "snowdem %s: %s\n", command, e.what());
@@ -56,6 +60,7 @@ int cmd_serve(const Args& args) {
     ServeOptions o;
     std::string bed_cache;
     int threads = 1;
+    double frame_interval_s = 0.05;
     try {
         std::set<std::string> valued = kWorkerFlags;
         valued.insert({"--listen", "--workers", "--token-file", "--max-queued", "--http-threads", "--max-particles",
@@ -73,6 +78,7 @@ int cmd_serve(const Args& args) {
         read_worker_flags(f, o.worker);
         bed_cache = bed_cache_for(f);
         threads = solver_threads(f, o.workers);
+        frame_interval_s = frame_interval(f);
     } catch (const std::exception& e) {
         return usage_error("serve", e);
     }
@@ -86,7 +92,7 @@ int cmd_serve(const Args& args) {
         if (app_ptr) app_ptr->request_stop();
     });
     try {
-        ServiceApp app(o, make_solver_runner(bed_cache, threads));
+        ServiceApp app(o, make_solver_runner(bed_cache, threads, frame_interval_s));
         app_ptr = &app;
         log_line("serve", "listening on http://" + o.host + ":" + std::to_string(app.port()) + " (db " + o.db_path +
                               ", " + std::to_string(o.workers) + " worker(s) of " + std::to_string(threads) +
@@ -110,6 +116,7 @@ int cmd_worker(const Args& args) {
     WorkerOptions w;
     std::string bed_cache;
     int threads = 1;
+    double frame_interval_s = 0.05;
     try {
         std::set<std::string> valued = kWorkerFlags;
         valued.insert("--id");
@@ -121,6 +128,7 @@ int cmd_worker(const Args& args) {
         read_worker_flags(f, w);
         bed_cache = bed_cache_for(f);
         threads = solver_threads(f, 1);
+        frame_interval_s = frame_interval(f);
     } catch (const std::exception& e) {
         return usage_error("worker", e);
     }
@@ -130,7 +138,7 @@ int cmd_worker(const Args& args) {
         stop.stop();
     });
     Store(w.db_path, w.busy_timeout_ms);  // migrate and fail early on a bad path
-    Worker worker(w, make_solver_runner(bed_cache, threads));
+    Worker worker(w, make_solver_runner(bed_cache, threads, frame_interval_s));
     log_line(w.name, "working on " + w.db_path + " (bed cache " + bed_cache + ")");
     worker.run(stop);
     log_line(w.name, "stopped");

@@ -1,3 +1,4 @@
+#include <tuple>
 #include "openapi.h"
 
 #include "solver/version.h"
@@ -149,6 +150,20 @@ json openapi_document(bool auth) {
                           {{"200", {{"description", "PNG"}, {"content", {{"image/png", {{"schema", {{"type", "string"}, {"contentMediaType", "image/png"}}}}}}}}},
                            {"404", not_found}},
                           {id, path_id("n", "frame number from 0")})}};
+    for (const auto& [route, op, summary, type] :
+         {std::tuple{"/v1/runs/{id}/board.stl", "getBoardStl", "The board's closed mesh (binary STL, mm, body frame)", "model/stl"},
+          std::tuple{"/v1/runs/{id}/animation", "getAnimation", "The frames as an MP4 animation", "video/mp4"}})
+        paths[route] = {{"get", operation(op, summary,
+                                          {{"200", {{"description", type}, {"content", {{type, {{"schema", {{"type", "string"}, {"contentMediaType", type}}}}}}}}},
+                                           {"404", not_found}},
+                                          {id})}};
+    paths["/v1/studies/{id}/charts/{name}.png"] = {
+        {"get", operation("getStudyChart", "A chart of the study's runs: trajectory, lateral_force or attack_angle",
+                          {{"200", {{"description", "PNG"}, {"content", {{"image/png", {{"schema", {{"type", "string"}, {"contentMediaType", "image/png"}}}}}}}}},
+                           {"404", not_found},
+                           {"409", problem_response("No run of the study has succeeded yet")},
+                           {"503", problem_response("gnuplot is not installed")}},
+                          {id, {{"name", "name"}, {"in", "path"}, {"required", true}, {"schema", {{"type", "string"}, {"enum", {"trajectory", "lateral_force", "attack_angle"}}}}}})}};
     json submit_study = operation("submitStudy", "Queue several boards on one shared bed",
                                   {{"202", json_response("Queued; run ids in board order", ref("StudyAccepted"))},
                                    {"400", problem_response("Malformed JSON")},

@@ -48,4 +48,5 @@ add_library(snowdem_service STATIC
 )
 target_include_directories(snowdem_service PUBLIC ${SNOWDEM_SERVICE_DIR}/..)
 target_link_libraries(snowdem_service PUBLIC
+  snowdem_render
   snowdem_solver snowdem_schema nlohmann_json::nlohmann_json SQLite::SQLite3 PkgConfig::HTTPLIB Threads::Threads)

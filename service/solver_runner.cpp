@@ -1,5 +1,6 @@
 #include "solver_runner.h"
 
+#include "render/render.h"
 #include "schema/scenario_codec.h"
 #include "solver/board_run.h"
 #include "solver/errors.h"
@@ -12,6 +13,8 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <thread>
 
 namespace snowdem::service {
@@ -44,11 +47,38 @@ private:
 // Progress of a job: the bed phase takes the first fifth, the run the rest.
 constexpr double kBedShare = 0.2;
 
+std::string read_bytes(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+/// A scratch directory for one job's renders, removed when the job ends.
+class ScratchDir {
+public:
+    explicit ScratchDir(const std::string& tag)
+        : path_(std::filesystem::temp_directory_path() /
+                ("snowdem-job-" + tag + "-" + std::to_string(::getpid()) + "-" +
+                 std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id())))) {
+        std::filesystem::remove_all(path_);
+        std::filesystem::create_directories(path_);
+    }
+    ~ScratchDir() {
+        std::error_code ec;
+        std::filesystem::remove_all(path_, ec);
+    }
+    const std::filesystem::path& path() const { return path_; }
+
+private:
+    std::filesystem::path path_;
+};
+
 }  // namespace
 
-JobRunner make_solver_runner(const std::string& bed_cache_dir, int threads) {
+JobRunner make_solver_runner(const std::string& bed_cache_dir, int threads, double frame_interval_s) {
     std::filesystem::create_directories(bed_cache_dir);
-    return [bed_cache_dir, threads](const ClaimedJob& job, const JobControl& control) {
+    return [bed_cache_dir, threads, frame_interval_s](const ClaimedJob& job, const JobControl& control) {
         if (threads > 0) omp_set_num_threads(threads);  // this worker thread's parallel regions
         const auto decoded = schema::decode_study(nlohmann::json::parse(job.scenario_json));
         if (!decoded.ok())
@@ -75,10 +105,30 @@ JobRunner make_solver_runner(const std::string& bed_cache_dir, int threads) {
         run_observer.on_progress = [&](const solver::Progress& p) {
             return control.progress(kBedShare + (1.0 - kBedShare) * p.fraction, p.phase);
         };
-        // Frames (issue 4) attach here: set run_observer.frame_interval_s / on_frame and
-        // append the PNGs to results.frames; the store writes them with the results.
+        // Frames: PNGs every frame_interval_s rendered off-screen in this worker
+        // thread, kept as BLOBs with the results (one transaction: a retried run
+        // leaves no orphan files), plus the board's STL and an animation.
         RunResults results;
+        std::unique_ptr<ScratchDir> scratch;
+        std::unique_ptr<render::FrameWriter> frames;
+        if (frame_interval_s > 0) {
+            scratch = std::make_unique<ScratchDir>(std::to_string(job.run_id));
+            frames = std::make_unique<render::FrameWriter>(scratch->path());
+            run_observer.frame_interval_s = frame_interval_s;
+            run_observer.on_frame = [&](const solver::FrameView& v) { (*frames)(v); };
+        }
         results.record = solver::run_board(study, study.boards[0], bed, job.bed_index, run_observer);
+        if (frames) {
+            frames->finish();
+            for (const render::FrameRecord& f : frames->frames())
+                results.frames.push_back({f.index, f.t_s, read_bytes(f.path)});
+            const auto stl = scratch->path() / "board.stl";
+            render::write_board_stl(solver::BoardShape(study.boards[0]), stl);
+            results.files.push_back({"board.stl", "model/stl", read_bytes(stl)});
+            const auto mp4 = scratch->path() / "animation.mp4";
+            if (render::make_animation(frames->frames_dir(), mp4).written)
+                results.files.push_back({"animation.mp4", "video/mp4", read_bytes(mp4)});
+        }
         return results;
     };
 }

@@ -9,6 +9,7 @@ namespace snowdem::service {
 
 /// `bed_cache_dir` is created when missing. `threads` > 0 sets the OpenMP threads of
 /// each job (per worker thread); 0 leaves the OpenMP default.
-JobRunner make_solver_runner(const std::string& bed_cache_dir, int threads = 0);
+/// frame_interval_s: simulated seconds between rendered frames (0: no frames, STL or animation).
+JobRunner make_solver_runner(const std::string& bed_cache_dir, int threads = 0, double frame_interval_s = 0.05);
 
 }  // namespace snowdem::service

@@ -10,6 +10,7 @@ add_executable(service_tests
   store_test.cpp
   job_queue_test.cpp
   api_submit_test.cpp
+  api_renders_test.cpp
   api_query_test.cpp
   api_guard_test.cpp
   process_test.cpp
