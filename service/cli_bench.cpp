@@ -14,6 +14,7 @@
 #include <sys/resource.h>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -24,6 +25,12 @@ namespace {
 
 constexpr const char* kBenchUsage =
     "usage: snowdem bench [--particles N] [--steps S] [--threads T] [--bed-cache DIR] [--lammps-data FILE]\n";
+
+double cpu_seconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
 
 long touching_pairs(const solver::NeighborList& nl) {
     long n = 0;
@@ -75,20 +82,26 @@ int cmd_bench(const Args& argv) {
     solver::DemState s;
     s.particles = std::move(bed.particles);
     s.neighbors = solver::neighbor_list_from_contacts(s.particles.size(), bed.contacts);  // settled springs
+    std::vector<solver::ContactRecord>().swap(bed.contacts);  // the list holds them now
     solver::dem_initialize(cfg, s);
     for (int k = 0; k < 50; ++k) solver::dem_step(cfg, s);  // warm-up
     const long builds0 = s.neighbors.builds;
     const auto start = std::chrono::steady_clock::now();
+    const double cpu0 = cpu_seconds();
     for (long k = 0; k < steps; ++k) solver::dem_step(cfg, s);
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double cpu_s = cpu_seconds() - cpu0;
     const double rate = mobile * static_cast<double>(steps) / wall_s;
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
     const double peak_bytes = usage.ru_maxrss * 1024.0;
     std::printf("bed: %ld mobile + %ld fixed particles (tiled %s), dt %.3g s, skin %.3g m\n", mobile, total - mobile,
                 bed.key.c_str(), cfg.dt_s, cfg.skin_m);
-    std::printf("threads %ld, steps %ld, wall %.3f s, neighbour rebuilds %ld\n", threads, steps, wall_s,
-                s.neighbors.builds - builds0);
+    std::printf("threads %ld, steps %ld, wall %.3f s, cpu %.3f s, neighbour rebuilds %ld\n", threads, steps, wall_s,
+                cpu_s, s.neighbors.builds - builds0);
+    // on a shared machine the wall clock includes time others took: the rate
+    // per cpu-second shows what the code itself costs
+    std::printf("particle_steps_per_cpu_s=%.0f\n", mobile * static_cast<double>(steps) / cpu_s);
     std::printf("pairs in list per particle %.2f, contacts per particle %.2f\n",
                 static_cast<double>(s.neighbors.pairs()) / total, 2.0 * touching_pairs(s.neighbors) / total);
     std::printf("peak memory %.1f MiB, %.0f bytes per particle\n", peak_bytes / (1 << 20), peak_bytes / total);

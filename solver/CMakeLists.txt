@@ -8,6 +8,7 @@ add_library(snowdem_solver STATIC
   board_shape.cpp
   rigid_body.cpp
   dem_world.cpp
+  active_region.cpp
   snow_bed.cpp
   bed_checkpoint.cpp
   board_run.cpp

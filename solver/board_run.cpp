@@ -63,6 +63,7 @@ RunRecord run_board(const Study& study, const BoardDesign& board, const SnowBed&
     cfg.dt_s = choose_time_step(bed.snow, board, run);
     cfg.skin_m = run.skin_m > 0 ? run.skin_m : 0.1 * bed.snow.particle_diameter_m;
     cfg.speed_limit_m_s = run.speed_limit_m_s;
+    cfg.active_region.enabled = run.active_region;
 
     DemState s;
     s.particles = bed.particles;

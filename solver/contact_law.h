@@ -4,6 +4,8 @@
 // tangential spring history. Used for particle-particle and particle-board.
 #include <Eigen/Core>
 
+#include <cmath>
+
 namespace snowdem::solver {
 
 /// Coefficients of one kind of contact; make with make_contact_params().
@@ -83,6 +85,64 @@ struct ContactForce {
         spring_m = -(ft + eta_t * vt) / p.tangential_stiffness_N_m;
     }
     return {fn * n, ft, sliding};
+}
+
+/// The same law as contact_force(), written in plain doubles for the pair
+/// loop: the caller hands in the normal n (unit, towards i), the overlap, the
+/// contact-point relative velocity v_r and sqrt(m*); `spring_m` (3 doubles)
+/// is updated in place. Writes the tangential force to ft_N and returns the
+/// normal force magnitude F_n >= 0. Tested against contact_force() in
+/// tests/solver/contact_kernel_test.cpp (the reference implementation).
+[[gnu::always_inline]] inline double contact_force_fast(const double* n, double overlap_m, const double* vr,
+                                                        double sqrt_m, const ContactParams& p, double dt_s,
+                                                        double* spring_m, double* ft_N) {
+    const double vn = vr[0] * n[0] + vr[1] * n[1] + vr[2] * n[2];
+    const double vt0 = vr[0] - vn * n[0], vt1 = vr[1] - vn * n[1], vt2 = vr[2] - vn * n[2];
+    const double eta_n = p.normal_damping_per_sqrt_kg * sqrt_m;
+    const double eta_t = p.tangential_damping_per_sqrt_kg * sqrt_m;
+    // Voigt normal, no tension
+    double fn = p.normal_stiffness_N_m * overlap_m - eta_n * vn;
+    fn = fn > 0 ? fn : 0;
+    // Cundall-Strack: rotate xi into the tangent plane keeping its length
+    double s0 = spring_m[0], s1 = spring_m[1], s2 = spring_m[2];
+    const double xi_n = s0 * n[0] + s1 * n[1] + s2 * n[2];
+    if (xi_n != 0) {
+        const double len2_before = s0 * s0 + s1 * s1 + s2 * s2;
+        s0 -= xi_n * n[0];
+        s1 -= xi_n * n[1];
+        s2 -= xi_n * n[2];
+        const double len2_after = s0 * s0 + s1 * s1 + s2 * s2;
+        if (len2_after > 0) {
+            const double scale = std::sqrt(len2_before / len2_after);
+            s0 *= scale;
+            s1 *= scale;
+            s2 *= scale;
+        }
+    }
+    s0 += vt0 * dt_s;
+    s1 += vt1 * dt_s;
+    s2 += vt2 * dt_s;
+    // F_t = -k_t xi - eta_t v_t, capped at mu F_n
+    const double kt = p.tangential_stiffness_N_m;
+    double f0 = -kt * s0 - eta_t * vt0, f1 = -kt * s1 - eta_t * vt1, f2 = -kt * s2 - eta_t * vt2;
+    const double ft2 = f0 * f0 + f1 * f1 + f2 * f2;
+    const double cap = p.friction * fn;
+    if (ft2 > cap * cap) {
+        const double scale = cap / std::sqrt(ft2);
+        f0 *= scale;
+        f1 *= scale;
+        f2 *= scale;
+        s0 = -(f0 + eta_t * vt0) / kt;
+        s1 = -(f1 + eta_t * vt1) / kt;
+        s2 = -(f2 + eta_t * vt2) / kt;
+    }
+    spring_m[0] = s0;
+    spring_m[1] = s1;
+    spring_m[2] = s2;
+    ft_N[0] = f0;
+    ft_N[1] = f1;
+    ft_N[2] = f2;
+    return fn;
 }
 
 }  // namespace snowdem::solver

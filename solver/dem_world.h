@@ -16,6 +16,16 @@
 
 namespace snowdem::solver {
 
+/// The active region (issue 5): snow far from the board and with no moving
+/// neighbour sleeps (is not integrated; contacts among sleepers are skipped)
+/// and wakes when the board or a moving neighbour comes near.
+struct ActiveRegionParams {
+    bool enabled = false;
+    double board_margin_m = 0.15;   ///< particles within this of the board's box stay awake (m)
+    double wake_speed_m_s = 0.02;   ///< an awake particle moving faster keeps itself and its neighbours awake (m/s)
+    int update_every = 10;          ///< steps between updates of who sleeps
+};
+
 struct DemConfig {
     ContactParams particle;           ///< particle-particle law
     ContactParams board;              ///< particle-board law
@@ -25,6 +35,7 @@ struct DemConfig {
     double speed_limit_m_s = 30;      ///< faster is a numerical failure (m/s)
     double lost_below_z_m = -0.3;     ///< particles below this have left the slope (m)
     double background_damping_per_s = 0;  ///< v, omega decay as exp(-c t); settling only (1/s)
+    ActiveRegionParams active_region;     ///< sleeping of resting snow far from the board
 };
 
 /// The rigid board inside the DEM world.
@@ -41,6 +52,7 @@ struct BoardBody {
     std::vector<std::uint32_t> candidates;
     std::vector<double> spring_m;          ///< (candidates x 3)
     RigidBodyState at_list_build;
+    double particles_moved_at_build_m = 0; ///< particles' largest displacement from the list reference then (m)
     // during the force pass: the second half kick's expected v and L change,
     // so contacts see the board's velocity at the end of the step
     Eigen::Vector3d predicted_dv_m_s = Eigen::Vector3d::Zero();
@@ -54,8 +66,11 @@ struct DemState {
     double t_s = 0;
     long step = 0;
     std::vector<std::uint32_t> row_split;        ///< (threads + 1) rows per thread, balanced by pairs
-    std::vector<std::vector<double>> scratch;    ///< per extra thread: (n x 6) force + torque
+    std::vector<std::vector<double>> scratch;    ///< per extra thread: (n x 6) force + torque, zero between steps
     std::vector<double> force_old_N, torque_old_Nm;  ///< (n x 3) forces of the previous step
+    std::vector<double> inverse_mass_per_kg;     ///< (n) 1/m, 0 for fixed: m* = 1 / (w_i + w_j) without branches
+    std::vector<std::uint8_t> awake;             ///< (n) 1 = integrated; empty when the active region is off
+    long awake_count = 0;                        ///< awake mobile particles (all mobile when off)
 };
 
 /// Board-frame load torque at time t: the sum of the active segments (N m).

@@ -141,7 +141,10 @@ void rebuild_neighbor_list(const Particles& p, double skin_m, NeighborList& list
                 ++i;
             }
         next.neighbor.reserve(next.row_start[n]);
-        for (const Row& row : rows) next.neighbor.insert(next.neighbor.end(), row.neighbor.begin(), row.neighbor.end());
+        for (Row& row : rows) {
+            next.neighbor.insert(next.neighbor.end(), row.neighbor.begin(), row.neighbor.end());
+            std::vector<std::uint32_t>().swap(row.neighbor);  // peak memory: free as we go
+        }
     }
     next.spring_m.assign(3 * next.neighbor.size(), 0.0);
 
@@ -156,7 +159,10 @@ void rebuild_neighbor_list(const Particles& p, double skin_m, NeighborList& list
                 for (int d = 0; d < 3; ++d) next.spring_m[3 * b + d] = list.spring_m[3 * a + d];
         }
     }
-    next.reference_position_m = p.position_m;
+    // the old list is done with: free it before copying the reference positions
+    next.reference_position_m = std::move(list.reference_position_m);
+    list = NeighborList{};
+    next.reference_position_m.assign(p.position_m.begin(), p.position_m.end());
     list = std::move(next);
 }
 

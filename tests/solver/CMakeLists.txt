@@ -1,6 +1,7 @@
 add_executable(solver_tests
   test_scenes.cpp
   contact_law_test.cpp
+  contact_kernel_test.cpp
   impact_test.cpp
   rigid_body_test.cpp
   neighbor_list_test.cpp

@@ -1,0 +1,83 @@
+#include "active_region.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+
+namespace snowdem::solver {
+
+namespace {
+
+// Marks mobile particles inside the board's body-frame box grown by `margin`.
+void mark_near_board(const BoardBody& b, const Particles& p, double margin_m, std::vector<std::uint8_t>& active) {
+    const auto& d = b.shape.design();
+    const Eigen::Matrix3d rt = b.state.attitude.conjugate().toRotationMatrix();
+    const std::size_t n = p.size();
+#pragma omp parallel for schedule(static) if (n >= 4096)
+    for (std::size_t i = 0; i < n; ++i) {
+        if (p.flag[i] != kMobile) continue;
+        const Eigen::Vector3d rel =
+            rt * (Eigen::Map<const Eigen::Vector3d>(&p.position_m[3 * i]) - b.state.position_m);
+        const double reach = p.radius_m[i] + margin_m;
+        if (std::abs(rel.x()) > d.length_m / 2 + reach || std::abs(rel.y()) > d.width_m / 2 + reach) continue;
+        if (rel.z() < -d.thickness_m / 2 - reach || rel.z() > d.thickness_m / 2 + d.kick_height_m + reach) continue;
+        active[i] = 1;
+    }
+}
+
+// Grows the marked set by one neighbour-list hop (both directions of the half list).
+void dilate(const NeighborList& nl, const Particles& p, std::vector<std::uint8_t>& active) {
+    std::vector<std::uint8_t> grown = active;
+    const std::size_t n = p.size();
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::uint32_t k = nl.row_start[i]; k < nl.row_start[i + 1]; ++k) {
+            const std::uint32_t j = nl.neighbor[k];
+            if (active[i]) grown[j] = 1;
+            if (active[j]) grown[i] = 1;
+        }
+    for (std::size_t i = 0; i < n; ++i) active[i] = grown[i] && p.flag[i] == kMobile;
+}
+
+}  // namespace
+
+void update_active_region(const DemConfig& cfg, DemState& s) {
+    Particles& p = s.particles;
+    const std::size_t n = p.size();
+    const ActiveRegionParams& ar = cfg.active_region;
+    const bool first = s.awake.size() != n;
+    if (first) s.awake.assign(n, kAwake);
+    // seeds: near the board, or awake and moving (translation or surface speed)
+    std::vector<std::uint8_t> active(n, 0);
+    if (s.board) mark_near_board(*s.board, p, ar.board_margin_m, active);
+    const double wake2 = ar.wake_speed_m_s * ar.wake_speed_m_s;
+#pragma omp parallel for schedule(static) if (n >= 4096)
+    for (std::size_t i = 0; i < n; ++i) {
+        if (p.flag[i] != kMobile || s.awake[i] == kAsleep) continue;
+        const double* v = &p.velocity_m_s[3 * i];
+        const double* w = &p.angular_velocity_rad_s[3 * i];
+        const double r2 = p.radius_m[i] * p.radius_m[i];
+        const double v2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+        const double w2 = (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]) * r2;
+        if (v2 > wake2 || w2 > wake2) active[i] = 1;
+    }
+    // awake: the seeds and two neighbour hops around them, so a push reaches
+    // awake snow before the next update
+    dilate(s.neighbors, p, active);
+    dilate(s.neighbors, p, active);
+    long count = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!active[i]) {
+            if (s.awake[i] != kAsleep)
+                for (int d = 0; d < 3; ++d) p.velocity_m_s[3 * i + d] = p.angular_velocity_rad_s[3 * i + d] = 0;
+            s.awake[i] = kAsleep;
+            continue;
+        }
+        ++count;
+        // on the first update every particle is awake and integrated already
+        if (s.awake[i] == kAsleep) s.awake[i] = first ? kAwake : kWaking;
+    }
+    s.awake_count = count;
+}
+
+}  // namespace snowdem::solver

@@ -1,0 +1,24 @@
+#pragma once
+// The active region (issue 5): far from the board a settled bed is at rest.
+// Mobile particles that are neither near the board nor next to a moving
+// particle sleep: they are not integrated, and contacts between two sleepers
+// are skipped (their springs are kept as they are). A particle wakes when the
+// board's box grown by a margin reaches it, or when a neighbour moves faster
+// than the wake speed; it wakes at rest with its full contact forces (it is
+// not integrated on the step it wakes, its old force is replaced by the new).
+#include "dem_world.h"
+
+namespace snowdem::solver {
+
+/// Awake-state codes in DemState::awake.
+enum AwakeState : std::uint8_t {
+    kAsleep = 0,
+    kAwake = 1,
+    kWaking = 2,  ///< woke at the last update: gets forces this step, integrated from the next
+};
+
+/// Recomputes who sleeps from the board's position and the particles'
+/// speeds; particles that fall asleep stop (v = omega = 0).
+void update_active_region(const DemConfig& cfg, DemState& s);
+
+}  // namespace snowdem::solver
