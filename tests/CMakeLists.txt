@@ -1,8 +1,12 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-foreach(suite solver schema render service paper)
+foreach(suite solver schema render service paper hardening)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
     add_subdirectory(${suite})
   endif()
 endforeach()
+# libFuzzer targets (issue 6) live in fuzz/; built only with -DSNOWDEM_FUZZ=ON and clang.
+if(EXISTS ${PROJECT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/fuzz ${CMAKE_CURRENT_BINARY_DIR}/fuzz)
+endif()
