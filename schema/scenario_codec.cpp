@@ -77,7 +77,9 @@ public:
                 std::initializer_list<std::string_view> structural) {
         for (const auto& [key, value] : obj.items()) {
             const std::string p = child_pointer(ptr, key);
-            const auto field = std::find_if(table.begin(), table.end(), [&](const auto& f) { return f.rule.key == key; });
+            // a named copy: clang before 16 cannot capture a structured binding
+            const std::string& name = key;
+            const auto field = std::find_if(table.begin(), table.end(), [&](const auto& f) { return f.rule.key == name; });
             if (field != table.end()) {
                 leaf(value, p, *field, out);
             } else if (std::find(structural.begin(), structural.end(), key) == structural.end()) {
