@@ -57,18 +57,18 @@ TEST_F(KillFaultTest, WorkerKilledAtRandomPointsLosesNoRunAndRunsNoneTwice) {
     service::ServeOptions options = test_serve_options(db(), 0);  // the API only; work in child processes
     options.limits.max_attempts = 100;                             // kills must not exhaust the attempts
     start_server(options);
-    auto submit = [&] {
-        auto res = post_json("/v1/runs", tiny_run(0.3, "killed"));
+    auto submit = [&] {  // long_run(): seconds of wall time, so most kills land mid-run
+        auto res = post_json("/v1/runs", long_run());
         if (!res || res->status != 202) ADD_FAILURE() << "submission refused";
     };
-    for (int i = 0; i < 3; ++i) submit();
+    for (int i = 0; i < 2; ++i) submit();
 
     std::mt19937 rng = fault_rng();
     std::uniform_real_distribution<double> delay(0.05, kMaxKillDelayS);
     const int trials = fault_trials(10);
     int survived = 0;
     for (int trial = 0; trial < trials; ++trial) {
-        if (count_rows(db(), "runs", "status != 'succeeded'") == 0) submit();  // keep work to kill
+        if (count_rows(db(), "runs", "status != 'succeeded'") < 2) submit();  // keep work to kill
         const std::string name = "victim-" + std::to_string(trial);
         Child victim(fast_worker_args(db(), name, kLeaseS));
         sleep_s(delay(rng));
