@@ -41,7 +41,7 @@ run_body() {  # NAME DURATION_S: a tiny bed, a job of about a second
 post_run() { curl -fsS -X POST "$base/v1/runs" -H 'Content-Type: application/json' -d "$(run_body "$1" "$2")" | sed -n 's/^  "id": \([0-9]*\),*$/\1/p' | head -n1; }
 status_of() { curl -fsS "$base/v1/runs/$1" | sed -n 's/^  "status": "\([a-z]*\)",*$/\1/p'; }
 succeeded() { curl -fsS "$base/metrics" | sed -n 's/^snowdem_jobs{status="succeeded"} //p'; }
-rss_kib() { sed -n 's/^VmRSS: *\([0-9]*\) kB/\1/p' "/proc/$server/status"; }
+rss_kib() { sed -n "s/^VmRSS:[[:space:]]*\([0-9]*\) kB/\1/p" "/proc/$server/status"; }
 
 done_id="$(post_run finished 0.2)"
 for _ in $(seq 600); do
