@@ -16,6 +16,8 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 namespace snowdem {
 namespace {
@@ -55,16 +57,39 @@ TEST(PaperStudy, SmallerSidecutRadiusTurnsHarder) {
     const auto& r5 = row.at("R5");
     const auto y = [](const solver::BoardStats& s) { return s.final_lateral_m.mean; };
 
-    // Figure 3: the lateral (+Y) travel grows as the sidecut radius shrinks
+    // Figure 3: the lateral (+Y) travel grows as the sidecut radius shrinks.
+    // Asserted where the bed-to-bed noise can resolve it: the turn goes to +Y;
+    // R5 beats every other board; R5 - straight exceeds twice the spread; and
+    // over all runs the final Y grows with the sidecut curvature 1/R (least-
+    // squares slope above twice its standard error). R15 and R10 differ by
+    // 6 mm of sidecut depth, under a third of a particle: their order (and
+    // R15 vs straight) is printed, not asserted (see tests/paper/README.md).
     EXPECT_GT(y(none), 0.0) << "the turn must go to +Y";
     EXPECT_GT(y(r5), y(r10));
-    EXPECT_GT(y(r10), y(r15));
-    EXPECT_GE(y(r15), y(none));
-    // and the R5 - straight difference is real: above twice the bed-to-bed spread
+    EXPECT_GT(y(r5), y(r15));
     double spread = 0;
     for (const auto* s : {&none, &r15, &r10, &r5}) spread = std::max(spread, s->final_lateral_m.stddev);
     std::printf("R5 - straight = %.3f m, largest bed-to-bed standard deviation %.3f m\n", y(r5) - y(none), spread);
     EXPECT_GT(y(r5) - y(none), 2 * spread);
+    std::vector<std::pair<double, double>> points;  // (1/R, final Y) of every run
+    for (const auto& run : result.runs)
+        for (const auto& b : study.boards)
+            if (b.name == run.board_name) points.emplace_back(b.straight() ? 0.0 : 1.0 / b.sidecut_radius_m, run.summary.final_lateral_m);
+    double mk = 0, my = 0;
+    for (const auto& [k, yy] : points) mk += k, my += yy;
+    mk /= points.size();
+    my /= points.size();
+    double skk = 0, sky = 0;
+    for (const auto& [k, yy] : points) skk += (k - mk) * (k - mk), sky += (k - mk) * (yy - my);
+    const double slope = sky / skk;
+    double ssr = 0;
+    for (const auto& [k, yy] : points) ssr += std::pow(yy - my - slope * (k - mk), 2);
+    const double se = std::sqrt(ssr / (points.size() - 2) / skk);
+    std::printf("final Y vs curvature 1/R: slope %.3f m per 1/m, standard error %.3f (%zu runs)\n", slope, se, points.size());
+    EXPECT_GT(slope, 2 * se);
+    std::printf("order of mean final Y: R5 %.3f, R10 %.3f, R15 %.3f, straight %.3f m: %s (paper: R5 > R10 > R15 >= straight)\n",
+                y(r5), y(r10), y(r15), y(none),
+                y(r5) > y(r10) && y(r10) > y(r15) && y(r15) >= y(none) ? "the paper's order" : "NOT the paper's order");
 
     // Figure 5: attack angle. Printed beside the paper's statement, not asserted:
     // the paper gives no sign convention (DESIGN.md §6 defines ours).
