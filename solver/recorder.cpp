@@ -1,7 +1,5 @@
 #include "recorder.h"
 
-#include <Eigen/SVD>
-
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -82,28 +80,34 @@ std::vector<AverageBin> bin_averages(const std::vector<Sample>& samples, double 
     return bins;
 }
 
-double fit_circle_radius(const std::vector<Eigen::Vector2d>& pts) {
-    if (pts.size() < 3) return std::numeric_limits<double>::infinity();
-    // Kasa: minimise sum (x^2 + y^2 + D x + E y + F)^2, centred for conditioning
-    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-    for (const auto& p : pts) mean += p;
-    mean /= static_cast<double>(pts.size());
-    Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
-    for (const auto& p0 : pts) {
-        const Eigen::Vector2d p = p0 - mean;
-        const Eigen::Vector3d row(p.x(), p.y(), 1.0);
-        a += row * row.transpose();
-        rhs -= row * p.squaredNorm();
+double mean_path_curvature(const std::vector<PathPoint>& path) {
+    if (path.size() < 3) return 0;
+    // arc length s and unwrapped heading psi along the path
+    std::vector<double> s(path.size(), 0.0), psi(path.size(), 0.0);
+    psi[0] = std::atan2(path[0].velocity_m_s.y(), path[0].velocity_m_s.x());
+    for (std::size_t k = 1; k < path.size(); ++k) {
+        s[k] = s[k - 1] + (path[k].position_m - path[k - 1].position_m).norm();
+        const double h = std::atan2(path[k].velocity_m_s.y(), path[k].velocity_m_s.x());
+        psi[k] = psi[k - 1] + wrap_angle(h - psi[k - 1]);
     }
-    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(a);
-    const auto sv = svd.singularValues();
-    if (!(sv[2] > 1e-12 * sv[0])) return std::numeric_limits<double>::infinity();  // collinear: no circle
-    const Eigen::Vector3d sol = a.ldlt().solve(rhs);
-    const double cx = -sol[0] / 2, cy = -sol[1] / 2;
-    const double r2 = cx * cx + cy * cy - sol[2];
-    if (!(r2 > 0) || !std::isfinite(r2) || r2 > 1e8) return std::numeric_limits<double>::infinity();
-    return std::sqrt(r2);
+    // least-squares slope d psi / d s
+    const double n = static_cast<double>(path.size());
+    double s_mean = 0, psi_mean = 0;
+    for (std::size_t k = 0; k < path.size(); ++k) s_mean += s[k], psi_mean += psi[k];
+    s_mean /= n;
+    psi_mean /= n;
+    double sxx = 0, sxy = 0;
+    for (std::size_t k = 0; k < path.size(); ++k) {
+        sxx += (s[k] - s_mean) * (s[k] - s_mean);
+        sxy += (s[k] - s_mean) * (psi[k] - psi_mean);
+    }
+    return sxx > 0 ? sxy / sxx : 0;
+}
+
+double turn_radius_from_curvature(double curvature_1_m) {
+    constexpr double kStraight_1_m = 1e-3;  // below this (R > 1 km) the path counts as straight
+    if (!(std::abs(curvature_1_m) >= kStraight_1_m)) return std::numeric_limits<double>::infinity();
+    return 1.0 / curvature_1_m;
 }
 
 RunSummary summarize(const std::vector<Sample>& samples, const std::vector<AverageBin>& averages, const RunParams& run,
@@ -116,12 +120,13 @@ RunSummary summarize(const std::vector<Sample>& samples, const std::vector<Avera
     for (const AverageBin& b : averages)
         if (b.samples) sum.max_abs_force_Y_N = std::max(sum.max_abs_force_Y_N, std::abs(b.snow_force_N.y()));
     const Eigen::Quaterniond to_slope = slope_to_global(slope_angle_rad).conjugate();
-    std::vector<Eigen::Vector2d> path;
+    std::vector<PathPoint> path;
     double attack = 0, edge = 0, sink = 0;
     for (const Sample& s : samples) {
         if (s.t_s < run.steering_end_s) continue;
         const Vector3d p = to_slope * s.position_m;
-        path.emplace_back(p.x(), p.y());
+        const Vector3d v = to_slope * s.velocity_m_s;
+        path.push_back({p.head<2>(), v.head<2>()});
         attack += s.attack_angle_rad;
         edge += s.edge_angle_rad;
         sink += surface_height_m - (p.z() - thickness_m / 2);
@@ -132,7 +137,7 @@ RunSummary summarize(const std::vector<Sample>& samples, const std::vector<Avera
         sum.mean_edge_angle_rad = edge * inv;
         sum.sink_m = sink * inv;
     }
-    sum.turn_radius_m = fit_circle_radius(path);
+    sum.turn_radius_m = turn_radius_from_curvature(mean_path_curvature(path));
     sum.skid = std::abs(sum.mean_attack_angle_rad) > run.skid_threshold_deg * std::numbers::pi / 180;
     return sum;
 }

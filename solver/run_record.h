@@ -43,7 +43,7 @@ struct RunSummary {
     double mean_attack_angle_rad = 0;  ///< over t >= steering_end_s
     double mean_edge_angle_rad = 0;    ///< over t >= steering_end_s
     double sink_m = 0;              ///< mean depth of the base below the initial surface, t >= steering_end_s (m)
-    double turn_radius_m = 0;       ///< least-squares circle of the X-Y path, t >= steering_end_s; inf if straight
+    double turn_radius_m = 0;       ///< 1 / mean path curvature, t >= steering_end_s (+ toward +Y); inf if straight
     bool skid = false;              ///< |mean attack angle| > skid threshold
     bool left_slope = false;
     double left_slope_t_s = 0;

@@ -59,15 +59,48 @@ TEST(Recorder, AveragesBinByWindow) {
     EXPECT_EQ(bins[2].samples, 1);
 }
 
-TEST(Recorder, CircleFitRecoversTheRadius) {
-    std::vector<Eigen::Vector2d> pts;
-    for (int k = 0; k < 50; ++k) {
-        const double a = 0.3 * k / 50.0;
-        pts.emplace_back(3.0 + 7.0 * std::sin(a), -2.0 + 7.0 * (1 - std::cos(a)));
+// Points along an arc of signed radius r (m, + turning toward +y) from the
+// origin, heading +x, over the arc length length_m.
+std::vector<solver::PathPoint> arc(double r_m, double length_m, double speed_m_s = 1.3) {
+    std::vector<solver::PathPoint> path;
+    for (int k = 0; k <= 80; ++k) {
+        const double s = length_m * k / 80.0, a = s / r_m;
+        path.push_back({Eigen::Vector2d(r_m * std::sin(a), r_m * (1 - std::cos(a))),
+                        speed_m_s * Eigen::Vector2d(std::cos(a), std::sin(a))});
     }
-    EXPECT_NEAR(solver::fit_circle_radius(pts), 7.0, 1e-9);
-    std::vector<Eigen::Vector2d> line = {{0, 0}, {1, 0}, {2, 0}, {3, 0}};
-    EXPECT_TRUE(std::isinf(solver::fit_circle_radius(line)));
+    return path;
+}
+
+TEST(Recorder, PathCurvatureRecoversASignedTurnRadius) {
+    // arc length is summed over chords: relative error (ds / r)^2 / 24, 2e-7 here
+    EXPECT_NEAR(solver::turn_radius_from_curvature(solver::mean_path_curvature(arc(7.0, 1.2))), 7.0, 1e-5);
+    EXPECT_NEAR(solver::turn_radius_from_curvature(solver::mean_path_curvature(arc(-12.0, 1.2))), -12.0, 1e-5);
+}
+
+TEST(Recorder, AStraightOrTooShortPathHasAnInfiniteTurnRadius) {
+    std::vector<solver::PathPoint> line;
+    for (int k = 0; k < 10; ++k) line.push_back({Eigen::Vector2d(0.1 * k, 0.05 * k), Eigen::Vector2d(1.0, 0.5)});
+    EXPECT_TRUE(std::isinf(solver::turn_radius_from_curvature(solver::mean_path_curvature(line))));
+    line.resize(2);
+    EXPECT_EQ(solver::mean_path_curvature(line), 0.0);
+}
+
+TEST(Recorder, AnSCurveTurnsOnAverageByItsNetCurvature) {
+    // +5 m for 0.6 m, then -5 m for 0.6 m: the heading rises and falls back;
+    // a circle through the positions would report a tight turn, the mean
+    // curvature is near zero (the S-curve is symmetric about its midpoint)
+    auto path = arc(5.0, 0.6);
+    const auto& end = path.back();
+    const double a = 0.6 / 5.0;
+    for (int k = 1; k <= 80; ++k) {
+        const double s = 0.6 * k / 80.0, b = a - s / 5.0;
+        // centre of the second arc lies on the -y side of the path at its join
+        const Eigen::Vector2d centre = end.position_m + 5.0 * Eigen::Vector2d(std::sin(a), -std::cos(a));
+        path.push_back({centre + 5.0 * Eigen::Vector2d(-std::sin(b), std::cos(b)),
+                        1.3 * Eigen::Vector2d(std::cos(b), std::sin(b))});
+    }
+    const double curvature_1_m = solver::mean_path_curvature(path);
+    EXPECT_LT(std::abs(curvature_1_m), 0.02 * (1 / 5.0)) << curvature_1_m;
 }
 
 }  // namespace
