@@ -2,9 +2,19 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 namespace snowdem::service {
+namespace {
+
+std::string format_number(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", v);
+    return text;
+}
+
+}  // namespace
 
 CliArgs::CliArgs(const std::vector<std::string>& args, const std::set<std::string>& options,
                  const std::set<std::string>& flags) {
@@ -59,7 +69,7 @@ double CliArgs::get_double(const std::string& name, double fallback, double lo, 
     errno = 0;
     const double v = std::strtod(it->second.c_str(), &end);
     if (errno || end == it->second.c_str() || *end || !std::isfinite(v) || v < lo || v > hi)
-        throw UsageError("--" + name + " must be a number in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+        throw UsageError("--" + name + " must be a number in [" + format_number(lo) + ", " + format_number(hi) +
                          "], got '" + it->second + "'");
     return v;
 }

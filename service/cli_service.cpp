@@ -1,6 +1,6 @@
 // `snowdem serve` and `snowdem worker`.
 #include "auth.h"
-#include "cli_flags.h"
+#include "cli_args.h"
 #include "commands.h"
 #include "log.h"
 #include "service_app.h"
@@ -23,31 +23,38 @@ namespace snowdem::service {
 namespace {
 
 /// --bed-cache, else $SNOWDEM_BED_CACHE, else ./bed-cache: the same cache as `snowdem run`.
-std::string bed_cache_for(const CliFlags& f) {
-    if (auto d = f.get("--bed-cache")) return *d;
+std::string bed_cache_for(const CliArgs& f) {
+    if (f.has("bed-cache")) return f.get("bed-cache", "");
     const char* env = std::getenv("SNOWDEM_BED_CACHE");
     return env && *env ? env : "bed-cache";
 }
 
 /// Solver threads of one job: --threads, else the cores shared among the workers.
-int solver_threads(const CliFlags& f, int workers) {
+int solver_threads(const CliArgs& f, int workers) {
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    return f.int_or("--threads", std::max(1, cores / std::max(1, workers)), 1, 1024);
+    return static_cast<int>(f.get_long("threads", std::max(1, cores / std::max(1, workers)), 1, 1024));
 }
 
-void read_worker_flags(const CliFlags& f, WorkerOptions& w) {
-    w.lease_s = f.number_or("--lease-s", w.lease_s, 0.5, 3600);
-    w.renew_interval_s = f.number_or("--renew-s", std::min(w.renew_interval_s, w.lease_s / 3), 0.05, 3600);
-    w.poll_interval_s = f.number_or("--poll-s", w.poll_interval_s, 0.01, 60);
+void read_worker_flags(const CliArgs& f, WorkerOptions& w) {
+    w.lease_s = f.get_double("lease-s", w.lease_s, 0.5, 3600);
+    w.renew_interval_s = f.get_double("renew-s", std::min(w.renew_interval_s, w.lease_s / 3), 0.05, 3600);
+    w.poll_interval_s = f.get_double("poll-s", w.poll_interval_s, 0.01, 60);
     if (w.renew_interval_s >= w.lease_s)
-        throw std::invalid_argument("--renew-s must be shorter than --lease-s");
+        throw UsageError("--renew-s must be shorter than --lease-s");
 }
 
-const std::set<std::string> kWorkerFlags = {"--db", "--bed-cache", "--lease-s", "--renew-s", "--poll-s", "--threads",
-                                            "--frame-interval-s"};
+const std::set<std::string> kWorkerOptions = {"db", "bed-cache", "lease-s", "renew-s", "poll-s", "threads",
+                                              "frame-interval-s"};
+
+/// The service commands take options only.
+CliArgs parse_options(const Args& args, const std::set<std::string>& options) {
+    CliArgs f(args, options, {});
+    if (!f.positionals().empty()) throw UsageError("unexpected argument '" + f.positionals().front() + "'");
+    return f;
+}
 
 /// Simulated seconds between stored frames (0: none), DESIGN.md §9.
-double frame_interval(const CliFlags& f) { return f.number_or("--frame-interval-s", 0.05, 0, 1000); }
+double frame_interval(const CliArgs& f) { return f.get_double("frame-interval-s", 0.05, 0, 1000); }
 
 int usage_error(const char* command, const std::exception& e) {
     std::fprintf(stderr, "snowdem %s: %s\n", command, e.what());
@@ -62,19 +69,19 @@ int cmd_serve(const Args& args) {
     int threads = 1;
     double frame_interval_s = 0.05;
     try {
-        std::set<std::string> valued = kWorkerFlags;
-        valued.insert({"--listen", "--workers", "--token-file", "--max-queued", "--http-threads", "--max-particles",
-                       "--max-duration-s", "--max-attempts"});
-        const CliFlags f(args, valued);
-        parse_listen(f.get_or("--listen", "127.0.0.1:8080"), &o.host, &o.port);
-        o.db_path = f.get_or("--db", "snowdem.db");
-        o.workers = f.int_or("--workers", 1, 0, 64);
-        if (auto t = f.get("--token-file")) o.token = read_token_file(*t);
-        o.limits.max_queued = f.int_or("--max-queued", static_cast<int>(o.limits.max_queued), 1, 1'000'000);
-        o.limits.max_particles = f.int_or("--max-particles", static_cast<int>(o.limits.max_particles), 1, 100'000'000);
-        o.limits.max_duration_s = f.number_or("--max-duration-s", o.limits.max_duration_s, 0.001, 3600);
-        o.limits.max_attempts = f.int_or("--max-attempts", o.limits.max_attempts, 1, 100);
-        o.http_threads = f.int_or("--http-threads", o.http_threads, 1, 256);
+        std::set<std::string> options = kWorkerOptions;
+        options.insert({"listen", "workers", "token-file", "max-queued", "http-threads", "max-particles",
+                        "max-duration-s", "max-attempts"});
+        const CliArgs f = parse_options(args, options);
+        parse_listen(f.get("listen", "127.0.0.1:8080"), &o.host, &o.port);
+        o.db_path = f.get("db", "snowdem.db");
+        o.workers = static_cast<int>(f.get_long("workers", 1, 0, 64));
+        if (f.has("token-file")) o.token = read_token_file(f.get("token-file", ""));
+        o.limits.max_queued = f.get_long("max-queued", static_cast<long>(o.limits.max_queued), 1, 1'000'000);
+        o.limits.max_particles = f.get_long("max-particles", static_cast<long>(o.limits.max_particles), 1, 100'000'000);
+        o.limits.max_duration_s = f.get_double("max-duration-s", o.limits.max_duration_s, 0.001, 3600);
+        o.limits.max_attempts = static_cast<int>(f.get_long("max-attempts", o.limits.max_attempts, 1, 100));
+        o.http_threads = static_cast<int>(f.get_long("http-threads", o.http_threads, 1, 256));
         read_worker_flags(f, o.worker);
         bed_cache = bed_cache_for(f);
         threads = solver_threads(f, o.workers);
@@ -118,13 +125,13 @@ int cmd_worker(const Args& args) {
     int threads = 1;
     double frame_interval_s = 0.05;
     try {
-        std::set<std::string> valued = kWorkerFlags;
-        valued.insert("--id");
-        const CliFlags f(args, valued);
-        w.db_path = f.get_or("--db", "snowdem.db");
+        std::set<std::string> options = kWorkerOptions;
+        options.insert("id");
+        const CliArgs f = parse_options(args, options);
+        w.db_path = f.get("db", "snowdem.db");
         char host[256] = "host";
         gethostname(host, sizeof host - 1);
-        w.name = f.get_or("--id", std::string("worker-") + host + "-" + std::to_string(getpid()));
+        w.name = f.get("id", std::string("worker-") + host + "-" + std::to_string(getpid()));
         read_worker_flags(f, w);
         bed_cache = bed_cache_for(f);
         threads = solver_threads(f, 1);

@@ -43,7 +43,6 @@ add_library(snowdem_service STATIC
   ${SNOWDEM_SERVICE_DIR}/http_server.cpp
   ${SNOWDEM_SERVICE_DIR}/service_app.cpp
   ${SNOWDEM_SERVICE_DIR}/signals.cpp
-  ${SNOWDEM_SERVICE_DIR}/cli_flags.cpp
   ${SNOWDEM_SERVICE_DIR}/cli_service.cpp
 )
 target_include_directories(snowdem_service PUBLIC ${SNOWDEM_SERVICE_DIR}/..)
