@@ -39,6 +39,17 @@ long touching_pairs(const solver::NeighborList& nl) {
     return n;
 }
 
+// FNV-1a of the particles' positions and velocities: two runs (or two
+// versions of the code) with the same thread count must print the same.
+std::uint64_t state_checksum(const solver::Particles& p) {
+    std::uint64_t h = 1469598103934665603ull;
+    for (const auto* a : {&p.position_m, &p.velocity_m_s, &p.angular_velocity_rad_s}) {
+        const auto* bytes = reinterpret_cast<const unsigned char*>(a->data());
+        for (std::size_t k = 0; k < a->size() * sizeof(double); ++k) h = (h ^ bytes[k]) * 1099511628211ull;
+    }
+    return h;
+}
+
 }  // namespace
 
 int cmd_bench(const Args& argv) {
@@ -105,6 +116,7 @@ int cmd_bench(const Args& argv) {
     std::printf("pairs in list per particle %.2f, contacts per particle %.2f\n",
                 static_cast<double>(s.neighbors.pairs()) / total, 2.0 * touching_pairs(s.neighbors) / total);
     std::printf("peak memory %.1f MiB, %.0f bytes per particle\n", peak_bytes / (1 << 20), peak_bytes / total);
+    std::printf("state checksum %016llx\n", static_cast<unsigned long long>(state_checksum(s.particles)));
     std::printf("particle_steps_per_s=%.0f\n", rate);
     return 0;
 }

@@ -7,6 +7,7 @@ add_library(snowdem_solver STATIC
   neighbor_list.cpp
   board_shape.cpp
   rigid_body.cpp
+  pair_forces.cpp
   dem_world.cpp
   active_region.cpp
   snow_bed.cpp
@@ -18,3 +19,10 @@ add_library(snowdem_solver STATIC
 )
 target_include_directories(snowdem_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(snowdem_solver PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+# sqrt without errno: the same IEEE results, but the pair loop's sqrt and
+# division can vectorise (errno made each sqrt a branch and a call)
+target_compile_options(snowdem_solver PRIVATE -fno-math-errno)
+# the batched contact law computes both sides of its branches and selects: no
+# FP traps assumed, so GCC may do that (values are unchanged: no reassociation,
+# no contraction; tests/solver/pair_forces_test.cpp checks bit equality)
+set_source_files_properties(pair_forces.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")

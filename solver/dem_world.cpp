@@ -2,6 +2,7 @@
 
 #include "active_region.h"
 #include "errors.h"
+#include "pair_forces.h"
 
 #include <omp.h>
 
@@ -198,83 +199,8 @@ void update_neighbors(const DemConfig& cfg, DemState& s, bool force, double move
 
 // ---- phase: forces ----------------------------------------------------------
 
-// Pair forces of rows [begin, end) added into f (n x 3) and tq (n x 3):
-// the contact law of contact_force_fast() on plain doubles. Pairs of two
-// sleeping particles are skipped and keep their springs (nothing moved).
-void pair_forces(const DemConfig& cfg, DemState& s, std::uint32_t begin, std::uint32_t end, double* f, double* tq) {
-    const Particles& p = s.particles;
-    NeighborList& nl = s.neighbors;
-    const ContactParams& law = cfg.particle;
-    const double dt = cfg.dt_s;
-    const double* x = p.position_m.data();
-    const double* v = p.velocity_m_s.data();
-    const double* w = p.angular_velocity_rad_s.data();
-    const double* rad = p.radius_m.data();
-    const double* inv_m = s.inverse_mass_per_kg.data();
-    const std::uint8_t* flag = p.flag.data();
-    const std::uint8_t* awake = s.awake.empty() ? nullptr : s.awake.data();
-    const std::uint32_t* row = nl.row_start.data();
-    const std::uint32_t* nb = nl.neighbor.data();
-    double* spring_all = nl.spring_m.data();
-    const bool rolling = law.rolling_friction > 0;
-    for (std::uint32_t i = begin; i < end; ++i) {
-        if (flag[i] == kLost) continue;
-        const bool check_awake = awake && !awake[i];
-        const double xi0 = x[3 * i], xi1 = x[3 * i + 1], xi2 = x[3 * i + 2];
-        const double vi0 = v[3 * i], vi1 = v[3 * i + 1], vi2 = v[3 * i + 2];
-        const double wi0 = w[3 * i], wi1 = w[3 * i + 1], wi2 = w[3 * i + 2];
-        const double ri = rad[i], inv_mi = inv_m[i];
-        double fi0 = 0, fi1 = 0, fi2 = 0, ti0 = 0, ti1 = 0, ti2 = 0;
-        for (std::uint32_t k = row[i]; k < row[i + 1]; ++k) {
-            const std::uint32_t j = nb[k];
-            if (check_awake && !awake[j]) continue;
-            double* spring = spring_all + 3 * k;
-            const double dx0 = xi0 - x[3 * j], dx1 = xi1 - x[3 * j + 1], dx2 = xi2 - x[3 * j + 2];
-            const double rj = rad[j];
-            const double dist2 = dx0 * dx0 + dx1 * dx1 + dx2 * dx2;
-            const double rsum = ri + rj;
-            if (dist2 >= rsum * rsum || flag[j] == kLost) {
-                spring[0] = spring[1] = spring[2] = 0;
-                continue;
-            }
-            const double dist = std::sqrt(dist2);
-            const double inv_dist = 1.0 / dist;
-            const double n[3] = {dx0 * inv_dist, dx1 * inv_dist, dx2 * inv_dist};
-            // contact-point velocities: v_i + w_i x (-r_i n) minus v_j + w_j x (r_j n)
-            const double s0 = ri * wi0 + rj * w[3 * j], s1 = ri * wi1 + rj * w[3 * j + 1],
-                         s2 = ri * wi2 + rj * w[3 * j + 2];
-            const double vr[3] = {vi0 - v[3 * j] - (s1 * n[2] - s2 * n[1]),
-                                  vi1 - v[3 * j + 1] - (s2 * n[0] - s0 * n[2]),
-                                  vi2 - v[3 * j + 2] - (s0 * n[1] - s1 * n[0])};
-            // m* = m_i m_j / (m_i + m_j) = 1 / (w_i + w_j), with w = 0 for a fixed sphere
-            const double sqrt_m = 1.0 / std::sqrt(inv_mi + inv_m[j]);
-            double ft[3];
-            const double fn = contact_force_fast(n, rsum - dist, vr, sqrt_m, law, dt, spring, ft);
-            const double f0 = fn * n[0] + ft[0], f1 = fn * n[1] + ft[1], f2 = fn * n[2] + ft[2];
-            // torque on each sphere from the tangential force at its contact point: -r (n x F_t)
-            const double c0 = n[1] * ft[2] - n[2] * ft[1], c1 = n[2] * ft[0] - n[0] * ft[2],
-                         c2 = n[0] * ft[1] - n[1] * ft[0];
-            double tqi0 = -ri * c0, tqi1 = -ri * c1, tqi2 = -ri * c2;
-            double tqj0 = -rj * c0, tqj1 = -rj * c1, tqj2 = -rj * c2;
-            if (rolling) {
-                const double r0 = wi0 - w[3 * j], r1 = wi1 - w[3 * j + 1], r2 = wi2 - w[3 * j + 2];
-                const double w_len = std::sqrt(r0 * r0 + r1 * r1 + r2 * r2);
-                if (w_len > 0) {
-                    const double c = law.rolling_friction * (ri * rj / rsum) * fn / w_len;
-                    tqi0 -= c * r0, tqi1 -= c * r1, tqi2 -= c * r2;
-                    tqj0 += c * r0, tqj1 += c * r1, tqj2 += c * r2;
-                }
-            }
-            fi0 += f0, fi1 += f1, fi2 += f2;
-            ti0 += tqi0, ti1 += tqi1, ti2 += tqi2;
-            f[3 * j] -= f0, f[3 * j + 1] -= f1, f[3 * j + 2] -= f2;
-            tq[3 * j] += tqj0, tq[3 * j + 1] += tqj1, tq[3 * j + 2] += tqj2;
-        }
-        f[3 * i] += fi0, f[3 * i + 1] += fi1, f[3 * i + 2] += fi2;
-        tq[3 * i] += ti0, tq[3 * i + 1] += ti1, tq[3 * i + 2] += ti2;
-    }
-}
-
+// The board's contacts: its total force and torque, and each candidate's
+// share in b.particle_load (added by the particle's owner thread).
 void board_forces(const DemConfig& cfg, DemState& s) {
     BoardBody& b = *s.board;
     Particles& p = s.particles;
@@ -287,6 +213,7 @@ void board_forces(const DemConfig& cfg, DemState& s) {
     b.snow_force_N.setZero();
     b.snow_torque_Nm.setZero();
     b.contacts = 0;
+    b.particle_load.assign(6 * b.candidates.size(), 0.0);
     for (std::size_t k = 0; k < b.candidates.size(); ++k) {
         const std::uint32_t i = b.candidates[k];
         V3Map spring(&b.spring_m[3 * k]);
@@ -317,89 +244,103 @@ void board_forces(const DemConfig& cfg, DemState& s) {
         spring = xi_spring;
         const Vector3d force = cf.normal_N + cf.tangential_N;
         if (p.flag[i] == kMobile) {
-            V3Map(&p.force_N[3 * i]) += force;
-            V3Map(&p.torque_Nm[3 * i]) += (-ri * g.normal).cross(cf.tangential_N);
+            V3Map(&b.particle_load[6 * k]) = force;
+            V3Map(&b.particle_load[6 * k + 3]) = (-ri * g.normal).cross(cf.tangential_N);
         }
         b.snow_force_N -= force;
         b.snow_torque_Nm += arm.cross(-force);
     }
 }
 
-// Thread t's force target: thread 0 writes the particle arrays, the others
-// their own scratch (n x 6), kept at zero between steps.
-void thread_targets(DemState& s, int t, double*& f, double*& tq) {
-    f = s.particles.force_N.data();
-    tq = s.particles.torque_Nm.data();
-    if (t > 0) {
-        f = s.scratch[t - 1].data();
-        tq = f + 3 * s.particles.size();
+// Adds to the particles [lo, hi) (one thread's block) the forces other
+// threads left for them, in thread order, then the board's (DESIGN.md §4:
+// a fixed summation order, so a rerun is bit-identical for a thread count).
+void collect_forces(DemState& s, int t, std::uint32_t lo, std::uint32_t hi) {
+    double* f = s.particles.force_N.data();
+    double* tq = s.particles.torque_Nm.data();
+    for (int u = 0; u < t; ++u)
+        for (const BoundaryForce& r : s.boundary[u]) {
+            if (r.j < lo || r.j >= hi) continue;
+            for (int d = 0; d < 3; ++d) {
+                f[3 * r.j + d] += r.force_N[d];
+                tq[3 * r.j + d] += r.torque_Nm[d];
+            }
+        }
+    if (!s.board) return;
+    const BoardBody& b = *s.board;
+    const auto first = std::lower_bound(b.candidates.begin(), b.candidates.end(), lo);
+    for (std::size_t k = first - b.candidates.begin(); k < b.candidates.size() && b.candidates[k] < hi; ++k) {
+        const std::uint32_t i = b.candidates[k];
+        for (int d = 0; d < 3; ++d) {
+            f[3 * i + d] += b.particle_load[6 * k + d];
+            tq[3 * i + d] += b.particle_load[6 * k + 3 + d];
+        }
     }
 }
 
-void ensure_scratch(DemState& s, int threads) {
-    const std::size_t n = s.particles.size();
-    if (static_cast<int>(s.scratch.size()) != threads - 1) s.scratch.assign(threads - 1, {});
-    for (auto& buf : s.scratch)
-        if (buf.size() != 6 * n) buf.assign(6 * n, 0.0);
-}
-
-// Forces at t + dt (pairs, then the board on thread 0), summed in thread
-// order (deterministic for a thread count), then the second half kick.
-// Returns the largest squared speed of an integrated particle (for the check).
-double forces_and_correct(const DemConfig& cfg, DemState& s, bool correct) {
+// The second half kick of the integrated particles [lo, hi). Returns the
+// largest squared speed among them (for the check; NaN counts as infinite).
+double correct_particles(const DemConfig& cfg, DemState& s, std::uint32_t lo, std::uint32_t hi) {
     Particles& p = s.particles;
-    const std::size_t n = p.size();
-    const int threads = static_cast<int>(s.row_split.size()) - 1;
-    ensure_scratch(s, threads);
     const double h = 0.5 * cfg.dt_s;
     const double decay = std::exp(-cfg.background_damping_per_s * cfg.dt_s);
     const bool damp = cfg.background_damping_per_s > 0;
+    const double* fp = p.force_N.data();
+    const double* tp = p.torque_Nm.data();
+    const double* f_old = s.force_old_N.data();
+    const double* t_old = s.torque_old_Nm.data();
+    double* v = p.velocity_m_s.data();
+    double* w = p.angular_velocity_rad_s.data();
+    double worst2 = 0;
+    for (std::size_t i = lo; i < hi; ++i) {
+        if (!s.awake.empty() && s.awake[i] == kWaking) {
+            s.awake[i] = kAwake;  // at rest, its forces complete from here on
+            continue;
+        }
+        if (!integrated(s, i)) continue;
+        const double inv_m = s.inverse_mass_per_kg[i];
+        const double inv_i = inv_m / (0.4 * p.radius_m[i] * p.radius_m[i]);
+        double v2 = 0;
+        for (int d = 0; d < 3; ++d) {
+            const std::size_t k = 3 * i + d;
+            v[k] += h * (fp[k] - f_old[k]) * inv_m;
+            w[k] += h * (tp[k] - t_old[k]) * inv_i;
+            if (damp) {
+                v[k] *= decay;
+                w[k] *= decay;
+            }
+            v2 += v[k] * v[k];
+        }
+        worst2 = std::max(worst2, v2 == v2 ? v2 : std::numeric_limits<double>::infinity());
+    }
+    return worst2;
+}
+
+// Forces at t + dt, then the second half kick. Each thread owns a block of
+// rows (and their particles): it writes its pairs' forces straight into the
+// particle arrays, except those on particles of a later block, which it
+// leaves in s.boundary; thread 0 also does the board. After one barrier each
+// thread adds what was left for its block and kicks it. No full-size
+// per-thread buffers (memory, and a pass over them, saved).
+// Returns the largest squared speed of an integrated particle (for the check).
+double forces_and_correct(const DemConfig& cfg, DemState& s, bool correct) {
+    const int threads = static_cast<int>(s.row_split.size()) - 1;
+    s.boundary.resize(threads);
     double worst2 = 0;
 #pragma omp parallel num_threads(threads) reduction(max : worst2)
     {
-        const int t = omp_get_thread_num();
-        double *f, *tq;
-        thread_targets(s, t, f, tq);
-        pair_forces(cfg, s, s.row_split[t], s.row_split[t + 1], f, tq);
-        if (t == 0 && s.board) board_forces(cfg, s);
+        // one block a thread; a team smaller than asked for takes several
+        const int first = omp_get_thread_num(), stride = omp_get_num_threads();
+        for (int t = first; t < threads; t += stride) {
+            s.boundary[t].clear();
+            pair_forces(cfg, s, s.row_split[t], s.row_split[t + 1], s.particles.force_N.data(),
+                        s.particles.torque_Nm.data(), s.boundary[t]);
+        }
+        if (first == 0 && s.board) board_forces(cfg, s);
 #pragma omp barrier
-        double* fp = p.force_N.data();
-        double* tp = p.torque_Nm.data();
-        double* v = p.velocity_m_s.data();
-        double* w = p.angular_velocity_rad_s.data();
-        const double* f_old = s.force_old_N.data();
-        const double* t_old = s.torque_old_Nm.data();
-#pragma omp for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) {
-            for (int u = 0; u + 1 < threads; ++u) {
-                double* buf = s.scratch[u].data();
-                for (int d = 0; d < 3; ++d) {
-                    fp[3 * i + d] += buf[3 * i + d];
-                    tp[3 * i + d] += buf[3 * n + 3 * i + d];
-                    buf[3 * i + d] = buf[3 * n + 3 * i + d] = 0;
-                }
-            }
-            if (!correct) continue;
-            if (!s.awake.empty() && s.awake[i] == kWaking) {
-                s.awake[i] = kAwake;  // at rest, its forces complete from here on
-                continue;
-            }
-            if (!integrated(s, i)) continue;
-            const double inv_m = s.inverse_mass_per_kg[i];
-            const double inv_i = inv_m / (0.4 * p.radius_m[i] * p.radius_m[i]);
-            double v2 = 0;
-            for (int d = 0; d < 3; ++d) {
-                const std::size_t k = 3 * i + d;
-                v[k] += h * (fp[k] - f_old[k]) * inv_m;
-                w[k] += h * (tp[k] - t_old[k]) * inv_i;
-                if (damp) {
-                    v[k] *= decay;
-                    w[k] *= decay;
-                }
-                v2 += v[k] * v[k];
-            }
-            // NaN counts as the worst
-            worst2 = std::max(worst2, v2 == v2 ? v2 : std::numeric_limits<double>::infinity());
+        for (int t = first; t < threads; t += stride) {
+            collect_forces(s, t, s.row_split[t], s.row_split[t + 1]);
+            if (correct) worst2 = std::max(worst2, correct_particles(cfg, s, s.row_split[t], s.row_split[t + 1]));
         }
     }
     return worst2;

@@ -57,6 +57,17 @@ struct BoardBody {
     // so contacts see the board's velocity at the end of the step
     Eigen::Vector3d predicted_dv_m_s = Eigen::Vector3d::Zero();
     Eigen::Vector3d predicted_dl = Eigen::Vector3d::Zero();
+    // the board's force (N) and torque (N m) on each candidate from the last
+    // force pass, added by the thread that owns the particle: (candidates x 6)
+    std::vector<double> particle_load = {};
+};
+
+/// A pair's force on a particle that another thread owns: the thread that
+/// computed it leaves it here, the owner adds it after the pair pass.
+struct BoundaryForce {
+    std::uint32_t j;        ///< particle index
+    double force_N[3];      ///< (N)
+    double torque_Nm[3];    ///< (N m)
 };
 
 struct DemState {
@@ -65,8 +76,8 @@ struct DemState {
     std::optional<BoardBody> board;
     double t_s = 0;
     long step = 0;
-    std::vector<std::uint32_t> row_split;        ///< (threads + 1) rows per thread, balanced by pairs
-    std::vector<std::vector<double>> scratch;    ///< per extra thread: (n x 6) force + torque, zero between steps
+    std::vector<std::uint32_t> row_split;        ///< (threads + 1) rows per thread, balanced by pairs; a thread owns its rows' particles
+    std::vector<std::vector<BoundaryForce>> boundary;  ///< (threads) per thread: its forces on particles of later threads
     std::vector<double> force_old_N, torque_old_Nm;  ///< (n x 3) forces of the previous step
     std::vector<double> inverse_mass_per_kg;     ///< (n) 1/m, 0 for fixed: m* = 1 / (w_i + w_j) without branches
     std::vector<std::uint8_t> awake;             ///< (n) 1 = integrated; empty when the active region is off

@@ -1,0 +1,292 @@
+#include "pair_forces.h"
+
+#include <cmath>
+
+namespace snowdem::solver {
+
+namespace {
+
+// A force on a particle another thread owns: left for its owner.
+[[gnu::noinline]] void leave_for_owner(std::vector<BoundaryForce>& out, std::uint32_t j, double f0, double f1,
+                                       double f2, double t0, double t1, double t2) {
+    out.push_back({j, {f0, f1, f2}, {t0, t1, t2}});
+}
+
+// One pair at a time, rows [begin, end); partners at or beyond own_end are left in `out`.
+void reference_rows(const DemConfig& cfg, DemState& s, std::uint32_t begin, std::uint32_t end,
+                    std::uint32_t own_end, double* f, double* tq, std::vector<BoundaryForce>& out) {
+    const Particles& p = s.particles;
+    NeighborList& nl = s.neighbors;
+    const ContactParams& law = cfg.particle;
+    const double dt = cfg.dt_s;
+    const double* x = p.position_m.data();
+    const double* v = p.velocity_m_s.data();
+    const double* w = p.angular_velocity_rad_s.data();
+    const double* rad = p.radius_m.data();
+    const double* inv_m = s.inverse_mass_per_kg.data();
+    const std::uint8_t* flag = p.flag.data();
+    const std::uint8_t* awake = s.awake.empty() ? nullptr : s.awake.data();
+    const std::uint32_t* row = nl.row_start.data();
+    const std::uint32_t* nb = nl.neighbor.data();
+    double* spring_all = nl.spring_m.data();
+    const bool rolling = law.rolling_friction > 0;
+    for (std::uint32_t i = begin; i < end; ++i) {
+        if (flag[i] == kLost) continue;
+        const bool check_awake = awake && !awake[i];
+        const double xi0 = x[3 * i], xi1 = x[3 * i + 1], xi2 = x[3 * i + 2];
+        const double vi0 = v[3 * i], vi1 = v[3 * i + 1], vi2 = v[3 * i + 2];
+        const double wi0 = w[3 * i], wi1 = w[3 * i + 1], wi2 = w[3 * i + 2];
+        const double ri = rad[i], inv_mi = inv_m[i];
+        double fi0 = 0, fi1 = 0, fi2 = 0, ti0 = 0, ti1 = 0, ti2 = 0;
+        for (std::uint32_t k = row[i]; k < row[i + 1]; ++k) {
+            const std::uint32_t j = nb[k];
+            if (check_awake && !awake[j]) continue;
+            double* spring = spring_all + 3 * k;
+            const double dx0 = xi0 - x[3 * j], dx1 = xi1 - x[3 * j + 1], dx2 = xi2 - x[3 * j + 2];
+            const double rj = rad[j];
+            const double dist2 = dx0 * dx0 + dx1 * dx1 + dx2 * dx2;
+            const double rsum = ri + rj;
+            if (dist2 >= rsum * rsum || flag[j] == kLost) {
+                spring[0] = spring[1] = spring[2] = 0;
+                continue;
+            }
+            const double dist = std::sqrt(dist2);
+            const double inv_dist = 1.0 / dist;
+            const double n[3] = {dx0 * inv_dist, dx1 * inv_dist, dx2 * inv_dist};
+            // contact-point velocities: v_i + w_i x (-r_i n) minus v_j + w_j x (r_j n)
+            const double s0 = ri * wi0 + rj * w[3 * j], s1 = ri * wi1 + rj * w[3 * j + 1],
+                         s2 = ri * wi2 + rj * w[3 * j + 2];
+            const double vr[3] = {vi0 - v[3 * j] - (s1 * n[2] - s2 * n[1]),
+                                  vi1 - v[3 * j + 1] - (s2 * n[0] - s0 * n[2]),
+                                  vi2 - v[3 * j + 2] - (s0 * n[1] - s1 * n[0])};
+            // m* = m_i m_j / (m_i + m_j) = 1 / (w_i + w_j), with w = 0 for a fixed sphere
+            const double sqrt_m = 1.0 / std::sqrt(inv_mi + inv_m[j]);
+            double ft[3];
+            const double fn = contact_force_fast(n, rsum - dist, vr, sqrt_m, law, dt, spring, ft);
+            const double f0 = fn * n[0] + ft[0], f1 = fn * n[1] + ft[1], f2 = fn * n[2] + ft[2];
+            // torque on each sphere from the tangential force at its contact point: -r (n x F_t)
+            const double c0 = n[1] * ft[2] - n[2] * ft[1], c1 = n[2] * ft[0] - n[0] * ft[2],
+                         c2 = n[0] * ft[1] - n[1] * ft[0];
+            double tqi0 = -ri * c0, tqi1 = -ri * c1, tqi2 = -ri * c2;
+            double tqj0 = -rj * c0, tqj1 = -rj * c1, tqj2 = -rj * c2;
+            if (rolling) {
+                const double r0 = wi0 - w[3 * j], r1 = wi1 - w[3 * j + 1], r2 = wi2 - w[3 * j + 2];
+                const double w_len = std::sqrt(r0 * r0 + r1 * r1 + r2 * r2);
+                if (w_len > 0) {
+                    const double c = law.rolling_friction * (ri * rj / rsum) * fn / w_len;
+                    tqi0 -= c * r0, tqi1 -= c * r1, tqi2 -= c * r2;
+                    tqj0 += c * r0, tqj1 += c * r1, tqj2 += c * r2;
+                }
+            }
+            fi0 += f0, fi1 += f1, fi2 += f2;
+            ti0 += tqi0, ti1 += tqi1, ti2 += tqi2;
+            if (j < own_end) [[likely]] {
+                f[3 * j] -= f0, f[3 * j + 1] -= f1, f[3 * j + 2] -= f2;
+                tq[3 * j] += tqj0, tq[3 * j + 1] += tqj1, tq[3 * j + 2] += tqj2;
+            } else {
+                leave_for_owner(out, j, -f0, -f1, -f2, tqj0, tqj1, tqj2);
+            }
+        }
+        f[3 * i] += fi0, f[3 * i + 1] += fi1, f[3 * i + 2] += fi2;
+        tq[3 * i] += ti0, tq[3 * i + 1] += ti1, tq[3 * i + 2] += ti2;
+    }
+}
+
+// Pairs of one batch of rows, structure of arrays. Filled for every listed
+// pair, but only the touching ones are kept (the write index advances by 0 or 1).
+constexpr std::uint32_t kBatch = 256;  // pairs, and rows, per batch: ~40 kB, stays in L1/L2
+
+struct PairBatch {
+    std::uint32_t first[kBatch + 1];  // (rows + 1) each row's first touching pair
+    std::uint32_t i[kBatch], j[kBatch], k[kBatch];
+    double dx0[kBatch], dx1[kBatch], dx2[kBatch], dist2[kBatch], rsum[kBatch], rj[kBatch];
+    double s0[kBatch], s1[kBatch], s2[kBatch];  // spring in, then out (m)
+    double f0[kBatch], f1[kBatch], f2[kBatch];  // force on i (N)
+    double ti0[kBatch], ti1[kBatch], ti2[kBatch], tj0[kBatch], tj1[kBatch], tj2[kBatch];  // torques (N m)
+};
+
+// Filter: every listed pair of rows [r0, r1) into the batch, its spring
+// copied in and cleared in the list (a touching pair's is written back after
+// the law; one out of contact stays cleared). Returns the touching count.
+std::uint32_t gather_pairs(DemState& s, std::uint32_t r0, std::uint32_t r1, PairBatch& b) {
+    const Particles& p = s.particles;
+    const double* x = p.position_m.data();
+    const double* rad = p.radius_m.data();
+    const std::uint8_t* flag = p.flag.data();
+    const std::uint8_t* awake = s.awake.empty() ? nullptr : s.awake.data();
+    const std::uint32_t* row = s.neighbors.row_start.data();
+    const std::uint32_t* nb = s.neighbors.neighbor.data();
+    double* spring_all = s.neighbors.spring_m.data();
+    std::uint32_t m = 0;
+    for (std::uint32_t i = r0; i < r1; ++i) {
+        b.first[i - r0] = m;
+        if (flag[i] == kLost) continue;
+        const bool check_awake = awake && !awake[i];
+        const double xi0 = x[3 * i], xi1 = x[3 * i + 1], xi2 = x[3 * i + 2];
+        const double ri = rad[i];
+        for (std::uint32_t k = row[i]; k < row[i + 1]; ++k) {
+            const std::uint32_t j = nb[k];
+            if (check_awake && !awake[j]) continue;
+            const double dx0 = xi0 - x[3 * j], dx1 = xi1 - x[3 * j + 1], dx2 = xi2 - x[3 * j + 2];
+            const double rj = rad[j];
+            const double dist2 = dx0 * dx0 + dx1 * dx1 + dx2 * dx2;
+            const double rsum = ri + rj;
+            double* spring = spring_all + 3 * k;
+            b.i[m] = i, b.j[m] = j, b.k[m] = k;
+            b.dx0[m] = dx0, b.dx1[m] = dx1, b.dx2[m] = dx2, b.dist2[m] = dist2, b.rsum[m] = rsum, b.rj[m] = rj;
+            b.s0[m] = spring[0], b.s1[m] = spring[1], b.s2[m] = spring[2];
+            spring[0] = spring[1] = spring[2] = 0;
+            m += static_cast<std::uint32_t>(!(dist2 >= rsum * rsum) & (flag[j] != kLost));
+        }
+    }
+    b.first[r1 - r0] = m;
+    return m;
+}
+
+// The contact law on the batch's touching pairs: the arithmetic of
+// contact_force_fast() with its branches as selects, so the loop vectorises
+// and every result is the reference's bit for bit (IEEE +, *, /, sqrt).
+template <bool kRolling>
+void batch_law(const DemConfig& cfg, const DemState& s, std::uint32_t m, PairBatch& b) {
+    const ContactParams& law = cfg.particle;
+    const double dt = cfg.dt_s;
+    const double kn = law.normal_stiffness_N_m, kt = law.tangential_stiffness_N_m, mu = law.friction;
+    const double cn = law.normal_damping_per_sqrt_kg, ct = law.tangential_damping_per_sqrt_kg;
+    const double mu_r = law.rolling_friction;
+    const double* v = s.particles.velocity_m_s.data();
+    const double* w = s.particles.angular_velocity_rad_s.data();
+    const double* rad = s.particles.radius_m.data();
+    const double* inv_m = s.inverse_mass_per_kg.data();
+#pragma omp simd
+    for (std::uint32_t e = 0; e < m; ++e) {
+        const std::uint32_t i = b.i[e], j = b.j[e];
+        const double ri = rad[i], rj = b.rj[e], rsum = b.rsum[e];
+        const double dist = std::sqrt(b.dist2[e]);
+        const double inv_dist = 1.0 / dist;
+        const double n0 = b.dx0[e] * inv_dist, n1 = b.dx1[e] * inv_dist, n2 = b.dx2[e] * inv_dist;
+        // contact-point velocities: v_i + w_i x (-r_i n) minus v_j + w_j x (r_j n)
+        const double wi0 = w[3 * i], wi1 = w[3 * i + 1], wi2 = w[3 * i + 2];
+        const double wj0 = w[3 * j], wj1 = w[3 * j + 1], wj2 = w[3 * j + 2];
+        const double q0 = ri * wi0 + rj * wj0, q1 = ri * wi1 + rj * wj1, q2 = ri * wi2 + rj * wj2;
+        const double vr0 = v[3 * i] - v[3 * j] - (q1 * n2 - q2 * n1);
+        const double vr1 = v[3 * i + 1] - v[3 * j + 1] - (q2 * n0 - q0 * n2);
+        const double vr2 = v[3 * i + 2] - v[3 * j + 2] - (q0 * n1 - q1 * n0);
+        // m* = 1 / (w_i + w_j), w = 0 for a fixed sphere; eta = 2 zeta sqrt(m* k)
+        const double sqrt_m = 1.0 / std::sqrt(inv_m[i] + inv_m[j]);
+        const double vn = vr0 * n0 + vr1 * n1 + vr2 * n2;
+        const double vt0 = vr0 - vn * n0, vt1 = vr1 - vn * n1, vt2 = vr2 - vn * n2;
+        const double eta_n = cn * sqrt_m, eta_t = ct * sqrt_m;
+        // Voigt normal, no tension: F_n = max(k_n delta - eta_n v_n, 0)
+        double fn = kn * (rsum - dist) - eta_n * vn;
+        fn = fn > 0 ? fn : 0;
+        // Cundall-Strack: rotate xi into the tangent plane keeping its length
+        double s0 = b.s0[e], s1 = b.s1[e], s2 = b.s2[e];
+        const double xi_n = s0 * n0 + s1 * n1 + s2 * n2;
+        const double len2_before = s0 * s0 + s1 * s1 + s2 * s2;
+        const double p0 = s0 - xi_n * n0, p1 = s1 - xi_n * n1, p2 = s2 - xi_n * n2;
+        const double len2_after = p0 * p0 + p1 * p1 + p2 * p2;
+        // (every operation runs on every lane, the branches become selects)
+        const bool rotate = xi_n != 0;
+        const double keep_any = std::sqrt(len2_before / len2_after);
+        const double keep = rotate & (len2_after > 0) ? keep_any : 1.0;
+        s0 = rotate ? p0 * keep : s0;
+        s1 = rotate ? p1 * keep : s1;
+        s2 = rotate ? p2 * keep : s2;
+        s0 += vt0 * dt;
+        s1 += vt1 * dt;
+        s2 += vt2 * dt;
+        // F_t = -k_t xi - eta_t v_t, capped at mu F_n (sliding: xi shrinks to match)
+        double f0 = -kt * s0 - eta_t * vt0, f1 = -kt * s1 - eta_t * vt1, f2 = -kt * s2 - eta_t * vt2;
+        const double ft2 = f0 * f0 + f1 * f1 + f2 * f2;
+        const double cap = mu * fn;
+        const bool slide = ft2 > cap * cap;
+        const double cut = cap / std::sqrt(ft2);
+        f0 = slide ? f0 * cut : f0;
+        f1 = slide ? f1 * cut : f1;
+        f2 = slide ? f2 * cut : f2;
+        const double sl0 = -(f0 + eta_t * vt0) / kt, sl1 = -(f1 + eta_t * vt1) / kt, sl2 = -(f2 + eta_t * vt2) / kt;
+        b.s0[e] = slide ? sl0 : s0;
+        b.s1[e] = slide ? sl1 : s1;
+        b.s2[e] = slide ? sl2 : s2;
+        b.f0[e] = fn * n0 + f0;
+        b.f1[e] = fn * n1 + f1;
+        b.f2[e] = fn * n2 + f2;
+        // torque on each sphere from the tangential force at its contact point: -r (n x F_t)
+        const double c0 = n1 * f2 - n2 * f1, c1 = n2 * f0 - n0 * f2, c2 = n0 * f1 - n1 * f0;
+        double ti0 = -ri * c0, ti1 = -ri * c1, ti2 = -ri * c2;
+        double tj0 = -rj * c0, tj1 = -rj * c1, tj2 = -rj * c2;
+        if constexpr (kRolling) {
+            const double r0 = wi0 - wj0, r1 = wi1 - wj1, r2 = wi2 - wj2;
+            const double w_len = std::sqrt(r0 * r0 + r1 * r1 + r2 * r2);
+            const double c = mu_r * (ri * rj / rsum) * fn / w_len;
+            ti0 = w_len > 0 ? ti0 - c * r0 : ti0;
+            ti1 = w_len > 0 ? ti1 - c * r1 : ti1;
+            ti2 = w_len > 0 ? ti2 - c * r2 : ti2;
+            tj0 = w_len > 0 ? tj0 + c * r0 : tj0;
+            tj1 = w_len > 0 ? tj1 + c * r1 : tj1;
+            tj2 = w_len > 0 ? tj2 + c * r2 : tj2;
+        }
+        b.ti0[e] = ti0, b.ti1[e] = ti1, b.ti2[e] = ti2;
+        b.tj0[e] = tj0, b.tj1[e] = tj1, b.tj2[e] = tj2;
+    }
+}
+
+// Sums in list order (row by row, partners in order), as the reference does,
+// and writes the touching pairs' springs back.
+void scatter_pairs(DemState& s, std::uint32_t r0, std::uint32_t r1, std::uint32_t own_end, const PairBatch& b,
+                   double* f, double* tq, std::vector<BoundaryForce>& out) {
+    const std::uint8_t* flag = s.particles.flag.data();
+    double* spring_all = s.neighbors.spring_m.data();
+    for (std::uint32_t i = r0; i < r1; ++i) {
+        if (flag[i] == kLost) continue;
+        double fi0 = 0, fi1 = 0, fi2 = 0, ti0 = 0, ti1 = 0, ti2 = 0;
+        for (std::uint32_t e = b.first[i - r0]; e < b.first[i - r0 + 1]; ++e) {
+            const std::uint32_t j = b.j[e];
+            double* spring = spring_all + 3 * b.k[e];
+            spring[0] = b.s0[e], spring[1] = b.s1[e], spring[2] = b.s2[e];
+            fi0 += b.f0[e], fi1 += b.f1[e], fi2 += b.f2[e];
+            ti0 += b.ti0[e], ti1 += b.ti1[e], ti2 += b.ti2[e];
+            if (j < own_end) [[likely]] {
+                f[3 * j] -= b.f0[e], f[3 * j + 1] -= b.f1[e], f[3 * j + 2] -= b.f2[e];
+                tq[3 * j] += b.tj0[e], tq[3 * j + 1] += b.tj1[e], tq[3 * j + 2] += b.tj2[e];
+            } else {
+                leave_for_owner(out, j, -b.f0[e], -b.f1[e], -b.f2[e], b.tj0[e], b.tj1[e], b.tj2[e]);
+            }
+        }
+        f[3 * i] += fi0, f[3 * i + 1] += fi1, f[3 * i + 2] += fi2;
+        tq[3 * i] += ti0, tq[3 * i + 1] += ti1, tq[3 * i + 2] += ti2;
+    }
+}
+
+}  // namespace
+
+void pair_forces_reference(const DemConfig& cfg, DemState& s, std::uint32_t begin, std::uint32_t end, double* f,
+                           double* tq, std::vector<BoundaryForce>& out) {
+    reference_rows(cfg, s, begin, end, end, f, tq, out);
+}
+
+void pair_forces(const DemConfig& cfg, DemState& s, std::uint32_t begin, std::uint32_t end, double* f, double* tq,
+                 std::vector<BoundaryForce>& out) {
+    const std::uint32_t* row = s.neighbors.row_start.data();
+    const bool rolling = cfg.particle.rolling_friction > 0;
+    PairBatch b;
+    for (std::uint32_t r0 = begin; r0 < end;) {
+        // rows while their pairs fit the batch
+        std::uint32_t r1 = r0;
+        while (r1 < end && r1 - r0 < kBatch && row[r1 + 1] - row[r0] <= kBatch) ++r1;
+        if (r1 == r0) {  // one row longer than a batch (a dense clump): pair by pair
+            reference_rows(cfg, s, r0, r0 + 1, end, f, tq, out);
+            r0 = r0 + 1;
+            continue;
+        }
+        const std::uint32_t m = gather_pairs(s, r0, r1, b);
+        if (rolling)
+            batch_law<true>(cfg, s, m, b);
+        else
+            batch_law<false>(cfg, s, m, b);
+        scatter_pairs(s, r0, r1, end, b, f, tq, out);
+        r0 = r1;
+    }
+}
+
+}  // namespace snowdem::solver

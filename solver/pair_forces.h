@@ -1,0 +1,26 @@
+#pragma once
+// Particle-particle forces of one thread's block of half-list rows
+// (DESIGN.md §3): the step's hot loop.
+#include "dem_world.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace snowdem::solver {
+
+/// Pair forces of the rows [begin, end), which the calling thread owns, added
+/// into f (n x 3, N) and tq (n x 3, N m); each touching pair's spring is
+/// advanced, a pair out of contact has its spring cleared. A partner j >= end
+/// belongs to a later thread: its share is appended to `out` instead. Pairs of
+/// two sleeping particles are skipped and keep their springs.
+/// Batched: the rows' pairs are filtered without branches, the contact law runs
+/// on the touching pairs as one vectorisable loop, and the sums are made in list
+/// order, so the result equals pair_forces_reference() bit for bit.
+void pair_forces(const DemConfig& cfg, DemState& s, std::uint32_t begin, std::uint32_t end, double* f,
+                 double* tq, std::vector<BoundaryForce>& out);
+
+/// Reference implementation: one pair at a time with contact_force_fast().
+void pair_forces_reference(const DemConfig& cfg, DemState& s, std::uint32_t begin, std::uint32_t end, double* f,
+                           double* tq, std::vector<BoundaryForce>& out);
+
+}  // namespace snowdem::solver
