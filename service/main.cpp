@@ -6,6 +6,8 @@
 #include <exception>
 #include <string>
 
+#include <malloc.h>
+
 namespace {
 
 constexpr const char* kUsage =
@@ -24,6 +26,11 @@ constexpr const char* kUsage =
 
 int main(int argc, char** argv) {
     using namespace snowdem::service;
+    // Arrays of 1 MiB and more (a bed's particle arrays, neighbour lists) are
+    // mapped apart and go back to the system when freed. glibc's default
+    // raises this threshold after the first such free, after which a freed
+    // list of a rebuild stays in the heap and the peak memory grows by it.
+    mallopt(M_MMAP_THRESHOLD, 1 << 20);
     if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
         std::fputs(kUsage, argc < 2 ? stderr : stdout);
         return argc < 2 ? 2 : 0;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 
 namespace snowdem::solver {
@@ -86,10 +87,41 @@ struct Row {
 
 }  // namespace
 
+// The pairs of `list` whose spring is not zero (the touching ones), as a
+// compact list: all the handover to the next list needs. Frees `list`'s pairs,
+// so a rebuild's peak holds the compact springs, not two full lists.
+NeighborList touching_part(NeighborList& list, std::size_t n) {
+    NeighborList kept;
+    if (list.row_start.size() != n + 1) return kept;
+    kept.row_start.assign(n + 1, 0);
+    std::size_t count = 0;
+    for (std::size_t k = 0; k < list.pairs(); ++k) {
+        const double* s = &list.spring_m[3 * k];
+        count += s[0] != 0 || s[1] != 0 || s[2] != 0;
+    }
+    kept.neighbor.reserve(count);
+    kept.spring_m.reserve(3 * count);
+    for (std::size_t i = 0; i < n; ++i) {
+        for (std::uint32_t k = list.row_start[i]; k < list.row_start[i + 1]; ++k) {
+            const double* s = &list.spring_m[3 * k];
+            if (s[0] == 0 && s[1] == 0 && s[2] == 0) continue;
+            kept.neighbor.push_back(list.neighbor[k]);
+            kept.spring_m.insert(kept.spring_m.end(), s, s + 3);
+        }
+        kept.row_start[i + 1] = static_cast<std::uint32_t>(kept.neighbor.size());
+    }
+    std::vector<std::uint32_t>().swap(list.row_start);
+    std::vector<std::uint32_t>().swap(list.neighbor);
+    std::vector<double>().swap(list.spring_m);
+    return kept;
+}
+
 void rebuild_neighbor_list(const Particles& p, double skin_m, NeighborList& list) {
     const std::size_t n = p.size();
+    // pairs out of contact have zero springs: only the touching ones are handed over
+    const NeighborList old = touching_part(list, n);
     const double cell_m = 2.0 * max_radius(p) + skin_m;
-    const CellGrid grid = make_grid(p, cell_m > 0 ? cell_m : 1.0);
+    auto grid = std::make_unique<CellGrid>(make_grid(p, cell_m > 0 ? cell_m : 1.0));
 
     // Each thread finds the rows of a contiguous block of particles; blocks
     // are concatenated in thread order, so the list does not depend on timing.
@@ -108,14 +140,14 @@ void rebuild_neighbor_list(const Particles& p, double skin_m, NeighborList& list
             const double* xi = &p.position_m[3 * i];
             long c[3];
             for (int d = 0; d < 3; ++d)
-                c[d] = std::clamp(static_cast<long>((xi[d] - grid.origin[d]) / grid.cell_m), 0L, grid.dims[d] - 1);
+                c[d] = std::clamp(static_cast<long>((xi[d] - grid->origin[d]) / grid->cell_m), 0L, grid->dims[d] - 1);
             found.clear();
-            for (long a = std::max(c[0] - 1, 0L); a <= std::min(c[0] + 1, grid.dims[0] - 1); ++a)
-                for (long b = std::max(c[1] - 1, 0L); b <= std::min(c[1] + 1, grid.dims[1] - 1); ++b)
-                    for (long e = std::max(c[2] - 1, 0L); e <= std::min(c[2] + 1, grid.dims[2] - 1); ++e) {
-                        const long cell = (a * grid.dims[1] + b) * grid.dims[2] + e;
-                        for (std::uint32_t k = grid.cell_start[cell]; k < grid.cell_start[cell + 1]; ++k) {
-                            const std::uint32_t j = grid.members[k];
+            for (long a = std::max(c[0] - 1, 0L); a <= std::min(c[0] + 1, grid->dims[0] - 1); ++a)
+                for (long b = std::max(c[1] - 1, 0L); b <= std::min(c[1] + 1, grid->dims[1] - 1); ++b)
+                    for (long e = std::max(c[2] - 1, 0L); e <= std::min(c[2] + 1, grid->dims[2] - 1); ++e) {
+                        const long cell = (a * grid->dims[1] + b) * grid->dims[2] + e;
+                        for (std::uint32_t k = grid->cell_start[cell]; k < grid->cell_start[cell + 1]; ++k) {
+                            const std::uint32_t j = grid->members[k];
                             if (j <= i || !pair_interacts(p.flag[i], p.flag[j])) continue;
                             const double* xj = &p.position_m[3 * j];
                             const double dx = xi[0] - xj[0], dy = xi[1] - xj[1], dz = xi[2] - xj[2];
@@ -129,6 +161,7 @@ void rebuild_neighbor_list(const Particles& p, double skin_m, NeighborList& list
         }
     }
 
+    grid.reset();  // done with: before the springs are allocated
     NeighborList next;
     next.skin_m = skin_m;
     next.builds = list.builds + 1;
@@ -149,14 +182,14 @@ void rebuild_neighbor_list(const Particles& p, double skin_m, NeighborList& list
     next.spring_m.assign(3 * next.neighbor.size(), 0.0);
 
     // Hand the springs over: old and new rows are both sorted by neighbour.
-    const bool have_old = list.row_start.size() == n + 1;
+    const bool have_old = old.row_start.size() == n + 1;
 #pragma omp parallel for schedule(static) num_threads(threads) if (have_old)
     for (std::size_t i = 0; i < (have_old ? n : 0); ++i) {
-        std::uint32_t a = list.row_start[i], a_end = list.row_start[i + 1];
+        std::uint32_t a = old.row_start[i], a_end = old.row_start[i + 1];
         for (std::uint32_t b = next.row_start[i]; b < next.row_start[i + 1] && a < a_end; ++b) {
-            while (a < a_end && list.neighbor[a] < next.neighbor[b]) ++a;
-            if (a < a_end && list.neighbor[a] == next.neighbor[b])
-                for (int d = 0; d < 3; ++d) next.spring_m[3 * b + d] = list.spring_m[3 * a + d];
+            while (a < a_end && old.neighbor[a] < next.neighbor[b]) ++a;
+            if (a < a_end && old.neighbor[a] == next.neighbor[b])
+                for (int d = 0; d < 3; ++d) next.spring_m[3 * b + d] = old.spring_m[3 * a + d];
         }
     }
     // the old list is done with: free it before copying the reference positions

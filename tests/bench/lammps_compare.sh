@@ -20,6 +20,9 @@ rate_snowdem() {  # threads
     --lammps-data "$work/bed.data" > "$work/snowdem-$1.txt"
   grep '^particle_steps_per_s=' "$work/snowdem-$1.txt" | cut -d= -f2
 }
+cpu_rate_snowdem() {  # threads: particle-steps per CPU-second of the timed loop
+  grep '^particle_steps_per_cpu_s=' "$work/snowdem-$1.txt" | cut -d= -f2
+}
 rate_lammps() {  # ranks
   (cd "$work" && OMP_NUM_THREADS=1 mpirun --allow-run-as-root --oversubscribe -np "$1" \
      lmp -in "$here/lammps_bench.in" -var data "$work/bed.data" -var steps "$steps" -log none -screen "$work/lammps-$1.txt" >/dev/null)
@@ -29,12 +32,23 @@ rate_lammps() {  # ranks
   mobile=$(awk '$2 == 1' "$work/bed.data" | wc -l)
   awk -v m="$mobile" -v s="$steps" -v t="$loop" 'BEGIN { printf "%.0f", m * s / t }'
 }
+cpu_rate_lammps() {  # ranks: "NN.N% CPU use with P MPI tasks" of the timed run scales the wall rate
+  local cpu
+  cpu=$(grep 'CPU use with' "$work/lammps-$1.txt" | tail -1 | awk '{print $1}' | tr -d '%')
+  awk -v r="$2" -v c="$cpu" -v p="$1" 'BEGIN { printf "%.0f", r / (c / 100 * p) }'
+}
 
 echo "bed: $particles loose particles, $steps steps (bed cache $cache)"
-printf '%-8s %22s %22s %8s\n' threads "snowdem p-steps/s" "LAMMPS p-steps/s" ratio
+# wall-clock rates, and on a shared machine the rates per CPU-second (what
+# the code itself costs; a CPU-second of each thread or rank counts once)
+printf '%-8s %18s %18s %7s %18s %18s %7s\n' threads "snowdem p-steps/s" "LAMMPS p-steps/s" ratio \
+  "snowdem per cpu-s" "LAMMPS per cpu-s" ratio
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", a / b }'; }
 for t in 1 2; do
   s=$(rate_snowdem "$t")
   l=$(rate_lammps "$t")
-  printf '%-8s %22s %22s %8s\n' "$t" "$s" "$l" "$(awk -v a="$s" -v b="$l" 'BEGIN { printf "%.2f", a / b }')"
+  sc=$(cpu_rate_snowdem "$t")
+  lc=$(cpu_rate_lammps "$t" "$l")
+  printf '%-8s %18s %18s %7s %18s %18s %7s\n' "$t" "$s" "$l" "$(ratio "$s" "$l")" "$sc" "$lc" "$(ratio "$sc" "$lc")"
 done
 grep -E '^(bed|pairs|peak)' "$work/snowdem-1.txt"
