@@ -23,6 +23,8 @@ target_link_libraries(snowdem_solver PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 # division can vectorise (errno made each sqrt a branch and a call)
 target_compile_options(snowdem_solver PRIVATE -fno-math-errno)
 # the batched contact law computes both sides of its branches and selects: no
-# FP traps assumed, so GCC may do that (values are unchanged: no reassociation,
-# no contraction; tests/solver/pair_forces_test.cpp checks bit equality)
-set_source_files_properties(pair_forces.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")
+# FP traps assumed, so GCC may do that (values are unchanged: no reassociation);
+# no FMA contraction (GCC contracts by default in C++), so its AVX2 / AVX-512
+# clones give the SSE2 build's results; tests/solver/pair_forces_test.cpp
+# checks bit equality with the reference
+set_source_files_properties(pair_forces.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")

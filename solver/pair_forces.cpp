@@ -147,7 +147,7 @@ std::uint32_t gather_pairs(DemState& s, std::uint32_t r0, std::uint32_t r1, Pair
 // contact_force_fast() with its branches as selects, so the loop vectorises
 // and every result is the reference's bit for bit (IEEE +, *, /, sqrt).
 template <bool kRolling>
-void batch_law(const DemConfig& cfg, const DemState& s, std::uint32_t m, PairBatch& b) {
+[[gnu::always_inline]] inline void batch_law(const DemConfig& cfg, const DemState& s, std::uint32_t m, PairBatch& b) {
     const ContactParams& law = cfg.particle;
     const double dt = cfg.dt_s;
     const double kn = law.normal_stiffness_N_m, kt = law.tangential_stiffness_N_m, mu = law.friction;
@@ -231,6 +231,22 @@ void batch_law(const DemConfig& cfg, const DemState& s, std::uint32_t m, PairBat
     }
 }
 
+// The law compiled for SSE2 (any x86-64) and for AVX2 / AVX-512, picked at
+// load time by the CPU. The same IEEE operations in each (no FMA
+// contraction: this file is built with -ffp-contract=off), so the results do
+// not depend on which one runs.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+#define SNOWDEM_LAW_CLONES [[gnu::target_clones("default", "avx2", "arch=x86-64-v4")]]
+#else
+#define SNOWDEM_LAW_CLONES
+#endif
+SNOWDEM_LAW_CLONES void batch_law_plain(const DemConfig& cfg, const DemState& s, std::uint32_t m, PairBatch& b) {
+    batch_law<false>(cfg, s, m, b);
+}
+SNOWDEM_LAW_CLONES void batch_law_rolling(const DemConfig& cfg, const DemState& s, std::uint32_t m, PairBatch& b) {
+    batch_law<true>(cfg, s, m, b);
+}
+
 // Sums in list order (row by row, partners in order), as the reference does,
 // and writes the touching pairs' springs back.
 void scatter_pairs(DemState& s, std::uint32_t r0, std::uint32_t r1, std::uint32_t own_end, const PairBatch& b,
@@ -281,9 +297,9 @@ void pair_forces(const DemConfig& cfg, DemState& s, std::uint32_t begin, std::ui
         }
         const std::uint32_t m = gather_pairs(s, r0, r1, b);
         if (rolling)
-            batch_law<true>(cfg, s, m, b);
+            batch_law_rolling(cfg, s, m, b);
         else
-            batch_law<false>(cfg, s, m, b);
+            batch_law_plain(cfg, s, m, b);
         scatter_pairs(s, r0, r1, end, b, f, tq, out);
         r0 = r1;
     }
