@@ -16,7 +16,9 @@ ApiResponse readyz(ServiceContext& ctx) {
     bool ready = true;
     try {
         ctx.stores->acquire()->ping();
-        checks["store"] = "ok";
+        // read-only: reads are served, but no run can be accepted
+        checks["store"] = ctx.stores->read_only() ? "read-only" : "ok";
+        if (ctx.stores->read_only()) ready = false;
     } catch (const std::exception& e) {
         checks["store"] = std::string("unreachable: ") + e.what();
         ready = false;

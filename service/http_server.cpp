@@ -123,7 +123,13 @@ ApiResponse HttpServer::Impl::dispatch(ApiRequest req) const {
     try {
         res = route(req, &matched);
     } catch (const SqliteError& e) {
-        if (e.unavailable()) {
+        if ((e.code & 0xff) == SQLITE_READONLY) {
+            res = problem(503, "store-read-only", "Service Unavailable",
+                          std::string("the store is read-only now (its file or file system cannot be written): "
+                                      "reads are served, writes are refused until it can be written; retry later (") +
+                              e.what() + ")");
+            res.headers.emplace_back("Retry-After", std::to_string(options.retry_after_s));
+        } else if (e.unavailable()) {
             res = problem(503, "store-unavailable", "Service Unavailable",
                           std::string("the store cannot answer now; retry later (") + e.what() + ")");
             res.headers.emplace_back("Retry-After", std::to_string(options.retry_after_s));

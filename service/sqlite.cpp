@@ -1,5 +1,6 @@
 #include "sqlite.h"
 
+#include <cctype>
 #include <cmath>
 #include <utility>
 
@@ -21,17 +22,52 @@ bool SqliteError::unavailable() const {
     }
 }
 
-Db::Db(const std::string& path, int busy_timeout_ms) : path_(path) {
-    const int rc = sqlite3_open_v2(path.c_str(), &db_,
-                                   SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX, nullptr);
+namespace {
+
+/// Opens `uri_or_path` with `flags`; throws SqliteError (closing the handle) on failure.
+sqlite3* open_handle(const std::string& uri_or_path, int flags, const std::string& path) {
+    sqlite3* db = nullptr;
+    const int rc = sqlite3_open_v2(uri_or_path.c_str(), &db, flags | SQLITE_OPEN_NOMUTEX, nullptr);
     if (rc != SQLITE_OK) {
-        const std::string msg = db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
-        const int code = db_ ? sqlite3_extended_errcode(db_) : rc;
-        sqlite3_close_v2(db_);
-        db_ = nullptr;
+        const std::string msg = db ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
+        const int code = db ? sqlite3_extended_errcode(db) : rc;
+        sqlite3_close_v2(db);
         throw SqliteError(code, "cannot open database '" + path + "': " + msg);
     }
-    sqlite3_extended_result_codes(db_, 1);
+    sqlite3_extended_result_codes(db, 1);
+    return db;
+}
+
+/// "file:" URI of a path (RFC 3986 percent-encoding of what a URI path may not hold).
+std::string file_uri(const std::string& path, const char* query) {
+    static const char* hex = "0123456789ABCDEF";
+    std::string uri = "file:";
+    for (unsigned char c : path) {
+        if (std::isalnum(c) || c == '/' || c == '-' || c == '_' || c == '.' || c == '~') {
+            uri += static_cast<char>(c);
+        } else {
+            uri += '%';
+            uri += hex[c >> 4];
+            uri += hex[c & 15];
+        }
+    }
+    return uri + "?" + query;
+}
+
+}  // namespace
+
+Db::Db(const std::string& path, int busy_timeout_ms, OpenMode mode) : path_(path) {
+    if (mode == OpenMode::read_only) {
+        open_read_only(busy_timeout_ms);
+        return;
+    }
+    db_ = open_handle(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, path);
+    // SQLite opens a file it cannot write read-only without saying so; say it.
+    if (sqlite3_db_readonly(db_, "main") == 1) {
+        sqlite3_close_v2(db_);
+        db_ = nullptr;
+        throw SqliteError(SQLITE_READONLY, "database '" + path + "' cannot be written (read-only file or file system)");
+    }
     sqlite3_busy_timeout(db_, busy_timeout_ms);
     try {
         // WAL: readers never block the writer. synchronous=FULL: an accepted job
@@ -39,7 +75,32 @@ Db::Db(const std::string& path, int busy_timeout_ms) : path_(path) {
         exec("PRAGMA journal_mode = WAL; PRAGMA synchronous = FULL; PRAGMA foreign_keys = ON;");
     } catch (...) {
         sqlite3_close_v2(db_);
+        db_ = nullptr;
         throw;
+    }
+}
+
+void Db::open_read_only(int busy_timeout_ms) {
+    read_only_ = true;
+    // A WAL file opened read-only needs its -shm file, or a directory to make it
+    // in; on a read-only file system after a clean shutdown neither exists, and
+    // only `immutable=1` (no locks, no -shm) reads it. Immutable is true there:
+    // nothing can change the file while its file system is read-only, and the
+    // pool drops these connections as soon as the file can be written again.
+    for (const char* query : {"mode=ro", "immutable=1"}) {
+        db_ = open_handle(file_uri(path_, query), SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, path_);
+        sqlite3_busy_timeout(db_, busy_timeout_ms);
+        const int rc = sqlite3_exec(db_, "SELECT count(*) FROM sqlite_schema", nullptr, nullptr, nullptr);
+        if (rc == SQLITE_OK) {
+            exec("PRAGMA foreign_keys = ON;");
+            return;
+        }
+        const int code = sqlite3_extended_errcode(db_);
+        const std::string msg = sqlite3_errmsg(db_);
+        sqlite3_close_v2(db_);
+        db_ = nullptr;
+        if ((code & 0xff) != SQLITE_CANTOPEN || std::string_view(query) != "mode=ro")
+            throw SqliteError(code, "cannot read database '" + path_ + "' (read-only): " + msg);
     }
 }
 

@@ -22,11 +22,17 @@ struct SqliteError : std::runtime_error {
 
 class Statement;
 
+/// How a connection opens its file.
+enum class OpenMode {
+    read_write,  ///< creates the file if needed, sets WAL; throws SQLITE_READONLY if it cannot write
+    read_only,   ///< never writes: the file exists and its file system (or the file) cannot be written
+};
+
 /// One connection. Opened with WAL, busy timeout, foreign keys on.
 class Db {
 public:
-    /// Opens (creating if needed) the database file; `busy_timeout_ms` covers lock waits.
-    explicit Db(const std::string& path, int busy_timeout_ms = 5000);
+    /// Opens the database file; `busy_timeout_ms` covers lock waits.
+    explicit Db(const std::string& path, int busy_timeout_ms = 5000, OpenMode mode = OpenMode::read_write);
     ~Db();
     Db(const Db&) = delete;
     Db& operator=(const Db&) = delete;
@@ -38,13 +44,18 @@ public:
     int changes() const;
     sqlite3* handle() const { return db_; }
     const std::string& path() const { return path_; }
+    /// True for a read_only connection: every write fails with SQLITE_READONLY.
+    bool read_only() const { return read_only_; }
 
     /// Throws SqliteError for `rc` unless it is SQLITE_OK/ROW/DONE.
     void check(int rc, std::string_view context) const;
 
 private:
+    void open_read_only(int busy_timeout_ms);
+
     sqlite3* db_ = nullptr;
     std::string path_;
+    bool read_only_ = false;
 };
 
 /// A prepared statement: bind (1-based), step, read columns (0-based), reset.

@@ -44,7 +44,15 @@ public:
     /// is false (a further connection to a file already migrated).
     explicit Store(const std::string& path, int busy_timeout_ms = 5000, bool migrate_schema = true);
 
+    /// Tag of the read-only constructor.
+    struct ReadOnly {};
+    /// Opens an existing file read-only (its file system cannot be written): reads
+    /// work, every write throws SqliteError SQLITE_READONLY. Throws when the file
+    /// is missing or its schema is not this snowdem's newest (it cannot migrate).
+    Store(ReadOnly, const std::string& path, int busy_timeout_ms = 5000);
+
     Db& db() { return db_; }
+    bool read_only() const { return db_.read_only(); }
 
     /// Enqueues atomically: the idempotency check, the queue bound, every row.
     SubmitOutcome submit(const Submission& s);
@@ -68,8 +76,18 @@ private:
 };
 
 /// Stores for the HTTP handler threads: one connection per concurrent user.
+///
+/// A file that cannot be written at start (read-only file system or file)
+/// puts the pool in read-only mode: it lends read-only Stores, so reads are
+/// served and writes fail with SQLITE_READONLY (the API answers 503). While in
+/// that mode, acquire() tries a writable connection again at most every
+/// `kReopenInterval_s`; once one opens (and migrates) the pool is writable
+/// again and its read-only Stores are dropped, without a restart.
 class StorePool {
 public:
+    /// Seconds between two tries to open the file writable while read-only.
+    static constexpr double kReopenInterval_s = 0.5;
+
     explicit StorePool(std::string path, int busy_timeout_ms = 5000);
     ~StorePool();
 
@@ -88,9 +106,13 @@ public:
     };
     Lease acquire();
     const std::string& path() const { return path_; }
+    /// True while the file cannot be written (see the class comment).
+    bool read_only() const;
 
 private:
     struct Impl;
+    void try_writable();
+
     std::string path_;
     int busy_timeout_ms_;
     std::unique_ptr<Impl> impl_;

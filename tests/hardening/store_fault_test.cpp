@@ -1,5 +1,6 @@
-// The store cannot write: its file system turned read-only under a running
-// server (a tmpfs remounted ro; needs mount permission, skipped otherwise), or
+// The store cannot write: its file system is read-only when the server starts
+// and turns writable under it (a tmpfs remounted; needs mount permission, as
+// root here and in CI; skipped otherwise), or
 // the server's files may not grow (RLIMIT_FSIZE, no privilege needed: the
 // "disk full" a test can make anywhere). Writes answer 503 problem+json with
 // Retry-After, reads and /healthz keep answering, nothing crashes, and writes
@@ -65,9 +66,12 @@ protected:
 };
 
 TEST_F(ReadOnlyStoreTest, ServerOnAReadOnlyStoreAnswers503ToWritesAndRecovers) {
-    // A file system with a file open for writing cannot be remounted read-only
-    // (EBUSY), so the store turns read-only between two lives of the server, as
-    // after a disk remounted ro on errors, and back while the second one serves.
+    // A real read-only file system, not a simulated fault: root ignores file
+    // modes, but not a read-only mount. A file system with a file open for
+    // writing cannot be remounted read-only (EBUSY), so the store turns
+    // read-only between two lives of the server, as after a disk remounted ro
+    // on errors, and back while the second one serves. The first life ends
+    // cleanly, so no -wal/-shm is left: the read-only open must do without.
     const std::string path = mount_point_ + "/snowdem.db";
     start_server(test_serve_options(path, 0));
     auto first = post_json("/v1/runs", tiny_run());
@@ -77,31 +81,47 @@ TEST_F(ReadOnlyStoreTest, ServerOnAReadOnlyStoreAnswers503ToWritesAndRecovers) {
     const long before = count_rows(path, "runs");
 
     ASSERT_TRUE(remount(true)) << "remount read-only failed: " << std::strerror(errno);
-    try {
-        app_ = std::make_unique<service::ServiceApp>(test_serve_options(path, 0),
-                                                      service::make_solver_runner(shared_bed_cache()));
-    } catch (const std::exception& e) {
-        // Known gap (issue 6 report): the store is opened read-write and migrated
-        // at start, so serve refuses to start rather than serving reads and 503s.
-        GTEST_SKIP() << "serve cannot start on a read-only store yet: " << e.what();
-    }
-    app_.reset();
-    start_server(test_serve_options(path, 0));
+    ASSERT_NO_THROW(start_server(test_serve_options(path, 0))) << "serve must start on a read-only store";
+    ASSERT_TRUE(app_ && app_->is_running());
     EXPECT_EQ(count_unavailable(http(), 10), 10);
+    auto refused = post_json("/v1/runs", tiny_run());
+    ASSERT_TRUE(refused);
+    EXPECT_NE(refused->body.find("read-only"), std::string::npos) << refused->body;
     auto cancel = http().Post("/v1/runs/1:cancel");
     ASSERT_TRUE(cancel);
     EXPECT_EQ(cancel->status, 503) << cancel->body;
     auto health = http().Get("/healthz");
     ASSERT_TRUE(health);
     EXPECT_EQ(health->status, 200);
-    auto read = http().Get("/v1/runs/1");
+    auto ready = http().Get("/readyz");
+    ASSERT_TRUE(ready);
+    EXPECT_EQ(ready->status, 503) << ready->body;  // cannot accept work
+    EXPECT_NE(ready->body.find("read-only"), std::string::npos) << ready->body;
+    auto read = http().Get("/v1/runs/1");  // reads are served from the read-only file
     ASSERT_TRUE(read);
-    EXPECT_TRUE(read->status == 200 || read->status == 503) << read->status << " " << read->body;
+    EXPECT_EQ(read->status, 200) << read->body;
+    EXPECT_EQ(json::parse(read->body)["status"], "queued");
+    auto list = http().Get("/v1/runs");
+    ASSERT_TRUE(list);
+    EXPECT_EQ(list->status, 200) << list->body;
 
+    // Writable again, same server: a write is accepted within a few reopen
+    // intervals (clients retry after Retry-After); until then only 503s.
     ASSERT_TRUE(remount(false));
-    auto again = post_json("/v1/runs", tiny_run());
-    ASSERT_TRUE(again);
-    EXPECT_EQ(again->status, 202) << again->body;
+    int status = 0;
+    ASSERT_TRUE(wait_for([&] {
+        auto again = post_json("/v1/runs", tiny_run());
+        if (!again) return false;
+        status = again->status;
+        EXPECT_TRUE(status == 202 || status == 503) << status << " " << again->body;
+        return status == 202;
+    }, 10.0)) << "the server never accepted a write after the store became writable (last " << status << ")";
+    auto cancelled = http().Post("/v1/runs/1:cancel");
+    ASSERT_TRUE(cancelled);
+    EXPECT_EQ(cancelled->status, 200) << cancelled->body;
+    auto ready_again = http().Get("/readyz");
+    ASSERT_TRUE(ready_again);
+    EXPECT_EQ(ready_again->status, 200) << ready_again->body;
     stop_server();
     EXPECT_EQ(count_rows(path, "runs"), before + 1);
     EXPECT_EQ(integrity_check(path), "ok");
