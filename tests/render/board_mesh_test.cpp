@@ -6,6 +6,8 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -103,7 +105,12 @@ TEST(BoardStl, ClosedOrientedMeshWithTheBoardsVolume) {
 }
 
 TEST(BoardStl, UnwritablePathThrows) {
-    EXPECT_THROW(write_board_stl(r5_board(), "/nonexistent-dir/board.stl"), std::runtime_error);
+    // A path below a regular file cannot be created, even by root (ENOTDIR); a
+    // fixed "/nonexistent-dir" is not: anything running as root may make it.
+    const auto file = std::filesystem::temp_directory_path() / ("snowdem-stl-" + std::to_string(::getpid()));
+    std::ofstream(file) << "a file, not a directory\n";
+    EXPECT_THROW(write_board_stl(r5_board(), (file / "board.stl").string()), std::runtime_error);
+    std::filesystem::remove(file);
 }
 
 }  // namespace

@@ -80,7 +80,9 @@ void expect_agreement(const json& def, std::span<const Field<T>> table, const st
         EXPECT_EQ(p["default"], encode_field(f, kDefault<T>)) << at << ": schema default " << p["default"].dump()
                                                       << ", solver default " << encode_field(f, kDefault<T>).dump();
     }
-    for (const auto& [key, value] : props.items()) {
+    for (const auto& item : props.items()) {
+        // a named copy, not a structured binding: clang before 16 cannot capture one in a lambda
+        const std::string key = item.key();
         const bool in_table = std::any_of(table.begin(), table.end(), [&](const auto& f) { return f.rule.key == key; });
         EXPECT_TRUE(in_table || structural.count(key)) << where << "." << key << " is in the schema but not in C++";
     }
