@@ -6,6 +6,7 @@ packages=(
   libeigen3-dev libsqlite3-dev sqlite3 libcpp-httplib-dev nlohmann-json3-dev
   libosmesa6-dev libstb-dev libgtest-dev libbenchmark-dev
   gnuplot-nox ffmpeg curl
+  clang libclang-rt-dev libomp-dev  # the sanitizer stage: ASan/UBSan/libFuzzer runtimes, OpenMP for clang
 )
 missing=()
 for p in "${packages[@]}"; do
