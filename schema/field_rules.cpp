@@ -86,6 +86,7 @@ std::span<const Field<RunParams>> run_fields() {
         field("speed_limit_m_s", kNum, &RunParams::speed_limit_m_s, closed(1, 1000)),
         field("steering_end_s", kNum, &RunParams::steering_end_s, closed(0, 10)),
         field("skid_threshold_deg", kNum, &RunParams::skid_threshold_deg, closed(0, 90)),
+        field("active_region", FieldType::boolean, &RunParams::active_region, closed(0, 0)),
     };
     return fields;
 }

@@ -26,6 +26,7 @@ enum class FieldType {
     integer,         ///< a whole number (1.0 counts, as in JSON Schema)
     vector3,         ///< an array of exactly three numbers, each within the range
     name,            ///< a string matching kNamePattern, not "." or ".."
+    boolean,         ///< true or false (the range is unused)
 };
 
 /// How the JSON value maps to the member.
@@ -47,7 +48,7 @@ struct FieldRule {
 template <class T>
 struct Field {
     FieldRule rule;
-    std::variant<double T::*, int T::*, std::uint64_t T::*, Eigen::Vector3d T::*, std::string T::*> member;
+    std::variant<double T::*, int T::*, std::uint64_t T::*, Eigen::Vector3d T::*, std::string T::*, bool T::*> member;
 };
 
 /// Names of boards and studies; safe as a directory name.
@@ -78,7 +79,7 @@ double to_radians(double deg);
 double to_degrees(double rad);
 
 /// The member's value in the schema's form: a number (degrees where the unit
-/// says so), null for an infinite number_or_null, an integer, [x, y, z], a string.
+/// says so), null for an infinite number_or_null, an integer, [x, y, z], a string, a boolean.
 template <class T>
 nlohmann::json encode_field(const Field<T>& field, const T& object) {
     return std::visit(
@@ -91,7 +92,7 @@ nlohmann::json encode_field(const Field<T>& field, const T& object) {
             } else if constexpr (std::is_same_v<V, Eigen::Vector3d>) {
                 return nlohmann::json::array({value.x(), value.y(), value.z()});
             } else {
-                return value;  // int, std::uint64_t, std::string
+                return value;  // int, std::uint64_t, std::string, bool
             }
         },
         field.member);

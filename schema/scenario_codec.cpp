@@ -117,7 +117,10 @@ private:
             [&](auto member) {
                 auto& target = out.*member;
                 using V = std::decay_t<decltype(target)>;
-                if constexpr (std::is_same_v<V, std::string>) {
+                if constexpr (std::is_same_v<V, bool>) {
+                    if (!v.is_boolean()) return errors.add(ptr, "expected a boolean (true or false), got " + a_type(v));
+                    target = v.get<bool>();
+                } else if constexpr (std::is_same_v<V, std::string>) {
                     if (!v.is_string()) return errors.add(ptr, "expected a string, got " + a_type(v));
                     if (!valid_name(v.get_ref<const std::string&>()))
                         return errors.add(ptr, describe_value(v) + " " + std::string(kNameRule));

@@ -126,6 +126,7 @@ TEST(ScenarioCodec, RoundTripKeepsEveryFieldChangedFromItsDefault) {
     s.run.speed_limit_m_s = 25;
     s.run.steering_end_s = 0.3;
     s.run.skid_threshold_deg = 2.5;
+    s.run.active_region = true;
     s.run.torques = {{0.1, 0.7, {-20, 1, 2}}, {0.05, kInf, {0, 0, 3}}, {0.5, 0.6, {1, -1, 0}}};
     solver::BoardDesign b;
     b.name = "custom";
@@ -141,7 +142,7 @@ TEST(ScenarioCodec, RoundTripKeepsEveryFieldChangedFromItsDefault) {
     s.boards = {b, solver::BoardDesign{}};
 
     // every field really differs from its default, so a dropped field would show
-    EXPECT_EQ(differences(s, kDefaults).size(), 46u) << joined(differences(s, kDefaults));
+    EXPECT_EQ(differences(s, kDefaults).size(), 47u) << joined(differences(s, kDefaults));
 
     const auto d = decode_study(encode_study(s));
     ASSERT_TRUE(d.ok()) << listed(d.errors);
@@ -199,6 +200,34 @@ TEST(ScenarioCodec, WrongTypeIsAnError) {
     ASSERT_NE(error_at(errors, "/bed"), nullptr) << listed(errors);
     EXPECT_EQ(error_at(errors, "/bed")->message, "expected an object, got an array");
     EXPECT_NE(error_at(errors, "/boards/0/inertia_kg_m2"), nullptr) << listed(errors);
+}
+
+TEST(ScenarioCodec, ActiveRegionIsOffByDefaultAndRoundTripsWhenOn) {
+    const auto off = decode_study(one_board());
+    ASSERT_TRUE(off.ok()) << listed(off.errors);
+    EXPECT_FALSE(off.value->run.active_region);
+    EXPECT_EQ(encode_study(*off.value)["run"]["active_region"], false);
+    json doc = one_board();
+    doc["run"]["active_region"] = true;
+    const auto on = decode_study(doc);
+    ASSERT_TRUE(on.ok()) << listed(on.errors);
+    EXPECT_TRUE(on.value->run.active_region);
+    const json encoded = encode_study(*on.value);
+    EXPECT_EQ(encoded["run"]["active_region"], true);
+    const auto again = decode_study_text(encoded.dump());
+    ASSERT_TRUE(again.ok()) << listed(again.errors);
+    EXPECT_TRUE(differences(*again.value, *on.value).empty()) << joined(differences(*again.value, *on.value));
+}
+
+TEST(ScenarioCodec, ActiveRegionThatIsNoBooleanIsAnError) {
+    for (const json& bad : {json(1), json("true"), json(nullptr)}) {
+        json doc = one_board();
+        doc["run"]["active_region"] = bad;
+        const auto errors = errors_of(doc);
+        const FieldError* e = error_at(errors, "/run/active_region");
+        ASSERT_NE(e, nullptr) << listed(errors);
+        EXPECT_EQ(e->message.rfind("expected a boolean (true or false), got ", 0), 0u) << e->message;
+    }
 }
 
 TEST(ScenarioCodec, StringWhereNumberGoesIsAnError) {

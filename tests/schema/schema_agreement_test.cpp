@@ -70,8 +70,12 @@ void expect_agreement(const json& def, std::span<const Field<T>> table, const st
                 EXPECT_EQ(p["maxLength"].get<double>(), f.rule.maximum) << at;
                 EXPECT_EQ(p["not"], json::parse(R"({"enum": [".", ".."]})")) << at;
                 break;
+            case FieldType::boolean:
+                EXPECT_EQ(p["type"], "boolean") << at;
+                EXPECT_FALSE(p.contains("minimum") || p.contains("maximum")) << at << ": a boolean has no range";
+                break;
         }
-        if (f.rule.type != FieldType::name) {
+        if (f.rule.type != FieldType::name && f.rule.type != FieldType::boolean) {
             const json& holder = f.rule.type == FieldType::vector3 ? p["items"] : p;
             expect_bound(holder, "minimum", "exclusiveMinimum", f.rule.minimum, f.rule.exclusive_minimum, at);
             expect_bound(holder, "maximum", "exclusiveMaximum", f.rule.maximum, f.rule.exclusive_maximum, at);
