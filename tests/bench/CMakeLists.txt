@@ -1,3 +1,16 @@
 # Benchmarks and validation programs: executables, not tests.
 add_executable(active_region_validation active_region_validation.cpp)
 target_link_libraries(active_region_validation PRIVATE snowdem_solver snowdem_schema)
+
+# The active region against full stepping on the quick study (30 mm, 3 layers;
+# a few minutes on 2 quiet cores). Registered only with
+# -DSNOWDEM_VALIDATION_TESTS=ON, so the normal runs (ctest, ctest -LE paper)
+# leave it out; then `ctest -L validation`.
+option(SNOWDEM_VALIDATION_TESTS "Register the validation programs as ctests (label validation)" OFF)
+if(SNOWDEM_VALIDATION_TESTS)
+  add_test(NAME active_region_validation_quick
+           COMMAND active_region_validation ${PROJECT_SOURCE_DIR}/schema/examples/quick_study.json
+                   ${CMAKE_BINARY_DIR}/bed-cache)
+  set_tests_properties(active_region_validation_quick PROPERTIES
+    LABELS validation TIMEOUT 1800 ENVIRONMENT "OMP_WAIT_POLICY=passive")
+endif()
