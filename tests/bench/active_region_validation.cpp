@@ -45,6 +45,7 @@ constexpr double kDeg = 180.0 / 3.14159265358979323846;
 // Lateral displacement Y(t) - Y(0) at the sample nearest t (m).
 double lateral_at(const RunRecord& r, double t_s) {
     const auto& s = r.samples;
+    if (s.empty()) return NAN;  // a run not made (no --noise-threads)
     std::size_t best = 0;
     for (std::size_t k = 0; k < s.size(); ++k)
         if (std::abs(s[k].t_s - t_s) < std::abs(s[best].t_s - t_s)) best = k;
