@@ -188,7 +188,7 @@ template <bool kRolling>
         // (every operation runs on every lane, the branches become selects)
         const bool rotate = xi_n != 0;
         const double keep_any = std::sqrt(len2_before / len2_after);
-        const double keep = rotate & (len2_after > 0) ? keep_any : 1.0;
+        const double keep = (rotate & (len2_after > 0)) ? keep_any : 1.0;
         s0 = rotate ? p0 * keep : s0;
         s1 = rotate ? p1 * keep : s1;
         s2 = rotate ? p2 * keep : s2;

@@ -90,12 +90,11 @@ TEST(Recorder, AnSCurveTurnsOnAverageByItsNetCurvature) {
     // a circle through the positions would report a tight turn, the mean
     // curvature is near zero (the S-curve is symmetric about its midpoint)
     auto path = arc(5.0, 0.6);
-    const auto& end = path.back();
     const double a = 0.6 / 5.0;
+    // centre of the second arc: on the -y side of the path where the arcs join
+    const Eigen::Vector2d centre = path.back().position_m + 5.0 * Eigen::Vector2d(std::sin(a), -std::cos(a));
     for (int k = 1; k <= 80; ++k) {
         const double s = 0.6 * k / 80.0, b = a - s / 5.0;
-        // centre of the second arc lies on the -y side of the path at its join
-        const Eigen::Vector2d centre = end.position_m + 5.0 * Eigen::Vector2d(std::sin(a), -std::cos(a));
         path.push_back({centre + 5.0 * Eigen::Vector2d(-std::sin(b), std::cos(b)),
                         1.3 * Eigen::Vector2d(std::cos(b), std::sin(b))});
     }
