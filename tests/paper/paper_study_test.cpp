@@ -58,15 +58,16 @@ TEST(PaperStudy, SmallerSidecutRadiusTurnsHarder) {
     const auto y = [](const solver::BoardStats& s) { return s.final_lateral_m.mean; };
 
     // Figure 3: the lateral (+Y) travel grows as the sidecut radius shrinks.
-    // Asserted where the bed-to-bed noise can resolve it: the turn goes to +Y;
-    // R5 beats every other board; R5 - straight exceeds twice the spread; and
-    // over all runs the final Y grows with the sidecut curvature 1/R (least-
-    // squares slope above twice its standard error). R15 and R10 differ by
-    // 6 mm of sidecut depth, under a third of a particle: their order (and
-    // R15 vs straight) is printed, not asserted (see tests/paper/README.md).
+    // The order on the means, R5 > R10 > R15 >= straight, with the
+    // turn to +Y and R5 - straight above twice the largest bed-to-bed spread;
+    // and over all runs the final Y grows with the sidecut curvature 1/R
+    // (least-squares slope above twice its standard error). R10 vs R15 is the
+    // weakest link: 6 mm of sidecut depth a side apart, their mean gap (about
+    // 0.01 m) is of the order of one bed's spread (see tests/paper/README.md).
     EXPECT_GT(y(none), 0.0) << "the turn must go to +Y";
     EXPECT_GT(y(r5), y(r10));
-    EXPECT_GT(y(r5), y(r15));
+    EXPECT_GT(y(r10), y(r15));
+    EXPECT_GE(y(r15), y(none));
     double spread = 0;
     for (const auto* s : {&none, &r15, &r10, &r5}) spread = std::max(spread, s->final_lateral_m.stddev);
     std::printf("R5 - straight = %.3f m, largest bed-to-bed standard deviation %.3f m\n", y(r5) - y(none), spread);
