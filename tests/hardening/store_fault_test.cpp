@@ -7,9 +7,9 @@
 // succeed again once the store can write.
 #include "harden_support.h"
 #include "server_fixture.h"
+#include "tmpfs_mount.h"
 
 #include <signal.h>
-#include <sys/mount.h>
 #include <sys/resource.h>
 
 #include <cerrno>
@@ -44,25 +44,12 @@ int count_unavailable(httplib::Client& c, int n) {
 class ReadOnlyStoreTest : public ServerTest {
 protected:
     void SetUp() override {
-        mount_point_ = dir_.file("store");
-        std::filesystem::create_directories(mount_point_);
-        if (::mount("tmpfs", mount_point_.c_str(), "tmpfs", 0, "size=16m") != 0)
+        if (!tmpfs_.mount(dir_.file("store"), "16m"))
             GTEST_SKIP() << "cannot mount a tmpfs here (needs CAP_SYS_ADMIN); the file-size test covers a store that cannot write";
-        mounted_ = true;
     }
-    void TearDown() override {
-        stop_server();
-        if (mounted_) {
-            remount(false);
-            ::umount(mount_point_.c_str());
-        }
-    }
-    bool remount(bool read_only) {
-        return ::mount("tmpfs", mount_point_.c_str(), "tmpfs", MS_REMOUNT | (read_only ? MS_RDONLY : 0),
-                       "size=16m") == 0;
-    }
-    std::string mount_point_;
-    bool mounted_ = false;
+    void TearDown() override { stop_server(); }  // before the tmpfs goes
+    bool remount(bool read_only) { return tmpfs_.remount(read_only); }
+    TmpfsMount tmpfs_;
 };
 
 TEST_F(ReadOnlyStoreTest, ServerOnAReadOnlyStoreAnswers503ToWritesAndRecovers) {
@@ -72,7 +59,7 @@ TEST_F(ReadOnlyStoreTest, ServerOnAReadOnlyStoreAnswers503ToWritesAndRecovers) {
     // read-only between two lives of the server, as after a disk remounted ro
     // on errors, and back while the second one serves. The first life ends
     // cleanly, so no -wal/-shm is left: the read-only open must do without.
-    const std::string path = mount_point_ + "/snowdem.db";
+    const std::string path = tmpfs_.path() + "/snowdem.db";
     start_server(test_serve_options(path, 0));
     auto first = post_json("/v1/runs", tiny_run());
     ASSERT_TRUE(first);

@@ -2,8 +2,7 @@
 // working, nothing crashes, and writes succeed again once space returns.
 // Needs permission to mount a small tmpfs (root); skipped otherwise.
 #include "server_fixture.h"
-
-#include <sys/mount.h>
+#include "tmpfs_mount.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -17,18 +16,10 @@ using nlohmann::json;
 class DiskFullTest : public ServerTest {
 protected:
     void SetUp() override {
-        mount_point_ = dir_.file("small");
-        std::filesystem::create_directories(mount_point_);
-        if (::mount("tmpfs", mount_point_.c_str(), "tmpfs", 0, "size=4m") != 0)
-            GTEST_SKIP() << "cannot mount a tmpfs here (not root?)";
-        mounted_ = true;
+        if (!tmpfs_.mount(dir_.file("small"), "4m")) GTEST_SKIP() << "cannot mount a tmpfs here (not root?)";
     }
-    void TearDown() override {
-        stop_server();
-        if (mounted_) ::umount(mount_point_.c_str());
-    }
-    std::string mount_point_;
-    bool mounted_ = false;
+    void TearDown() override { stop_server(); }  // before the tmpfs goes
+    TmpfsMount tmpfs_;
 };
 
 /// Fills the file system at `dir` until a write fails.
@@ -41,12 +32,12 @@ void fill(const std::string& path) {
 }
 
 TEST_F(DiskFullTest, WritesAnswer503AndRecoverWhenSpaceReturns) {
-    start_server(test_serve_options(mount_point_ + "/snowdem.db", 0));
+    start_server(test_serve_options(tmpfs_.path() + "/snowdem.db", 0));
     auto first = post_json("/v1/runs", tiny_run());
     ASSERT_TRUE(first);
     ASSERT_EQ(first->status, 202);
 
-    fill(mount_point_ + "/filler");
+    fill(tmpfs_.path() + "/filler");
     int unavailable = 0;
     for (int i = 0; i < 20; ++i) {  // the WAL may still hold a few free pages
         auto res = post_json("/v1/runs", tiny_run());
@@ -63,11 +54,11 @@ TEST_F(DiskFullTest, WritesAnswer503AndRecoverWhenSpaceReturns) {
     ASSERT_TRUE(read);
     EXPECT_EQ(read->status, 200);
 
-    std::filesystem::remove(mount_point_ + "/filler");
+    std::filesystem::remove(tmpfs_.path() + "/filler");
     auto again = post_json("/v1/runs", tiny_run());
     ASSERT_TRUE(again);
     EXPECT_EQ(again->status, 202) << again->body;
-    service::Db db(mount_point_ + "/snowdem.db");
+    service::Db db(tmpfs_.path() + "/snowdem.db");
     auto check = db.prepare("PRAGMA integrity_check");
     ASSERT_TRUE(check.step());
     EXPECT_EQ(check.text(0), "ok");
