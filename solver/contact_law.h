@@ -132,9 +132,10 @@ struct ContactForce {
         f0 *= scale;
         f1 *= scale;
         f2 *= scale;
-        s0 = -(f0 + eta_t * vt0) / kt;
-        s1 = -(f1 + eta_t * vt1) / kt;
-        s2 = -(f2 + eta_t * vt2) / kt;
+        const double inv_kt = 1.0 / kt;  // one division, as in the batched law
+        s0 = -(f0 + eta_t * vt0) * inv_kt;
+        s1 = -(f1 + eta_t * vt1) * inv_kt;
+        s2 = -(f2 + eta_t * vt2) * inv_kt;
     }
     spring_m[0] = s0;
     spring_m[1] = s1;

@@ -42,6 +42,8 @@ namespace {
 // Below this many particles a step runs on one thread: the barriers of a
 // parallel region cost more than they save.
 constexpr std::size_t kParallelMin = 4096;
+// Particles per work item of the predict pass.
+constexpr std::size_t kPredictChunk = 1024;
 
 // ---- phase: integrate -------------------------------------------------------
 
@@ -57,46 +59,70 @@ bool integrated(const DemState& s, std::size_t i) {
 }
 
 // Predicts every integrated particle from the forces at t (force_old) and
-// starts the new force arrays at gravity (mobile) or zero. Returns the
-// largest displacement of a mobile particle since the neighbour list's build (m).
-double predict_particles(const DemConfig& cfg, DemState& s) {
+// starts the new force arrays at gravity (mobile) or zero, over [lo, hi).
+// Returns the largest squared displacement of an integrated particle since
+// the neighbour list's build (m^2). Branch-free: fixed and mobile particles
+// interleave in cell order, so a branch on the flag would mispredict often.
+template <bool kSleepers, bool kRef>
+double predict_rows(const DemConfig& cfg, DemState& s, std::size_t lo, std::size_t hi) {
     Particles& p = s.particles;
-    const std::size_t n = p.size();
     const double dt = cfg.dt_s;
-    const double g[3] = {cfg.gravity_m_s2.x(), cfg.gravity_m_s2.y(), cfg.gravity_m_s2.z()};
-    const double* f_old = s.force_old_N.data();
-    const double* t_old = s.torque_old_Nm.data();
-    const double* ref = s.neighbors.reference_position_m.data();
-    const bool have_ref = s.neighbors.reference_position_m.size() == 3 * n;
-    double* x = p.position_m.data();
-    double* v = p.velocity_m_s.data();
-    double* w = p.angular_velocity_rad_s.data();
-    double* f = p.force_N.data();
-    double* tq = p.torque_Nm.data();
-    double moved2 = have_ref ? 0.0 : std::numeric_limits<double>::infinity();
-#pragma omp parallel for reduction(max : moved2) schedule(static) if (n >= kParallelMin)
-    for (std::size_t i = 0; i < n; ++i) {
-        const bool mobile = p.flag[i] == kMobile;
-        if (integrated(s, i)) {
-            const double inv_m = s.inverse_mass_per_kg[i];
-            const double inv_i = inv_m / (0.4 * p.radius_m[i] * p.radius_m[i]);
-            double d2 = 0;
-            for (int d = 0; d < 3; ++d) {
-                const std::size_t k = 3 * i + d;
-                const double a = f_old[k] * inv_m;
-                x[k] += (v[k] + 0.5 * a * dt) * dt;
-                v[k] += a * dt;
-                w[k] += t_old[k] * inv_i * dt;
-                if (have_ref) d2 += (x[k] - ref[k]) * (x[k] - ref[k]);
-            }
-            moved2 = std::max(moved2, d2);
+    const double g0 = cfg.gravity_m_s2.x(), g1 = cfg.gravity_m_s2.y(), g2 = cfg.gravity_m_s2.z();
+    const double* __restrict f_old = s.force_old_N.data();
+    const double* __restrict t_old = s.torque_old_Nm.data();
+    const double* __restrict ref = s.neighbors.reference_position_m.data();
+    const double* __restrict inv_mass = s.inverse_mass_per_kg.data();
+    const double* __restrict mass = p.mass_kg.data();
+    const double* __restrict rad = p.radius_m.data();
+    const std::uint8_t* __restrict flag = p.flag.data();
+    const std::uint8_t* __restrict awake = s.awake.data();
+    double* __restrict x = p.position_m.data();
+    double* __restrict v = p.velocity_m_s.data();
+    double* __restrict w = p.angular_velocity_rad_s.data();
+    double* __restrict f = p.force_N.data();
+    double* __restrict tq = p.torque_Nm.data();
+    double moved2 = 0;
+    for (std::size_t i = lo; i < hi; ++i) {
+        const bool mobile = flag[i] == kMobile;
+        const bool integrate = mobile && (!kSleepers || awake[i] == kAwake);
+        const double inv_m = inv_mass[i];
+        const double inv_i = inv_m / (0.4 * rad[i] * rad[i]);
+        double d2 = 0;
+#pragma GCC unroll 3
+        for (std::size_t k = 3 * i; k < 3 * i + 3; ++k) {
+            const double a = f_old[k] * inv_m;
+            const double xk = x[k] + (v[k] + 0.5 * a * dt) * dt;
+            const double vk = v[k] + a * dt, wk = w[k] + t_old[k] * inv_i * dt;
+            x[k] = integrate ? xk : x[k];
+            v[k] = integrate ? vk : v[k];
+            w[k] = integrate ? wk : w[k];
+            if constexpr (kRef) d2 += (x[k] - ref[k]) * (x[k] - ref[k]);
         }
-        for (int d = 0; d < 3; ++d) {
-            f[3 * i + d] = mobile ? p.mass_kg[i] * g[d] : 0.0;
-            tq[3 * i + d] = 0;
-        }
+        moved2 = std::max(moved2, integrate ? d2 : 0.0);
+        f[3 * i] = mobile ? mass[i] * g0 : 0.0;
+        f[3 * i + 1] = mobile ? mass[i] * g1 : 0.0;
+        f[3 * i + 2] = mobile ? mass[i] * g2 : 0.0;
+        tq[3 * i] = tq[3 * i + 1] = tq[3 * i + 2] = 0.0;
     }
-    return std::sqrt(moved2);
+    return moved2;
+}
+
+// Returns the largest displacement of a mobile particle since the neighbour
+// list's build (m); infinite before the first build.
+double predict_particles(const DemConfig& cfg, DemState& s) {
+    const std::size_t n = s.particles.size();
+    const bool have_ref = s.neighbors.reference_position_m.size() == 3 * n;
+    const bool sleepers = !s.awake.empty();
+    double moved2 = 0;
+    // static: each thread a contiguous block, as in the force pass
+#pragma omp parallel for reduction(max : moved2) schedule(static) if (n >= kParallelMin)
+    for (std::size_t c = 0; c < n; c += kPredictChunk) {
+        const std::size_t hi = std::min(n, c + kPredictChunk);
+        const double m2 = sleepers ? (have_ref ? predict_rows<true, true>(cfg, s, c, hi) : predict_rows<true, false>(cfg, s, c, hi))
+                                   : (have_ref ? predict_rows<false, true>(cfg, s, c, hi) : predict_rows<false, false>(cfg, s, c, hi));
+        moved2 = std::max(moved2, m2);
+    }
+    return have_ref ? std::sqrt(moved2) : std::numeric_limits<double>::infinity();
 }
 
 Vector3d board_total_force(const DemConfig& cfg, const BoardBody& b) {
@@ -280,40 +306,52 @@ void collect_forces(DemState& s, int t, std::uint32_t lo, std::uint32_t hi) {
 
 // The second half kick of the integrated particles [lo, hi). Returns the
 // largest squared speed among them (for the check; NaN counts as infinite).
-double correct_particles(const DemConfig& cfg, DemState& s, std::uint32_t lo, std::uint32_t hi) {
+// A particle that woke at the last update only becomes integrated here.
+template <bool kSleepers>
+double correct_rows(const DemConfig& cfg, DemState& s, std::uint32_t lo, std::uint32_t hi) {
     Particles& p = s.particles;
     const double h = 0.5 * cfg.dt_s;
-    const double decay = std::exp(-cfg.background_damping_per_s * cfg.dt_s);
+    const double decay = cfg.background_damping_per_s > 0 ? std::exp(-cfg.background_damping_per_s * cfg.dt_s) : 1.0;
     const bool damp = cfg.background_damping_per_s > 0;
-    const double* fp = p.force_N.data();
-    const double* tp = p.torque_Nm.data();
-    const double* f_old = s.force_old_N.data();
-    const double* t_old = s.torque_old_Nm.data();
-    double* v = p.velocity_m_s.data();
-    double* w = p.angular_velocity_rad_s.data();
+    const double* __restrict fp = p.force_N.data();
+    const double* __restrict tp = p.torque_Nm.data();
+    const double* __restrict f_old = s.force_old_N.data();
+    const double* __restrict t_old = s.torque_old_Nm.data();
+    const double* __restrict inv_mass = s.inverse_mass_per_kg.data();
+    const double* __restrict rad = p.radius_m.data();
+    const std::uint8_t* __restrict flag = p.flag.data();
+    std::uint8_t* __restrict awake = s.awake.data();
+    double* __restrict v = p.velocity_m_s.data();
+    double* __restrict w = p.angular_velocity_rad_s.data();
     double worst2 = 0;
     for (std::size_t i = lo; i < hi; ++i) {
-        if (!s.awake.empty() && s.awake[i] == kWaking) {
-            s.awake[i] = kAwake;  // at rest, its forces complete from here on
-            continue;
+        bool integrate = flag[i] == kMobile;
+        if constexpr (kSleepers) {
+            integrate = integrate && awake[i] == kAwake;
+            if (awake[i] == kWaking) awake[i] = kAwake;  // at rest, its forces complete from here on
         }
-        if (!integrated(s, i)) continue;
-        const double inv_m = s.inverse_mass_per_kg[i];
-        const double inv_i = inv_m / (0.4 * p.radius_m[i] * p.radius_m[i]);
+        const double inv_m = inv_mass[i];
+        const double inv_i = inv_m / (0.4 * rad[i] * rad[i]);
         double v2 = 0;
-        for (int d = 0; d < 3; ++d) {
-            const std::size_t k = 3 * i + d;
-            v[k] += h * (fp[k] - f_old[k]) * inv_m;
-            w[k] += h * (tp[k] - t_old[k]) * inv_i;
+#pragma GCC unroll 3
+        for (std::size_t k = 3 * i; k < 3 * i + 3; ++k) {
+            double vk = v[k] + h * (fp[k] - f_old[k]) * inv_m;
+            double wk = w[k] + h * (tp[k] - t_old[k]) * inv_i;
             if (damp) {
-                v[k] *= decay;
-                w[k] *= decay;
+                vk *= decay;
+                wk *= decay;
             }
+            v[k] = integrate ? vk : v[k];
+            w[k] = integrate ? wk : w[k];
             v2 += v[k] * v[k];
         }
-        worst2 = std::max(worst2, v2 == v2 ? v2 : std::numeric_limits<double>::infinity());
+        worst2 = std::max(worst2, !integrate ? 0.0 : v2 == v2 ? v2 : std::numeric_limits<double>::infinity());
     }
     return worst2;
+}
+
+double correct_particles(const DemConfig& cfg, DemState& s, std::uint32_t lo, std::uint32_t hi) {
+    return s.awake.empty() ? correct_rows<false>(cfg, s, lo, hi) : correct_rows<true>(cfg, s, lo, hi);
 }
 
 // Forces at t + dt, then the second half kick. Each thread owns a block of

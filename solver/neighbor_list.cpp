@@ -96,14 +96,14 @@ NeighborList touching_part(NeighborList& list, std::size_t n) {
     kept.row_start.assign(n + 1, 0);
     std::size_t count = 0;
     for (std::size_t k = 0; k < list.pairs(); ++k) {
-        const double* s = &list.spring_m[3 * k];
+        const float* s = &list.spring_m[3 * k];
         count += s[0] != 0 || s[1] != 0 || s[2] != 0;
     }
     kept.neighbor.reserve(count);
     kept.spring_m.reserve(3 * count);
     for (std::size_t i = 0; i < n; ++i) {
         for (std::uint32_t k = list.row_start[i]; k < list.row_start[i + 1]; ++k) {
-            const double* s = &list.spring_m[3 * k];
+            const float* s = &list.spring_m[3 * k];
             if (s[0] == 0 && s[1] == 0 && s[2] == 0) continue;
             kept.neighbor.push_back(list.neighbor[k]);
             kept.spring_m.insert(kept.spring_m.end(), s, s + 3);
@@ -112,7 +112,7 @@ NeighborList touching_part(NeighborList& list, std::size_t n) {
     }
     std::vector<std::uint32_t>().swap(list.row_start);
     std::vector<std::uint32_t>().swap(list.neighbor);
-    std::vector<double>().swap(list.spring_m);
+    std::vector<float>().swap(list.spring_m);
     return kept;
 }
 
@@ -179,7 +179,7 @@ void rebuild_neighbor_list(const Particles& p, double skin_m, NeighborList& list
             std::vector<std::uint32_t>().swap(row.neighbor);  // peak memory: free as we go
         }
     }
-    next.spring_m.assign(3 * next.neighbor.size(), 0.0);
+    next.spring_m.assign(3 * next.neighbor.size(), 0.0f);
 
     // Hand the springs over: old and new rows are both sorted by neighbour.
     const bool have_old = old.row_start.size() == n + 1;

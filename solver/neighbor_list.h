@@ -14,7 +14,11 @@ namespace snowdem::solver {
 struct NeighborList {
     std::vector<std::uint32_t> row_start;     ///< (n + 1) offsets into neighbor
     std::vector<std::uint32_t> neighbor;      ///< (pairs) j > i, sorted within a row
-    std::vector<double> spring_m;             ///< (pairs x 3) tangential spring xi for the force on i (m)
+    /// (pairs x 3) tangential spring xi for the force on i (m). Single
+    /// precision: it is stored between steps only (the law runs in double);
+    /// a spring is at most mu F_n / k_t, so float keeps it to ~1e-13 m, far
+    /// below its step increment v_t dt. Saves 12 B a pair (37 B a particle).
+    std::vector<float> spring_m;
     std::vector<double> reference_position_m; ///< (n x 3) positions at the last build (m)
     double skin_m = 0;                        ///< (m)
     long builds = 0;

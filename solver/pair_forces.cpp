@@ -28,25 +28,23 @@ void reference_rows(const DemConfig& cfg, DemState& s, std::uint32_t begin, std:
     const std::uint8_t* awake = s.awake.empty() ? nullptr : s.awake.data();
     const std::uint32_t* row = nl.row_start.data();
     const std::uint32_t* nb = nl.neighbor.data();
-    double* spring_all = nl.spring_m.data();
+    float* spring_all = nl.spring_m.data();
     const bool rolling = law.rolling_friction > 0;
     for (std::uint32_t i = begin; i < end; ++i) {
-        if (flag[i] == kLost) continue;
         const bool check_awake = awake && !awake[i];
         const double xi0 = x[3 * i], xi1 = x[3 * i + 1], xi2 = x[3 * i + 2];
         const double vi0 = v[3 * i], vi1 = v[3 * i + 1], vi2 = v[3 * i + 2];
         const double wi0 = w[3 * i], wi1 = w[3 * i + 1], wi2 = w[3 * i + 2];
         const double ri = rad[i], inv_mi = inv_m[i];
-        double fi0 = 0, fi1 = 0, fi2 = 0, ti0 = 0, ti1 = 0, ti2 = 0;
         for (std::uint32_t k = row[i]; k < row[i + 1]; ++k) {
             const std::uint32_t j = nb[k];
-            if (check_awake && !awake[j]) continue;
-            double* spring = spring_all + 3 * k;
+            if (check_awake && !awake[j]) continue;  // two sleepers: skipped, spring kept
+            float* spring = spring_all + 3 * k;
             const double dx0 = xi0 - x[3 * j], dx1 = xi1 - x[3 * j + 1], dx2 = xi2 - x[3 * j + 2];
             const double rj = rad[j];
             const double dist2 = dx0 * dx0 + dx1 * dx1 + dx2 * dx2;
             const double rsum = ri + rj;
-            if (dist2 >= rsum * rsum || flag[j] == kLost) {
+            if (dist2 >= rsum * rsum || flag[i] == kLost || flag[j] == kLost) {
                 spring[0] = spring[1] = spring[2] = 0;
                 continue;
             }
@@ -62,7 +60,10 @@ void reference_rows(const DemConfig& cfg, DemState& s, std::uint32_t begin, std:
             // m* = m_i m_j / (m_i + m_j) = 1 / (w_i + w_j), with w = 0 for a fixed sphere
             const double sqrt_m = 1.0 / std::sqrt(inv_mi + inv_m[j]);
             double ft[3];
-            const double fn = contact_force_fast(n, rsum - dist, vr, sqrt_m, law, dt, spring, ft);
+            double xi[3] = {spring[0], spring[1], spring[2]};  // stored in float, stepped in double
+            const double fn = contact_force_fast(n, rsum - dist, vr, sqrt_m, law, dt, xi, ft);
+            spring[0] = static_cast<float>(xi[0]), spring[1] = static_cast<float>(xi[1]);
+            spring[2] = static_cast<float>(xi[2]);
             const double f0 = fn * n[0] + ft[0], f1 = fn * n[1] + ft[1], f2 = fn * n[2] + ft[2];
             // torque on each sphere from the tangential force at its contact point: -r (n x F_t)
             const double c0 = n[1] * ft[2] - n[2] * ft[1], c1 = n[2] * ft[0] - n[0] * ft[2],
@@ -78,8 +79,9 @@ void reference_rows(const DemConfig& cfg, DemState& s, std::uint32_t begin, std:
                     tqj0 += c * r0, tqj1 += c * r1, tqj2 += c * r2;
                 }
             }
-            fi0 += f0, fi1 += f1, fi2 += f2;
-            ti0 += tqi0, ti1 += tqi1, ti2 += tqi2;
+            // summed pair by pair in list order (the batched pass does the same)
+            f[3 * i] += f0, f[3 * i + 1] += f1, f[3 * i + 2] += f2;
+            tq[3 * i] += tqi0, tq[3 * i + 1] += tqi1, tq[3 * i + 2] += tqi2;
             if (j < own_end) [[likely]] {
                 f[3 * j] -= f0, f[3 * j + 1] -= f1, f[3 * j + 2] -= f2;
                 tq[3 * j] += tqj0, tq[3 * j + 1] += tqj1, tq[3 * j + 2] += tqj2;
@@ -87,8 +89,6 @@ void reference_rows(const DemConfig& cfg, DemState& s, std::uint32_t begin, std:
                 leave_for_owner(out, j, -f0, -f1, -f2, tqj0, tqj1, tqj2);
             }
         }
-        f[3 * i] += fi0, f[3 * i + 1] += fi1, f[3 * i + 2] += fi2;
-        tq[3 * i] += ti0, tq[3 * i + 1] += ti1, tq[3 * i + 2] += ti2;
     }
 }
 
@@ -97,7 +97,7 @@ void reference_rows(const DemConfig& cfg, DemState& s, std::uint32_t begin, std:
 constexpr std::uint32_t kBatch = 256;  // pairs, and rows, per batch: ~40 kB, stays in L1/L2
 
 struct PairBatch {
-    std::uint32_t first[kBatch + 1];  // (rows + 1) each row's first touching pair
+    std::uint32_t row_of[kBatch + 1];  // (listed pairs) the row of each listed pair; first a count of row starts
     std::uint32_t i[kBatch], j[kBatch], k[kBatch];
     double dx0[kBatch], dx1[kBatch], dx2[kBatch], dist2[kBatch], rsum[kBatch], rj[kBatch];
     double s0[kBatch], s1[kBatch], s2[kBatch];  // spring in, then out (m)
@@ -107,39 +107,47 @@ struct PairBatch {
 
 // Filter: every listed pair of rows [r0, r1) into the batch, its spring
 // copied in and cleared in the list (a touching pair's is written back after
-// the law; one out of contact stays cleared). Returns the touching count.
-std::uint32_t gather_pairs(DemState& s, std::uint32_t r0, std::uint32_t r1, PairBatch& b) {
+// the law; one out of contact stays cleared; a pair of two sleepers is left
+// as it is). One flat loop over the pairs, no loop per row: rows hold about
+// three pairs, and a loop that short mispredicts its exit nearly every time.
+// Returns the touching count.
+template <bool kSleepers>
+std::uint32_t gather_pairs(DemState& s, std::uint32_t r0, std::uint32_t r1, PairBatch& __restrict b) {
     const Particles& p = s.particles;
-    const double* x = p.position_m.data();
-    const double* rad = p.radius_m.data();
-    const std::uint8_t* flag = p.flag.data();
-    const std::uint8_t* awake = s.awake.empty() ? nullptr : s.awake.data();
-    const std::uint32_t* row = s.neighbors.row_start.data();
-    const std::uint32_t* nb = s.neighbors.neighbor.data();
-    double* spring_all = s.neighbors.spring_m.data();
+    const double* __restrict x = p.position_m.data();
+    const double* __restrict rad = p.radius_m.data();
+    const std::uint8_t* __restrict flag = p.flag.data();
+    const std::uint8_t* __restrict awake = s.awake.data();
+    const std::uint32_t* __restrict row = s.neighbors.row_start.data();
+    const std::uint32_t base = row[r0], listed = row[r1] - base;
+    const std::uint32_t* __restrict nb = s.neighbors.neighbor.data() + base;
+    float* __restrict spring = s.neighbors.spring_m.data() + 3 * static_cast<std::size_t>(base);
+    // each pair's row: count the rows starting at each pair, then a running sum
+    std::uint32_t* __restrict row_of = b.row_of;
+    for (std::uint32_t e = 0; e <= listed; ++e) row_of[e] = 0;
+    for (std::uint32_t i = r0 + 1; i < r1; ++i) ++row_of[row[i] - base];
+    for (std::uint32_t e = 0, i = r0; e < listed; ++e) row_of[e] = i += row_of[e];
     std::uint32_t m = 0;
-    for (std::uint32_t i = r0; i < r1; ++i) {
-        b.first[i - r0] = m;
-        if (flag[i] == kLost) continue;
-        const bool check_awake = awake && !awake[i];
-        const double xi0 = x[3 * i], xi1 = x[3 * i + 1], xi2 = x[3 * i + 2];
-        const double ri = rad[i];
-        for (std::uint32_t k = row[i]; k < row[i + 1]; ++k) {
-            const std::uint32_t j = nb[k];
-            if (check_awake && !awake[j]) continue;
-            const double dx0 = xi0 - x[3 * j], dx1 = xi1 - x[3 * j + 1], dx2 = xi2 - x[3 * j + 2];
-            const double rj = rad[j];
-            const double dist2 = dx0 * dx0 + dx1 * dx1 + dx2 * dx2;
-            const double rsum = ri + rj;
-            double* spring = spring_all + 3 * k;
-            b.i[m] = i, b.j[m] = j, b.k[m] = k;
-            b.dx0[m] = dx0, b.dx1[m] = dx1, b.dx2[m] = dx2, b.dist2[m] = dist2, b.rsum[m] = rsum, b.rj[m] = rj;
-            b.s0[m] = spring[0], b.s1[m] = spring[1], b.s2[m] = spring[2];
-            spring[0] = spring[1] = spring[2] = 0;
-            m += static_cast<std::uint32_t>(!(dist2 >= rsum * rsum) & (flag[j] != kLost));
+    for (std::size_t e = 0; e < listed; ++e) {
+        const std::size_t i = row_of[e], j = nb[e];
+        const double dx0 = x[3 * i] - x[3 * j], dx1 = x[3 * i + 1] - x[3 * j + 1], dx2 = x[3 * i + 2] - x[3 * j + 2];
+        const double rj = rad[j];
+        const double dist2 = dx0 * dx0 + dx1 * dx1 + dx2 * dx2;
+        const double rsum = rad[i] + rj;
+        const bool sleeping = kSleepers && !(awake[i] | awake[j]);
+        b.i[m] = static_cast<std::uint32_t>(i), b.j[m] = static_cast<std::uint32_t>(j);
+        b.k[m] = base + static_cast<std::uint32_t>(e);
+        b.dx0[m] = dx0, b.dx1[m] = dx1, b.dx2[m] = dx2, b.dist2[m] = dist2, b.rsum[m] = rsum, b.rj[m] = rj;
+        const float s0 = spring[3 * e], s1 = spring[3 * e + 1], s2 = spring[3 * e + 2];
+        b.s0[m] = s0, b.s1[m] = s1, b.s2[m] = s2;
+        if constexpr (kSleepers) {
+            spring[3 * e] = sleeping ? s0 : 0.0f, spring[3 * e + 1] = sleeping ? s1 : 0.0f;
+            spring[3 * e + 2] = sleeping ? s2 : 0.0f;
+        } else {
+            spring[3 * e] = spring[3 * e + 1] = spring[3 * e + 2] = 0.0f;
         }
+        m += static_cast<std::uint32_t>(!(dist2 >= rsum * rsum) & !((flag[i] | flag[j]) & kLost) & !sleeping);
     }
-    b.first[r1 - r0] = m;
     return m;
 }
 
@@ -151,6 +159,7 @@ template <bool kRolling>
     const ContactParams& law = cfg.particle;
     const double dt = cfg.dt_s;
     const double kn = law.normal_stiffness_N_m, kt = law.tangential_stiffness_N_m, mu = law.friction;
+    const double inv_kt = 1.0 / kt;
     const double cn = law.normal_damping_per_sqrt_kg, ct = law.tangential_damping_per_sqrt_kg;
     const double mu_r = law.rolling_friction;
     const double* v = s.particles.velocity_m_s.data();
@@ -204,7 +213,8 @@ template <bool kRolling>
         f0 = slide ? f0 * cut : f0;
         f1 = slide ? f1 * cut : f1;
         f2 = slide ? f2 * cut : f2;
-        const double sl0 = -(f0 + eta_t * vt0) / kt, sl1 = -(f1 + eta_t * vt1) / kt, sl2 = -(f2 + eta_t * vt2) / kt;
+        const double sl0 = -(f0 + eta_t * vt0) * inv_kt, sl1 = -(f1 + eta_t * vt1) * inv_kt,
+                     sl2 = -(f2 + eta_t * vt2) * inv_kt;
         b.s0[e] = slide ? sl0 : s0;
         b.s1[e] = slide ? sl1 : s1;
         b.s2[e] = slide ? sl2 : s2;
@@ -247,30 +257,24 @@ SNOWDEM_LAW_CLONES void batch_law_rolling(const DemConfig& cfg, const DemState& 
     batch_law<true>(cfg, s, m, b);
 }
 
-// Sums in list order (row by row, partners in order), as the reference does,
-// and writes the touching pairs' springs back.
-void scatter_pairs(DemState& s, std::uint32_t r0, std::uint32_t r1, std::uint32_t own_end, const PairBatch& b,
-                   double* f, double* tq, std::vector<BoundaryForce>& out) {
-    const std::uint8_t* flag = s.particles.flag.data();
-    double* spring_all = s.neighbors.spring_m.data();
-    for (std::uint32_t i = r0; i < r1; ++i) {
-        if (flag[i] == kLost) continue;
-        double fi0 = 0, fi1 = 0, fi2 = 0, ti0 = 0, ti1 = 0, ti2 = 0;
-        for (std::uint32_t e = b.first[i - r0]; e < b.first[i - r0 + 1]; ++e) {
-            const std::uint32_t j = b.j[e];
-            double* spring = spring_all + 3 * b.k[e];
-            spring[0] = b.s0[e], spring[1] = b.s1[e], spring[2] = b.s2[e];
-            fi0 += b.f0[e], fi1 += b.f1[e], fi2 += b.f2[e];
-            ti0 += b.ti0[e], ti1 += b.ti1[e], ti2 += b.ti2[e];
-            if (j < own_end) [[likely]] {
-                f[3 * j] -= b.f0[e], f[3 * j + 1] -= b.f1[e], f[3 * j + 2] -= b.f2[e];
-                tq[3 * j] += b.tj0[e], tq[3 * j + 1] += b.tj1[e], tq[3 * j + 2] += b.tj2[e];
-            } else {
-                leave_for_owner(out, j, -b.f0[e], -b.f1[e], -b.f2[e], b.tj0[e], b.tj1[e], b.tj2[e]);
-            }
+// Sums pair by pair in list order, as the reference does, and writes the
+// touching pairs' springs back. One flat loop, like the filter.
+void scatter_pairs(DemState& s, std::uint32_t own_end, std::uint32_t m, const PairBatch& __restrict b,
+                   double* __restrict f, double* __restrict tq, std::vector<BoundaryForce>& out) {
+    float* __restrict spring = s.neighbors.spring_m.data();
+    for (std::uint32_t e = 0; e < m; ++e) {
+        const std::size_t i = b.i[e], j = b.j[e], k = b.k[e];
+        spring[3 * k] = static_cast<float>(b.s0[e]), spring[3 * k + 1] = static_cast<float>(b.s1[e]);
+        spring[3 * k + 2] = static_cast<float>(b.s2[e]);
+        const double f0 = b.f0[e], f1 = b.f1[e], f2 = b.f2[e];
+        f[3 * i] += f0, f[3 * i + 1] += f1, f[3 * i + 2] += f2;
+        tq[3 * i] += b.ti0[e], tq[3 * i + 1] += b.ti1[e], tq[3 * i + 2] += b.ti2[e];
+        if (j < own_end) [[likely]] {
+            f[3 * j] -= f0, f[3 * j + 1] -= f1, f[3 * j + 2] -= f2;
+            tq[3 * j] += b.tj0[e], tq[3 * j + 1] += b.tj1[e], tq[3 * j + 2] += b.tj2[e];
+        } else {
+            leave_for_owner(out, static_cast<std::uint32_t>(j), -f0, -f1, -f2, b.tj0[e], b.tj1[e], b.tj2[e]);
         }
-        f[3 * i] += fi0, f[3 * i + 1] += fi1, f[3 * i + 2] += fi2;
-        tq[3 * i] += ti0, tq[3 * i + 1] += ti1, tq[3 * i + 2] += ti2;
     }
 }
 
@@ -285,6 +289,7 @@ void pair_forces(const DemConfig& cfg, DemState& s, std::uint32_t begin, std::ui
                  std::vector<BoundaryForce>& out) {
     const std::uint32_t* row = s.neighbors.row_start.data();
     const bool rolling = cfg.particle.rolling_friction > 0;
+    const bool sleepers = !s.awake.empty();
     PairBatch b;
     for (std::uint32_t r0 = begin; r0 < end;) {
         // rows while their pairs fit the batch
@@ -295,12 +300,12 @@ void pair_forces(const DemConfig& cfg, DemState& s, std::uint32_t begin, std::ui
             r0 = r0 + 1;
             continue;
         }
-        const std::uint32_t m = gather_pairs(s, r0, r1, b);
+        const std::uint32_t m = sleepers ? gather_pairs<true>(s, r0, r1, b) : gather_pairs<false>(s, r0, r1, b);
         if (rolling)
             batch_law_rolling(cfg, s, m, b);
         else
             batch_law_plain(cfg, s, m, b);
-        scatter_pairs(s, r0, r1, end, b, f, tq, out);
+        scatter_pairs(s, end, m, b, f, tq, out);
         r0 = r1;
     }
 }

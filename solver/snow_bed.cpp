@@ -94,7 +94,7 @@ std::vector<ContactRecord> touching_pairs(const Particles& p, const NeighborList
     std::vector<ContactRecord> out;
     for (std::uint32_t i = 0; i + 1 < nl.row_start.size(); ++i)
         for (std::uint32_t k = nl.row_start[i]; k < nl.row_start[i + 1]; ++k) {
-            const double* s = &nl.spring_m[3 * k];
+            const float* s = &nl.spring_m[3 * k];
             if (s[0] == 0 && s[1] == 0 && s[2] == 0) continue;
             const std::uint32_t j = nl.neighbor[k];
             if (p.flag[i] == kLost || p.flag[j] == kLost) continue;
@@ -185,7 +185,7 @@ NeighborList neighbor_list_from_contacts(std::size_t n, const std::vector<Contac
     for (const auto& c : contacts) {  // contacts are sorted by (i, j)
         const std::uint32_t k = fill[c.i]++;
         nl.neighbor[k] = c.j;
-        for (int d = 0; d < 3; ++d) nl.spring_m[3 * k + d] = c.spring_m[d];
+        for (int d = 0; d < 3; ++d) nl.spring_m[3 * k + d] = static_cast<float>(c.spring_m[d]);
     }
     return nl;
 }

@@ -30,7 +30,7 @@ solver::DemState random_packing(const solver::DemConfig& cfg, const solver::Snow
                 for (int k = 0; k < 3; ++k) s.particles.angular_velocity_rad_s[3 * i + k] = 20 * u(rng);
             }
     solver::dem_initialize(cfg, s);
-    for (double& x : s.neighbors.spring_m) x = 3e-4 * u(rng);
+    for (float& x : s.neighbors.spring_m) x = static_cast<float>(3e-4 * u(rng));
     return s;
 }
 
