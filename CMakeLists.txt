@@ -26,6 +26,7 @@ find_package(OpenMP REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(PkgConfig REQUIRED)
+include(GNUInstallDirs)  # install(): bin/snowdem, lib/snowdem/libsnowdem_gl.so
 
 enable_testing()
 

@@ -2,11 +2,9 @@
 
 #include "board_mesh.h"
 #include "colormap.h"
-#include "gl.h"
-#include "gl_context.h"
-#include "gl_resources.h"
+#include "gl_backend.h"
+#include "gl_module.h"
 #include "overlay.h"
-#include "shaders.h"
 #include "solver/board_shape.h"
 
 #include <Eigen/Geometry>
@@ -15,26 +13,14 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <numbers>
-#include <stdexcept>
+#include <span>
 #include <vector>
 
 namespace snowdem::render {
 
 namespace {
-
-/// One sphere for the GPU: 20 bytes.
-struct SphereInstance {
-    float x, y, z, radius;        ///< slope frame (m)
-    std::uint8_t colour[4];       ///< RGBA8
-};
-
-/// One mesh vertex: 28 bytes.
-struct MeshVertex {
-    float position[3];            ///< model frame (m)
-    float normal[3];
-    std::uint8_t colour[4];
-};
 
 /// Toward the light, slope frame: above, a little uphill and to the left, so
 /// that the groove's walls are shaded differently.
@@ -95,15 +81,6 @@ std::vector<MeshVertex> slope_vertices(const solver::FrameView& view, double mar
     return out;
 }
 
-void bind_mesh_layout() {
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex), reinterpret_cast<void*>(offsetof(MeshVertex, position)));
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex), reinterpret_cast<void*>(offsetof(MeshVertex, normal)));
-    glEnableVertexAttribArray(2);
-    glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(MeshVertex), reinterpret_cast<void*>(offsetof(MeshVertex, colour)));
-}
-
 bool same_geometry(const solver::BoardDesign& a, const solver::BoardDesign& b) {
     return a.length_m == b.length_m && a.width_m == b.width_m && a.effective_edge_m == b.effective_edge_m &&
            a.sidecut_radius_m == b.sidecut_radius_m && a.thickness_m == b.thickness_m &&
@@ -112,63 +89,18 @@ bool same_geometry(const solver::BoardDesign& a, const solver::BoardDesign& b) {
 
 }  // namespace
 
-/// Everything that needs the GL context. Members after `context` are GL objects:
-/// destroyed first, while the context is made current by ~Gl.
+/// The GL backend (libsnowdem_gl.so) and what the renderer last gave it.
 struct FrameRenderer::Gl {
-    GlContext context;
-    ShaderProgram spheres{"spheres", shaders::kSphereVertex, shaders::kSphereFragment};
-    ShaderProgram meshes{"meshes", shaders::kMeshVertex, shaders::kMeshFragment};
-    GlVertexArray sphere_vao = make_vertex_array();
-    GlBuffer corner_vbo = make_buffer();
-    GlBuffer instance_vbo = make_buffer();
-    GlVertexArray board_vao = make_vertex_array();
-    GlBuffer board_vbo = make_buffer();
-    GlVertexArray slope_vao = make_vertex_array();
-    GlBuffer slope_vbo = make_buffer();
-    int board_vertex_count = 0;
+    std::unique_ptr<GlBackend> backend;
     bool have_board = false;
-    solver::BoardDesign board_design;    ///< geometry now in board_vbo
+    solver::BoardDesign board_design;     ///< geometry the backend holds
     std::vector<SphereInstance> scratch;  ///< reused instance data
 
-    Gl(int width, int height) : context(width, height) {
-        // Sphere corners (per vertex) and instances (per sphere).
-        glBindVertexArray(sphere_vao.id());
-        const float corners[] = {-1, -1, 1, -1, -1, 1, 1, 1};
-        glBindBuffer(GL_ARRAY_BUFFER, corner_vbo.id());
-        glBufferData(GL_ARRAY_BUFFER, sizeof corners, corners, GL_STATIC_DRAW);
-        glEnableVertexAttribArray(0);
-        glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
-        glBindBuffer(GL_ARRAY_BUFFER, instance_vbo.id());
-        glEnableVertexAttribArray(1);
-        glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(SphereInstance), nullptr);
-        glVertexAttribDivisor(1, 1);
-        glEnableVertexAttribArray(2);
-        glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(SphereInstance),
-                              reinterpret_cast<void*>(offsetof(SphereInstance, colour)));
-        glVertexAttribDivisor(2, 1);
-
-        glBindVertexArray(board_vao.id());
-        glBindBuffer(GL_ARRAY_BUFFER, board_vbo.id());
-        bind_mesh_layout();
-        glBindVertexArray(slope_vao.id());
-        glBindBuffer(GL_ARRAY_BUFFER, slope_vbo.id());
-        bind_mesh_layout();
-        glBindVertexArray(0);
-    }
-    ~Gl() {
-        try {
-            context.make_current();
-        } catch (...) {
-            // nothing sensible to do in a destructor; the context is freed anyway
-        }
-    }
+    Gl(int width, int height) : backend(make_gl_backend(width, height)) {}
 
     void upload_board(const solver::BoardShape& shape) {
         if (have_board && same_geometry(board_design, shape.design())) return;
-        const std::vector<MeshVertex> v = board_vertices(shape);
-        glBindBuffer(GL_ARRAY_BUFFER, board_vbo.id());
-        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(v.size() * sizeof(MeshVertex)), v.data(), GL_STATIC_DRAW);
-        board_vertex_count = int(v.size());
+        backend->set_board(board_vertices(shape));
         board_design = shape.design();
         have_board = true;
     }
@@ -181,10 +113,7 @@ FrameRenderer::~FrameRenderer() = default;
 FrameRenderer::FrameRenderer(FrameRenderer&&) noexcept = default;
 FrameRenderer& FrameRenderer::operator=(FrameRenderer&&) noexcept = default;
 
-std::string FrameRenderer::gl_renderer() const {
-    gl_->context.make_current();
-    return gl_->context.renderer();
-}
+std::string FrameRenderer::gl_renderer() const { return gl_->backend->renderer(); }
 
 Camera FrameRenderer::camera(const solver::FrameView& view) const {
     return settings_.view == ViewMode::kTop ? top_camera(view, settings_.top, settings_.width, settings_.height)
@@ -198,43 +127,23 @@ double edge_angle_rad(const solver::FrameView& view) {
 
 Image FrameRenderer::render(const solver::FrameView& view) {
     Gl& gl = *gl_;
-    gl.context.make_current();
     const Camera cam = camera(view);
-    const int ortho = cam.orthographic ? 1 : 0;
-    const Eigen::Vector3f light_eye = (cam.view.topLeftCorner<3, 3>() * kLightSlope).normalized();
-
-    glViewport(0, 0, settings_.width, settings_.height);
-    const Rgba& bg = settings_.background;
-    glClearColor(bg[0] / 255.f, bg[1] / 255.f, bg[2] / 255.f, 1.f);
-    glClearDepth(1.0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDisable(GL_CULL_FACE);
+    GlScene scene;
+    scene.view = cam.view;
+    scene.projection = cam.projection;
+    scene.light_eye = (cam.view.topLeftCorner<3, 3>() * kLightSlope).normalized();
+    scene.orthographic = cam.orthographic;
+    scene.background = settings_.background;
+    scene.grid_m = settings_.grid_m > 0 ? float(settings_.grid_m) : 0.f;
 
     // slope and board
-    gl.meshes.use();
-    gl.meshes.set("view", cam.view);
-    gl.meshes.set("projection", cam.projection);
-    gl.meshes.set("light_eye", light_eye);
-    gl.meshes.set("ortho", ortho);
-    gl.meshes.set("grid_m", float(settings_.grid_m));
-    {
-        const std::vector<MeshVertex> slope = slope_vertices(view, settings_.slope_margin_m);
-        glBindVertexArray(gl.slope_vao.id());
-        glBindBuffer(GL_ARRAY_BUFFER, gl.slope_vbo.id());
-        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(slope.size() * sizeof(MeshVertex)), slope.data(), GL_STREAM_DRAW);
-        gl.meshes.set("model", Eigen::Matrix4f(Eigen::Matrix4f::Identity()));
-        gl.meshes.set("grid", settings_.grid_m > 0 ? 1 : 0);
-        glDrawArrays(GL_TRIANGLES, 0, GLsizei(slope.size()));
-    }
+    const std::vector<MeshVertex> slope = slope_vertices(view, settings_.slope_margin_m);
+    scene.slope = slope;
     if (view.shape) {
         gl.upload_board(*view.shape);
         const Eigen::Affine3d model = Eigen::Translation3d(view.board_position_m) * view.board_attitude.normalized();
-        gl.meshes.set("model", Eigen::Matrix4f(model.matrix().cast<float>()));
-        gl.meshes.set("grid", 0);
-        glBindVertexArray(gl.board_vao.id());
-        glDrawArrays(GL_TRIANGLES, 0, gl.board_vertex_count);
+        scene.board = true;
+        scene.board_model = model.matrix().cast<float>();
     }
 
     // snow
@@ -257,25 +166,9 @@ Image FrameRenderer::render(const solver::FrameView& view) {
             const Rgba c = displacement_colour(d, settings_.displacement_full_scale_m);
             std::memcpy(out.colour, c.data(), 4);
         }
-        gl.spheres.use();
-        gl.spheres.set("view", cam.view);
-        gl.spheres.set("projection", cam.projection);
-        gl.spheres.set("light_eye", light_eye);
-        gl.spheres.set("ortho", ortho);
-        glBindVertexArray(gl.sphere_vao.id());
-        glBindBuffer(GL_ARRAY_BUFFER, gl.instance_vbo.id());
-        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(drawn * sizeof(SphereInstance)), gl.scratch.data(), GL_STREAM_DRAW);
-        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(drawn));
+        scene.spheres = std::span<const SphereInstance>(gl.scratch.data(), drawn);
     }
-    glBindVertexArray(0);
-    glFinish();
-    if (const GLenum e = glGetError(); e != GL_NO_ERROR) {
-        char msg[64];
-        std::snprintf(msg, sizeof msg, "GL error 0x%04x while rendering a frame", e);
-        throw std::runtime_error(msg);
-    }
-
-    Image image = image_from_bottom_up(gl.context.pixels(), settings_.width, settings_.height);
+    Image image = image_from_bottom_up(gl.backend->draw(scene), settings_.width, settings_.height);
 
     // annotations
     const int s = settings_.text_scale > 0 ? settings_.text_scale : std::clamp(settings_.height / 360, 1, 4);

@@ -3,7 +3,8 @@
 // snow as lit spheres coloured by displacement from the settled bed (so the
 // groove shows), the board as a mesh of its real planform, a legend and a panel
 // of numbers. Off-screen on OSMesa; the GL context lives in the renderer and is
-// current in the thread that calls render().
+// current in the thread that calls render(). The GL half is libsnowdem_gl.so
+// (gl_backend.h), loaded by the first renderer made (gl_module.h).
 #include "camera.h"
 #include "image.h"
 #include "solver/observer.h"
@@ -46,6 +47,8 @@ inline constexpr Rgba kBoardEdgeColour{150, 156, 165, 255};
 class FrameRenderer {
 public:
     /// Creates the GL context (current in this thread), compiles the shaders.
+    /// Loads libsnowdem_gl.so first if no renderer has; throws std::runtime_error
+    /// naming the paths tried when it cannot be loaded.
     explicit FrameRenderer(const FrameRendererSettings& settings = {});
     ~FrameRenderer();
     FrameRenderer(FrameRenderer&&) noexcept;
@@ -65,7 +68,7 @@ public:
     std::string gl_renderer() const;
 
 private:
-    struct Gl;  // context, shaders, buffers: GL stays out of this header
+    struct Gl;  // the GL backend and what it holds: GL stays out of this header
     FrameRendererSettings settings_;
     std::unique_ptr<Gl> gl_;
 };

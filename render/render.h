@@ -35,7 +35,10 @@
 //
 // One frame by hand: render::FrameRenderer r; render::write_png(r.render(view), "f.png");
 // A FrameRenderer owns an OSMesa GL context current in the thread that uses it;
-// make one per thread (the service's workers each get their own).
+// make one per thread (the service's workers each get their own). The GL code
+// is libsnowdem_gl.so, beside the snowdem binary (or $SNOWDEM_GL_MODULE),
+// loaded by the first FrameRenderer: processes that render nothing never map
+// libOSMesa / libLLVM (gl_module.h).
 #include "animation.h"
 #include "board_stl.h"
 #include "charts.h"

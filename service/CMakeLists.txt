@@ -16,6 +16,11 @@ target_link_libraries(snowdem_cli PUBLIC snowdem_solver snowdem_schema snowdem_r
 
 add_executable(snowdem main.cpp)
 target_link_libraries(snowdem PRIVATE snowdem_cli)
+# The GL module (render/CMakeLists.txt) is not linked but dlopen()ed on the
+# first frame; the loader looks beside the binary first, so build it here.
+set_target_properties(snowdem_gl PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+add_dependencies(snowdem snowdem_gl)
+install(TARGETS snowdem RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 
 # The batch service (issue 3): its own file so the library can be built alone.
