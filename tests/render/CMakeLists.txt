@@ -1,5 +1,7 @@
 # Render tests: pixels of a synthetic scene, the board's STL, charts, frame
-# writer, animation. A few seconds in all.
+# writer, animation, the loader of the GL module. A few seconds in all. They
+# reach GL through the loader like snowdem does (it finds the module in the
+# build tree); snowdem_render depends on snowdem_gl, so it is built first.
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 add_executable(render_tests
@@ -8,6 +10,7 @@ add_executable(render_tests
   charts_test.cpp
   frame_writer_test.cpp
   run_frames_test.cpp
+  gl_module_test.cpp
 )
 target_link_libraries(render_tests PRIVATE snowdem_render PkgConfig::STB GTest::gtest_main)
 # Frames and charts the tests make are kept here for people to look at.

@@ -7,6 +7,10 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <set>
 
 namespace snowdem::test {
@@ -21,7 +25,24 @@ protected:
                 "--lease-s", std::to_string(lease_s), "--renew-s", "0.1", "--poll-s", "0.05"};
     }
     json run(long id) { return get_json("/v1/runs/" + std::to_string(id)); }
+    /// Submits a tiny run and waits until it ends; its id.
+    long run_to_the_end(const std::string& name) {
+        auto res = post_json("/v1/runs", tiny_run(0.1, name));
+        if (!res || res->status != 202) {
+            ADD_FAILURE() << "POST /v1/runs: " << (res ? res->body : "no response");
+            return -1;
+        }
+        const long id = json::parse(res->body)["id"];
+        EXPECT_TRUE(wait_run(id, "", 90)) << "run " << id;
+        return id;
+    }
 };
+
+/// What process `pid` has mapped, one mapping a line (/proc/PID/maps).
+std::string maps_of(int pid) {
+    std::ifstream in("/proc/" + std::to_string(pid) + "/maps");
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
 
 TEST_F(ProcessTest, TwoWorkerProcessesNeverClaimTheSameJob) {
     start_server(0);  // the API only; the work is done by the two processes
@@ -76,6 +97,53 @@ TEST_F(ProcessTest, JobOfAKilledWorkerIsRerunByAnotherAndSucceeds) {
     EXPECT_GT(count_rows(db(), "samples", "run_id = " + std::to_string(id)), 0);
     rescuer.signal(SIGTERM);
     EXPECT_EQ(rescuer.wait(10), 0);
+}
+
+TEST_F(ProcessTest, WorkerMapsOsmesaOnlyOnceItRendersFrames) {
+    // OSMesa maps libLLVM (~43 MiB resident): a process loads it (through
+    // libsnowdem_gl.so, beside the binary) on its first frame, not before.
+    start_server(0);
+    {
+        std::vector<std::string> args = worker_args("plain");
+        args.insert(args.end(), {"--frame-interval-s", "0"});
+        Child plain(args);
+        const long id = run_to_the_end("plain");
+        EXPECT_EQ(run(id)["status"], "succeeded");
+        const std::string maps = maps_of(plain.pid());
+        ASSERT_NE(maps.find(std::filesystem::canonical(SNOWDEM_BINARY).string()), std::string::npos) << maps;
+        EXPECT_EQ(maps.find("libOSMesa"), std::string::npos) << maps;
+        EXPECT_EQ(maps.find("libsnowdem_gl"), std::string::npos) << maps;
+        plain.signal(SIGTERM);
+        EXPECT_EQ(plain.wait(10), 0);
+    }
+    Child rendering(worker_args("rendering"));  // frames every 0.05 s by default
+    const long id = run_to_the_end("rendering");
+    EXPECT_EQ(run(id)["status"], "succeeded") << run(id).dump(2);
+    EXPECT_EQ(get_json("/v1/runs/" + std::to_string(id) + "/frames")["frames"].size(), 3u);
+    const std::string maps = maps_of(rendering.pid());
+    EXPECT_NE(maps.find("libOSMesa"), std::string::npos) << maps;
+    EXPECT_NE(maps.find("libsnowdem_gl.so"), std::string::npos) << maps;
+    rendering.signal(SIGTERM);
+    EXPECT_EQ(rendering.wait(10), 0);
+}
+
+TEST_F(ProcessTest, WorkerWithoutTheGlModuleFailsTheRunNamingThePath) {
+    start_server(0);
+    const char* old = std::getenv("SNOWDEM_GL_MODULE");
+    const std::string saved = old ? old : "";
+    setenv("SNOWDEM_GL_MODULE", "/nonexistent/libsnowdem_gl.so", 1);  // inherited by the child
+    Child worker(worker_args("no-gl"));
+    if (old) setenv("SNOWDEM_GL_MODULE", saved.c_str(), 1);
+    else unsetenv("SNOWDEM_GL_MODULE");
+    const long id = run_to_the_end("no-gl");
+    const json failed = run(id);
+    EXPECT_EQ(failed["status"], "failed") << failed.dump(2);
+    const std::string error = failed["error"].is_string() ? failed["error"].get<std::string>() : failed.dump();
+    EXPECT_NE(error.find("/nonexistent/libsnowdem_gl.so"), std::string::npos) << error;
+    EXPECT_NE(error.find("No such file"), std::string::npos) << error;
+    EXPECT_TRUE(worker.running()) << "the worker must survive a run that cannot render";
+    worker.signal(SIGTERM);
+    EXPECT_EQ(worker.wait(10), 0);
 }
 
 int free_port() {
