@@ -158,7 +158,7 @@ Image FrameRenderer::render(const solver::FrameView& view) {
             const double* x = &p.position_m[3 * i];
             double d = 0;
             if (have_settled) {
-                const double* s = &p.settled_position_m[3 * i];
+                const float* s = &p.settled_position_m[3 * i];
                 d = std::sqrt((x[0] - s[0]) * (x[0] - s[0]) + (x[1] - s[1]) * (x[1] - s[1]) + (x[2] - s[2]) * (x[2] - s[2]));
             }
             SphereInstance& out = gl.scratch[drawn++];

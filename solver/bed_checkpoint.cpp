@@ -105,7 +105,7 @@ void save_bed(const SnowBed& bed, const std::string& path) {
         w.array(p.angular_velocity_rad_s);
         w.array(p.radius_m);
         w.array(p.mass_kg);
-        w.array(p.settled_position_m);
+        w.array(std::vector<double>(p.settled_position_m.begin(), p.settled_position_m.end()));  // the format keeps double
         w.array(p.flag);
         w.array(p.id);
         w.value<std::uint64_t>(bed.contacts.size());
@@ -136,7 +136,8 @@ SnowBed load_bed(const std::string& path) {
     p.angular_velocity_rad_s = r.array<double>(3 * n);
     p.radius_m = r.array<double>(n);
     p.mass_kg = r.array<double>(n);
-    p.settled_position_m = r.array<double>(3 * n);
+    const std::vector<double> settled = r.array<double>(3 * n);
+    p.settled_position_m.assign(settled.begin(), settled.end());
     p.flag = r.array<std::uint8_t>(n);
     p.id = r.array<std::uint32_t>(n);
     p.force_N.assign(3 * n, 0.0);

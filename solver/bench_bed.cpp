@@ -46,7 +46,8 @@ SnowBed make_bench_bed(const SnowParams& snow, long mobile_particles, const BedC
             const double off[3] = {ix * pitch_x, (iy - 0.5 * (ny - 1)) * pitch_y, 0};
             for (std::size_t i = 0; i < n0; ++i, ++k) {
                 for (int d = 0; d < 3; ++d) {
-                    p.position_m[3 * k + d] = p.settled_position_m[3 * k + d] = src.position_m[3 * i + d] + off[d];
+                    p.position_m[3 * k + d] = src.position_m[3 * i + d] + off[d];
+                    p.settled_position_m[3 * k + d] = static_cast<float>(p.position_m[3 * k + d]);
                     p.velocity_m_s[3 * k + d] = p.angular_velocity_rad_s[3 * k + d] = 0;
                     p.force_N[3 * k + d] = p.torque_Nm[3 * k + d] = 0;
                 }

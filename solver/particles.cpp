@@ -21,9 +21,10 @@ void Particles::resize(std::size_t n) {
 void Particles::add(double x, double y, double z, double radius, double mass, ParticleFlag f) {
     const std::size_t k = size();
     resize(k + 1);
-    position_m[3 * k] = settled_position_m[3 * k] = x;
-    position_m[3 * k + 1] = settled_position_m[3 * k + 1] = y;
-    position_m[3 * k + 2] = settled_position_m[3 * k + 2] = z;
+    position_m[3 * k] = x, position_m[3 * k + 1] = y, position_m[3 * k + 2] = z;
+    settled_position_m[3 * k] = static_cast<float>(x);
+    settled_position_m[3 * k + 1] = static_cast<float>(y);
+    settled_position_m[3 * k + 2] = static_cast<float>(z);
     for (int d = 0; d < 3; ++d) {
         velocity_m_s[3 * k + d] = angular_velocity_rad_s[3 * k + d] = 0;
         force_N[3 * k + d] = torque_Nm[3 * k + d] = 0;

@@ -25,7 +25,9 @@ struct Particles {
     // cold
     std::vector<double> radius_m;          ///< (n) (m)
     std::vector<double> mass_kg;           ///< (n) (kg)
-    std::vector<double> settled_position_m;  ///< (n x 3) position in the settled bed (m), for renders
+    /// (n x 3) position in the settled bed (m), for renders and VTK only: in
+    /// float (~0.5 um at 10 m from the origin), 12 B a particle saved
+    std::vector<float> settled_position_m;
     std::vector<std::uint8_t> flag;        ///< (n) ParticleFlag
     std::vector<std::uint32_t> id;         ///< (n) stable identity across re-sorting
 

@@ -283,7 +283,7 @@ SnowBed build_bed(const SnowParams& snow, const BedParams& bed_params, std::uint
     std::fill(p.angular_velocity_rad_s.begin(), p.angular_velocity_rad_s.end(), 0.0);
     std::fill(p.force_N.begin(), p.force_N.end(), 0.0);
     std::fill(p.torque_Nm.begin(), p.torque_Nm.end(), 0.0);
-    p.settled_position_m = p.position_m;
+    p.settled_position_m.assign(p.position_m.begin(), p.position_m.end());
     bed.surface_height_m = surface_height(p, bed_params);
     return bed;
 }
