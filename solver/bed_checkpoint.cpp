@@ -105,7 +105,8 @@ void save_bed(const SnowBed& bed, const std::string& path) {
         w.array(p.angular_velocity_rad_s);
         w.array(p.radius_m);
         w.array(p.mass_kg);
-        w.array(std::vector<double>(p.settled_position_m.begin(), p.settled_position_m.end()));  // the format keeps double
+        // held in float, stored in double: the format and the cached beds stay as they were
+        w.array(std::vector<double>(p.settled_position_m.begin(), p.settled_position_m.end()));
         w.array(p.flag);
         w.array(p.id);
         w.value<std::uint64_t>(bed.contacts.size());

@@ -118,8 +118,11 @@ double predict_particles(const DemConfig& cfg, DemState& s) {
 #pragma omp parallel for reduction(max : moved2) schedule(static) if (n >= kParallelMin)
     for (std::size_t c = 0; c < n; c += kPredictChunk) {
         const std::size_t hi = std::min(n, c + kPredictChunk);
-        const double m2 = sleepers ? (have_ref ? predict_rows<true, true>(cfg, s, c, hi) : predict_rows<true, false>(cfg, s, c, hi))
-                                   : (have_ref ? predict_rows<false, true>(cfg, s, c, hi) : predict_rows<false, false>(cfg, s, c, hi));
+        double m2;
+        if (sleepers)
+            m2 = have_ref ? predict_rows<true, true>(cfg, s, c, hi) : predict_rows<true, false>(cfg, s, c, hi);
+        else
+            m2 = have_ref ? predict_rows<false, true>(cfg, s, c, hi) : predict_rows<false, false>(cfg, s, c, hi);
         moved2 = std::max(moved2, m2);
     }
     return have_ref ? std::sqrt(moved2) : std::numeric_limits<double>::infinity();
@@ -311,8 +314,8 @@ template <bool kSleepers>
 double correct_rows(const DemConfig& cfg, DemState& s, std::uint32_t lo, std::uint32_t hi) {
     Particles& p = s.particles;
     const double h = 0.5 * cfg.dt_s;
-    const double decay = cfg.background_damping_per_s > 0 ? std::exp(-cfg.background_damping_per_s * cfg.dt_s) : 1.0;
     const bool damp = cfg.background_damping_per_s > 0;
+    const double decay = damp ? std::exp(-cfg.background_damping_per_s * cfg.dt_s) : 1.0;
     const double* __restrict fp = p.force_N.data();
     const double* __restrict tp = p.torque_Nm.data();
     const double* __restrict f_old = s.force_old_N.data();
