@@ -69,8 +69,8 @@ GlModuleLoad open_gl_module(const std::vector<std::filesystem::path>& candidates
     }
     if (candidates.empty()) tried = "no path";
     out.error = std::string("cannot load the GL module ") + kGlModuleFile +
-                " (it links OSMesa; needed to render frames): " + tried + "; set " + kGlModuleEnv +
-                " to its path";
+                " (it links OSMesa; needed to render frames): " + tried + "; point " + kGlModuleEnv +
+                " at the module (when set, it is the only path tried)";
     return out;
 }
 
