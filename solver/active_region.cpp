@@ -26,16 +26,57 @@ void mark_near_board(const BoardBody& b, const Particles& p, double margin_m, st
     }
 }
 
-// Grows the marked set by one neighbour-list hop (both directions of the half list).
-void dilate(const NeighborList& nl, const Particles& p, std::vector<std::uint8_t>& active) {
+// Appends [lo, hi) to ascending intervals, merging it with the last one
+// when they overlap or are less than `gap` rows apart.
+void add_interval(std::vector<std::uint32_t>& runs, std::uint32_t lo, std::uint32_t hi, std::uint32_t gap) {
+    if (!runs.empty() && lo <= runs.back() + gap)
+        runs.back() = std::max(runs.back(), hi);
+    else
+        runs.insert(runs.end(), {lo, hi});
+}
+
+// Merges two sets of ascending intervals.
+std::vector<std::uint32_t> merge_intervals(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b) {
+    std::vector<std::uint32_t> out;
+    std::size_t i = 0, k = 0;
+    while (i < a.size() || k < b.size()) {
+        const bool from_a = k >= b.size() || (i < a.size() && a[i] < b[k]);
+        const std::vector<std::uint32_t>& src = from_a ? a : b;
+        std::size_t& at = from_a ? i : k;
+        add_interval(out, src[at], src[at + 1], 0);
+        at += 2;
+    }
+    return out;
+}
+
+// Rows [i - reach, i] of every marked particle i that was asleep at the last
+// update: the only rows that can list it.
+std::vector<std::uint32_t> rows_listing_new(const DemState& s, const std::vector<std::uint8_t>& active) {
+    const std::uint32_t n = static_cast<std::uint32_t>(active.size());
+    const std::uint32_t reach = s.neighbors.reach;
+    std::vector<std::uint32_t> runs;
+    for (std::uint32_t i = 0; i < n; ++i)
+        if (active[i] && s.awake[i] == kAsleep) add_interval(runs, i >= reach ? i - reach : 0, i + 1, 0);
+    return runs;
+}
+
+// Grows the marked set by one neighbour-list hop (both directions of the
+// half list). Only rows that can hold a pair with a marked particle are
+// visited: the stepped rows (they hold every pair of a particle awake at
+// the last update) and those that can list a marked particle asleep then.
+void dilate(const DemState& s, std::vector<std::uint8_t>& active) {
+    const NeighborList& nl = s.neighbors;
+    const Particles& p = s.particles;
+    const std::vector<std::uint32_t> rows = merge_intervals(s.active_rows, rows_listing_new(s, active));
     std::vector<std::uint8_t> grown = active;
+    for (std::size_t r = 0; r < rows.size(); r += 2)
+        for (std::uint32_t i = rows[r]; i < rows[r + 1]; ++i)
+            for (std::uint32_t k = nl.row_start[i]; k < nl.row_start[i + 1]; ++k) {
+                const std::uint32_t j = nl.neighbor[k];
+                if (active[i]) grown[j] = 1;
+                if (active[j]) grown[i] = 1;
+            }
     const std::size_t n = p.size();
-    for (std::size_t i = 0; i < n; ++i)
-        for (std::uint32_t k = nl.row_start[i]; k < nl.row_start[i + 1]; ++k) {
-            const std::uint32_t j = nl.neighbor[k];
-            if (active[i]) grown[j] = 1;
-            if (active[j]) grown[i] = 1;
-        }
     for (std::size_t i = 0; i < n; ++i) active[i] = grown[i] && p.flag[i] == kMobile;
 }
 
@@ -63,8 +104,8 @@ void update_active_region(const DemConfig& cfg, DemState& s) {
     }
     // awake: the seeds and two neighbour hops around them, so a push reaches
     // awake snow before the next update
-    dilate(s.neighbors, p, active);
-    dilate(s.neighbors, p, active);
+    dilate(s, active);
+    dilate(s, active);
     long count = 0;
     for (std::size_t i = 0; i < n; ++i) {
         if (!active[i]) {
@@ -78,6 +119,25 @@ void update_active_region(const DemConfig& cfg, DemState& s) {
         if (s.awake[i] == kAsleep) s.awake[i] = first ? kAwake : kWaking;
     }
     s.awake_count = count;
+}
+
+std::vector<std::uint32_t> awake_rows(const DemState& s) {
+    constexpr std::uint32_t kGap = 16;  // rows: a shorter gap is swept rather than split
+    const NeighborList& nl = s.neighbors;
+    const auto n = static_cast<std::uint32_t>(s.particles.size());
+    // candidates: rows [i - reach, i] of each awake i (the only rows that can list it)
+    std::vector<std::uint32_t> candidates;
+    for (std::uint32_t i = 0; i < n; ++i)
+        if (s.awake[i] != kAsleep) add_interval(candidates, i >= nl.reach ? i - nl.reach : 0, i + 1, 0);
+    std::vector<std::uint32_t> runs;
+    for (std::size_t r = 0; r < candidates.size(); r += 2)
+        for (std::uint32_t i = candidates[r]; i < candidates[r + 1]; ++i) {
+            bool visit = s.awake[i] != kAsleep;
+            for (std::uint32_t k = nl.row_start[i]; !visit && k < nl.row_start[i + 1]; ++k)
+                visit = s.awake[nl.neighbor[k]] != kAsleep;
+            if (visit) add_interval(runs, i, i + 1, kGap);
+        }
+    return runs;
 }
 
 }  // namespace snowdem::solver

@@ -21,4 +21,10 @@ enum AwakeState : std::uint8_t {
 /// speeds; particles that fall asleep stop (v = omega = 0).
 void update_active_region(const DemConfig& cfg, DemState& s);
 
+/// The rows the step must visit while some snow sleeps: those of awake (or
+/// waking) particles and those holding a pair with one, as ascending
+/// intervals [lo, hi) flattened; intervals less than a few rows apart are
+/// merged (a sleeping row costs its filter only).
+std::vector<std::uint32_t> awake_rows(const DemState& s);
+
 }  // namespace snowdem::solver

@@ -42,8 +42,24 @@ namespace {
 // Below this many particles a step runs on one thread: the barriers of a
 // parallel region cost more than they save.
 constexpr std::size_t kParallelMin = 4096;
-// Particles per work item of the predict pass.
-constexpr std::size_t kPredictChunk = 1024;
+
+// Calls visit(lo, hi) for each stepped interval of rows inside [begin, end)
+// (one thread's block; DemState::active_rows).
+template <class Visit>
+void for_active_rows(const DemState& s, std::uint32_t begin, std::uint32_t end, Visit&& visit) {
+    const auto& runs = s.active_rows;
+    // the first interval that ends after begin (binary search over the ends)
+    std::size_t lo = 0, hi = runs.size() / 2;
+    while (lo < hi) {
+        const std::size_t mid = (lo + hi) / 2;
+        if (runs[2 * mid + 1] <= begin)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    for (std::size_t r = lo; 2 * r < runs.size() && runs[2 * r] < end; ++r)
+        visit(std::max(runs[2 * r], begin), std::min(runs[2 * r + 1], end));
+}
 
 // ---- phase: integrate -------------------------------------------------------
 
@@ -108,22 +124,27 @@ double predict_rows(const DemConfig& cfg, DemState& s, std::size_t lo, std::size
 }
 
 // Returns the largest displacement of a mobile particle since the neighbour
-// list's build (m); infinite before the first build.
+// list's build (m); infinite before the first build. Each thread predicts the
+// stepped rows of its block of the force pass (the same particles, in cache).
 double predict_particles(const DemConfig& cfg, DemState& s) {
     const std::size_t n = s.particles.size();
     const bool have_ref = s.neighbors.reference_position_m.size() == 3 * n;
     const bool sleepers = !s.awake.empty();
+    const int threads = static_cast<int>(s.row_split.size()) - 1;
     double moved2 = 0;
-    // static: each thread a contiguous block, as in the force pass
-#pragma omp parallel for reduction(max : moved2) schedule(static) if (n >= kParallelMin)
-    for (std::size_t c = 0; c < n; c += kPredictChunk) {
-        const std::size_t hi = std::min(n, c + kPredictChunk);
-        double m2;
-        if (sleepers)
-            m2 = have_ref ? predict_rows<true, true>(cfg, s, c, hi) : predict_rows<true, false>(cfg, s, c, hi);
-        else
-            m2 = have_ref ? predict_rows<false, true>(cfg, s, c, hi) : predict_rows<false, false>(cfg, s, c, hi);
-        moved2 = std::max(moved2, m2);
+#pragma omp parallel num_threads(threads) reduction(max : moved2)
+    {
+        const int first = omp_get_thread_num(), stride = omp_get_num_threads();
+        for (int t = first; t < threads; t += stride)
+            for_active_rows(s, s.row_split[t], s.row_split[t + 1], [&](std::size_t lo, std::size_t hi) {
+                double m2;
+                if (sleepers)
+                    m2 = have_ref ? predict_rows<true, true>(cfg, s, lo, hi) : predict_rows<true, false>(cfg, s, lo, hi);
+                else
+                    m2 = have_ref ? predict_rows<false, true>(cfg, s, lo, hi)
+                                  : predict_rows<false, false>(cfg, s, lo, hi);
+                moved2 = std::max(moved2, m2);
+            });
     }
     return have_ref ? std::sqrt(moved2) : std::numeric_limits<double>::infinity();
 }
@@ -149,19 +170,41 @@ void mark_lost(const DemConfig& cfg, Particles& p) {
     }
 }
 
-// Splits rows into contiguous per-thread blocks with about equal pair counts.
+// Splits rows into contiguous per-thread blocks with about equal counts of
+// stepped pairs (those in the stepped rows).
 void split_rows(DemState& s, int threads) {
     const auto& rs = s.neighbors.row_start;
+    const auto& runs = s.active_rows;
     const std::size_t n = s.particles.size();
     s.row_split.assign(threads + 1, static_cast<std::uint32_t>(n));
     s.row_split[0] = 0;
-    const double total = rs[n];
-    std::size_t i = 0;
+    double total = 0;
+    for (std::size_t r = 0; r < runs.size(); r += 2) total += rs[runs[r + 1]] - rs[runs[r]];
+    double done = 0;  // pairs in the intervals before r
+    std::size_t r = 0;
     for (int t = 1; t < threads; ++t) {
         const double target = total * t / threads;
-        while (i < n && rs[i] < target) ++i;
-        s.row_split[t] = static_cast<std::uint32_t>(i);
+        while (r < runs.size() && done + (rs[runs[r + 1]] - rs[runs[r]]) < target) {
+            done += rs[runs[r + 1]] - rs[runs[r]];
+            r += 2;
+        }
+        if (r == runs.size()) break;
+        // the first row of interval r whose pairs before it reach the target
+        const double want = rs[runs[r]] + (target - done);
+        std::uint32_t i = runs[r];
+        while (i < runs[r + 1] && rs[i] < want) ++i;
+        s.row_split[t] = i;
     }
+}
+
+// The stepped rows (every row unless snow sleeps) and the threads' blocks.
+void set_active_rows(const DemConfig& cfg, DemState& s) {
+    const auto n = static_cast<std::uint32_t>(s.particles.size());
+    if (!s.awake.empty() && cfg.active_region.compact)
+        s.active_rows = awake_rows(s);
+    else
+        s.active_rows = {0, n};
+    split_rows(s, n >= kParallelMin ? omp_get_max_threads() : 1);
 }
 
 // Particles within reach of the board: its body-frame box grown by the
@@ -216,8 +259,10 @@ void update_neighbors(const DemConfig& cfg, DemState& s, bool force, double move
     const bool rebuild = force || moved_m >= 0.5 * cfg.skin_m;
     if (rebuild) {
         mark_lost(cfg, s.particles);
-        rebuild_neighbor_list(s.particles, cfg.skin_m, s.neighbors);
-        split_rows(s, s.particles.size() >= kParallelMin ? omp_get_max_threads() : 1);
+        // with sleeping snow, most rows are where they were: copy those
+        const bool keep_still = !force && !s.awake.empty() && cfg.active_region.compact;
+        rebuild_neighbor_list(s.particles, cfg.skin_m, s.neighbors, keep_still);
+        set_active_rows(cfg, s);
         set_inverse_masses(s);
     }
     if (!s.board) return;
@@ -374,14 +419,19 @@ double forces_and_correct(const DemConfig& cfg, DemState& s, bool correct) {
         const int first = omp_get_thread_num(), stride = omp_get_num_threads();
         for (int t = first; t < threads; t += stride) {
             s.boundary[t].clear();
-            pair_forces(cfg, s, s.row_split[t], s.row_split[t + 1], s.particles.force_N.data(),
-                        s.particles.torque_Nm.data(), s.boundary[t]);
+            for_active_rows(s, s.row_split[t], s.row_split[t + 1], [&](std::uint32_t lo, std::uint32_t hi) {
+                pair_forces(cfg, s, lo, hi, s.row_split[t + 1], s.particles.force_N.data(),
+                            s.particles.torque_Nm.data(), s.boundary[t]);
+            });
         }
         if (first == 0 && s.board) board_forces(cfg, s);
 #pragma omp barrier
         for (int t = first; t < threads; t += stride) {
             collect_forces(s, t, s.row_split[t], s.row_split[t + 1]);
-            if (correct) worst2 = std::max(worst2, correct_particles(cfg, s, s.row_split[t], s.row_split[t + 1]));
+            if (correct)
+                for_active_rows(s, s.row_split[t], s.row_split[t + 1], [&](std::uint32_t lo, std::uint32_t hi) {
+                    worst2 = std::max(worst2, correct_particles(cfg, s, lo, hi));
+                });
         }
     }
     return worst2;
@@ -439,7 +489,10 @@ void dem_initialize(const DemConfig& cfg, DemState& s) {
     forces_and_correct(cfg, s, false);
     s.force_old_N.resize(3 * n);
     s.torque_old_Nm.resize(3 * n);
-    if (cfg.active_region.enabled) update_active_region(cfg, s);
+    if (cfg.active_region.enabled) {
+        update_active_region(cfg, s);
+        set_active_rows(cfg, s);
+    }
 }
 
 void dem_step(const DemConfig& cfg, DemState& s) {
@@ -468,7 +521,10 @@ void dem_step(const DemConfig& cfg, DemState& s) {
         b.predicted_dl.setZero();
     }
     check_state(cfg, s, worst_speed2);
-    if (cfg.active_region.enabled && s.step % cfg.active_region.update_every == 0) update_active_region(cfg, s);
+    if (cfg.active_region.enabled && s.step % cfg.active_region.update_every == 0) {
+        update_active_region(cfg, s);
+        set_active_rows(cfg, s);
+    }
 }
 
 double mean_kinetic_energy(const Particles& p) {

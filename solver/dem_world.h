@@ -24,6 +24,10 @@ struct ActiveRegionParams {
     double board_margin_m = 0.15;   ///< particles within this of the board's box stay awake (m)
     double wake_speed_m_s = 0.02;   ///< an awake particle moving faster keeps itself and its neighbours awake (m/s)
     int update_every = 10;          ///< steps between updates of who sleeps
+    /// Step only the rows that hold an awake particle or pair (DemState::active_rows)
+    /// and, at a rebuild, re-find only the rows near snow that moved. Off: every
+    /// row is swept and skips its sleeping pairs (the reference the tests compare with).
+    bool compact = true;
 };
 
 struct DemConfig {
@@ -76,7 +80,12 @@ struct DemState {
     std::optional<BoardBody> board;
     double t_s = 0;
     long step = 0;
-    std::vector<std::uint32_t> row_split;        ///< (threads + 1) rows per thread, balanced by pairs; a thread owns its rows' particles
+    std::vector<std::uint32_t> row_split;        ///< (threads + 1) rows per thread, balanced by stepped pairs; a thread owns its rows' particles
+    /// Rows stepped, as intervals [lo, hi) flattened (lo0, hi0, lo1, hi1, ...),
+    /// ascending: every row when nobody sleeps; with sleepers (compact), the rows
+    /// of awake particles and of pairs with an awake partner. A particle outside
+    /// them is asleep with no awake neighbour: its force arrays are stale.
+    std::vector<std::uint32_t> active_rows;
     std::vector<std::vector<BoundaryForce>> boundary;  ///< (threads) per thread: its forces on particles of later threads
     std::vector<double> force_old_N, torque_old_Nm;  ///< (n x 3) forces of the previous step
     std::vector<double> inverse_mass_per_kg;     ///< (n) 1/m, 0 for fixed: m* = 1 / (w_i + w_j) without branches

@@ -116,12 +116,60 @@ NeighborList touching_part(NeighborList& list, std::size_t n) {
     return kept;
 }
 
-void rebuild_neighbor_list(const Particles& p, double skin_m, NeighborList& list) {
+// Whether particle i is where it was at the list's build (exactly: a particle
+// that is not integrated does not move at all).
+bool still(const Particles& p, const NeighborList& list, std::size_t i) {
+    const double* x = &p.position_m[3 * i];
+    const double* r = &list.reference_position_m[3 * i];
+    return x[0] == r[0] && x[1] == r[1] && x[2] == r[2];
+}
+
+// Rows to search again: a particle that moved, and every particle in a cell
+// next to (or in) a cell that holds one. 0 = copy the old row.
+std::vector<std::uint8_t> rows_to_search(const Particles& p, const NeighborList& old, const CellGrid& g) {
     const std::size_t n = p.size();
-    // pairs out of contact have zero springs: only the touching ones are handed over
-    const NeighborList old = touching_part(list, n);
+    const long nx = g.dims[0], ny = g.dims[1], nz = g.dims[2];
+    std::vector<std::uint8_t> marked(static_cast<std::size_t>(nx * ny * nz), 0);
+    std::vector<std::uint8_t> search(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+        if (p.flag[i] == kLost || still(p, old, i)) {
+            search[i] = p.flag[i] == kLost;  // a lost row is emptied
+            continue;
+        }
+        search[i] = 1;
+        marked[g.cell_of(&p.position_m[3 * i])] = 1;
+    }
+    // grow the marks by one cell along each axis in turn (3 x 3 x 3 in all)
+    std::vector<std::uint8_t> grown(marked.size());
+    const long stride[3] = {ny * nz, nz, 1};
+    for (int axis = 0; axis < 3; ++axis) {
+        const long s = stride[axis], len = g.dims[axis];
+        for (long c = 0; c < nx * ny * nz; c += s * len)  // blocks of `len` slices of s cells
+            for (long pos = 0; pos < len; ++pos)
+                for (long e = c + pos * s; e < c + (pos + 1) * s; ++e)
+                    grown[e] = marked[e] | (pos > 0 ? marked[e - s] : 0) | (pos + 1 < len ? marked[e + s] : 0);
+        marked.swap(grown);
+    }
+    for (std::size_t i = 0; i < n; ++i)
+        if (!search[i] && p.flag[i] != kLost) search[i] = marked[g.cell_of(&p.position_m[3 * i])];
+    return search;
+}
+
+void rebuild_neighbor_list(const Particles& p, double skin_m, NeighborList& list, bool keep_still_rows) {
+    const std::size_t n = p.size();
+    const long builds = list.builds;
+    const bool partial = keep_still_rows && list.row_start.size() == n + 1 &&
+                         list.reference_position_m.size() == 3 * n && list.skin_m == skin_m;
+    // pairs out of contact have zero springs: only the touching ones are
+    // handed over, unless still rows are copied whole
+    NeighborList old;
+    if (partial)
+        old = std::move(list);
+    else
+        old = touching_part(list, n);
     const double cell_m = 2.0 * max_radius(p) + skin_m;
     auto grid = std::make_unique<CellGrid>(make_grid(p, cell_m > 0 ? cell_m : 1.0));
+    const std::vector<std::uint8_t> search = partial ? rows_to_search(p, old, *grid) : std::vector<std::uint8_t>();
 
     // Each thread finds the rows of a contiguous block of particles; blocks
     // are concatenated in thread order, so the list does not depend on timing.
@@ -137,6 +185,12 @@ void rebuild_neighbor_list(const Particles& p, double skin_m, NeighborList& list
         std::vector<std::uint32_t> found;
         for (std::size_t i = begin; i < end; ++i) {
             if (p.flag[i] == kLost) continue;
+            if (partial && !search[i]) {
+                row.neighbor.insert(row.neighbor.end(), old.neighbor.begin() + old.row_start[i],
+                                    old.neighbor.begin() + old.row_start[i + 1]);
+                row.row_length[i - begin] = old.row_start[i + 1] - old.row_start[i];
+                continue;
+            }
             const double* xi = &p.position_m[3 * i];
             long c[3];
             for (int d = 0; d < 3; ++d)
@@ -163,8 +217,14 @@ void rebuild_neighbor_list(const Particles& p, double skin_m, NeighborList& list
 
     grid.reset();  // done with: before the springs are allocated
     NeighborList next;
+    if (partial) {  // into the arrays of the list before the old one: no fresh pages to fault in
+        next.row_start.swap(old.spare_row_start);
+        next.neighbor.swap(old.spare_neighbor);
+        next.spring_m.swap(old.spare_spring_m);
+        next.neighbor.clear();
+    }
     next.skin_m = skin_m;
-    next.builds = list.builds + 1;
+    next.builds = builds + 1;
     next.row_start.assign(n + 1, 0);
     {
         std::size_t i = 0;
@@ -192,8 +252,19 @@ void rebuild_neighbor_list(const Particles& p, double skin_m, NeighborList& list
                 for (int d = 0; d < 3; ++d) next.spring_m[3 * b + d] = old.spring_m[3 * a + d];
         }
     }
-    // the old list is done with: free it before copying the reference positions
-    next.reference_position_m = std::move(list.reference_position_m);
+    next.reach = 0;
+    for (std::size_t i = 0; i < n; ++i)
+        if (next.row_start[i + 1] > next.row_start[i])
+            next.reach = std::max(next.reach, next.neighbor[next.row_start[i + 1] - 1] - static_cast<std::uint32_t>(i));
+    // the old list is done with: free it (or keep its arrays for the next
+    // build) before copying the reference positions
+    next.reference_position_m = std::move(partial ? old.reference_position_m : list.reference_position_m);
+    if (partial) {
+        next.spare_row_start.swap(old.row_start);
+        next.spare_neighbor.swap(old.neighbor);
+        next.spare_spring_m.swap(old.spring_m);
+    }
+    old = NeighborList{};
     list = NeighborList{};
     next.reference_position_m.assign(p.position_m.begin(), p.position_m.end());
     list = std::move(next);

@@ -22,6 +22,12 @@ struct NeighborList {
     std::vector<double> reference_position_m; ///< (n x 3) positions at the last build (m)
     double skin_m = 0;                        ///< (m)
     long builds = 0;
+    /// Largest j - i of a listed pair: a pair with partner j is in a row >= j - reach.
+    std::uint32_t reach = UINT32_MAX;
+    /// The arrays of the list before, kept by rebuilds that keep still rows
+    /// (empty otherwise): the next such rebuild writes into them.
+    std::vector<std::uint32_t> spare_row_start, spare_neighbor;
+    std::vector<float> spare_spring_m;
 
     std::size_t pairs() const { return neighbor.size(); }
 };
@@ -33,7 +39,14 @@ inline bool pair_interacts(std::uint8_t fi, std::uint8_t fj) {
 
 /// Rebuilds `list` for the current positions; springs of pairs present in the
 /// old list are kept, new pairs start with a zero spring.
-void rebuild_neighbor_list(const Particles& particles, double skin_m, NeighborList& list);
+/// keep_still_rows (for beds where most snow sleeps): a row whose particle and
+/// every particle in the 27 cells around it are where they were at the last
+/// build is copied from the old list instead of searched. It holds every pair
+/// a search would find (nobody near it moved), and perhaps a few that have
+/// left since, which the force pass filters like any pair out of contact:
+/// the forces are the same. The old list is then kept whole during the build.
+void rebuild_neighbor_list(const Particles& particles, double skin_m, NeighborList& list,
+                           bool keep_still_rows = false);
 
 /// Largest displacement of any mobile particle since the last build (m).
 double max_displacement_since_build(const Particles& particles, const NeighborList& list);

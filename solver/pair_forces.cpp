@@ -287,6 +287,11 @@ void pair_forces_reference(const DemConfig& cfg, DemState& s, std::uint32_t begi
 
 void pair_forces(const DemConfig& cfg, DemState& s, std::uint32_t begin, std::uint32_t end, double* f, double* tq,
                  std::vector<BoundaryForce>& out) {
+    pair_forces(cfg, s, begin, end, end, f, tq, out);
+}
+
+void pair_forces(const DemConfig& cfg, DemState& s, std::uint32_t begin, std::uint32_t end, std::uint32_t own_end,
+                 double* f, double* tq, std::vector<BoundaryForce>& out) {
     const std::uint32_t* row = s.neighbors.row_start.data();
     const bool rolling = cfg.particle.rolling_friction > 0;
     const bool sleepers = !s.awake.empty();
@@ -296,7 +301,7 @@ void pair_forces(const DemConfig& cfg, DemState& s, std::uint32_t begin, std::ui
         std::uint32_t r1 = r0;
         while (r1 < end && r1 - r0 < kBatch && row[r1 + 1] - row[r0] <= kBatch) ++r1;
         if (r1 == r0) {  // one row longer than a batch (a dense clump): pair by pair
-            reference_rows(cfg, s, r0, r0 + 1, end, f, tq, out);
+            reference_rows(cfg, s, r0, r0 + 1, own_end, f, tq, out);
             r0 = r0 + 1;
             continue;
         }
@@ -305,7 +310,7 @@ void pair_forces(const DemConfig& cfg, DemState& s, std::uint32_t begin, std::ui
             batch_law_rolling(cfg, s, m, b);
         else
             batch_law_plain(cfg, s, m, b);
-        scatter_pairs(s, end, m, b, f, tq, out);
+        scatter_pairs(s, own_end, m, b, f, tq, out);
         r0 = r1;
     }
 }

@@ -19,6 +19,12 @@ namespace snowdem::solver {
 void pair_forces(const DemConfig& cfg, DemState& s, std::uint32_t begin, std::uint32_t end, double* f,
                  double* tq, std::vector<BoundaryForce>& out);
 
+/// The same for rows [begin, end) of a thread that owns the particles up to
+/// own_end >= end (a stepped interval inside its block): partners at or beyond
+/// own_end go to `out`.
+void pair_forces(const DemConfig& cfg, DemState& s, std::uint32_t begin, std::uint32_t end, std::uint32_t own_end,
+                 double* f, double* tq, std::vector<BoundaryForce>& out);
+
 /// Reference implementation: one pair at a time with contact_force_fast().
 void pair_forces_reference(const DemConfig& cfg, DemState& s, std::uint32_t begin, std::uint32_t end, double* f,
                            double* tq, std::vector<BoundaryForce>& out);

@@ -11,6 +11,7 @@ add_executable(solver_tests
   recorder_test.cpp
   determinism_test.cpp
   pair_forces_test.cpp
+  active_region_test.cpp
 )
 target_link_libraries(solver_tests PRIVATE snowdem_solver GTest::gtest_main)
 # passive OpenMP waits: the tests must not crawl on a busy machine

@@ -92,6 +92,55 @@ TEST(NeighborList, SpringsSurviveARebuild) {
     EXPECT_GT(fresh, 0);
 }
 
+// With most snow asleep, a rebuild copies the rows of particles that nothing
+// near has moved: the list must still hold every pair in range (extra pairs
+// that left are allowed: the force pass filters them), rows stay sorted, and
+// springs come along.
+TEST(NeighborList, KeepingStillRowsStillListsEveryPairInRange) {
+    solver::Particles p = random_cloud(12, 1500);
+    solver::NeighborList nl;
+    solver::rebuild_neighbor_list(p, 0.002, nl);
+    solver::Rng rng(8);
+    for (int round = 0; round < 3; ++round) {
+        const Pairs before = list_pairs(nl);
+        for (std::size_t k = 0; k < before.size(); ++k) {
+            nl.spring_m[3 * k] = before[k].first;
+            nl.spring_m[3 * k + 1] = before[k].second;
+            nl.spring_m[3 * k + 2] = 1.0;
+        }
+        // only the snow at small x moves, by up to 5 skins: some of it into the still part
+        std::size_t moved = 0;
+        for (std::size_t i = 0; i < p.size(); ++i)
+            if (p.flag[i] == solver::kMobile && p.position_m[3 * i] < 0.06 + 0.03 * round) {
+                for (int d = 0; d < 3; ++d) p.position_m[3 * i + d] += rng.uniform(-0.01, 0.01);
+                ++moved;
+            }
+        ASSERT_GT(moved, 100u);
+        ASSERT_LT(moved, p.size() / 2);
+        solver::rebuild_neighbor_list(p, 0.002, nl, true);
+        const Pairs listed = list_pairs(nl);
+        const Pairs brute = solver::brute_force_pairs(p, 0.002);
+        EXPECT_TRUE(std::includes(listed.begin(), listed.end(), brute.begin(), brute.end())) << "round " << round;
+        EXPECT_TRUE(std::is_sorted(listed.begin(), listed.end()));
+        EXPECT_LT(listed.size(), brute.size() + brute.size() / 10);  // a few pairs that left, no more
+        std::uint32_t reach = 0;
+        int kept = 0;
+        for (std::size_t k = 0; k < listed.size(); ++k) {
+            reach = std::max(reach, listed[k].second - listed[k].first);
+            if (std::binary_search(before.begin(), before.end(), listed[k])) {
+                ++kept;
+                EXPECT_EQ(nl.spring_m[3 * k], listed[k].first);
+                EXPECT_EQ(nl.spring_m[3 * k + 1], listed[k].second);
+            } else {
+                EXPECT_EQ(nl.spring_m[3 * k + 2], 0.0);
+            }
+        }
+        EXPECT_GT(kept, 0);
+        EXPECT_EQ(nl.reach, reach);
+        EXPECT_EQ(solver::max_displacement_since_build(p, nl), 0.0);
+    }
+}
+
 TEST(NeighborList, SkipsFixedFixedAndLostPairs) {
     solver::Particles p;
     p.add(0, 0, 0, 0.01, 1e-3, solver::kFixed);
