@@ -21,14 +21,17 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <mutex>
+#include <optional>
 #include <sstream>
+#include <thread>
 
 namespace snowdem::service {
 
 namespace {
 
 constexpr const char* kRunUsage =
-    "usage: snowdem run STUDY.json --out DIR [--threads N] [--bed-cache DIR]\n"
+    "usage: snowdem run STUDY.json --out DIR [--threads N] [--jobs J] [--bed-cache DIR]\n"
     "                   [--frames [--frame-interval S] [--top-view]] [--vtk-every S]\n";
 
 std::string read_file(const std::string& path) {
@@ -39,12 +42,96 @@ std::string read_file(const std::string& path) {
     return s.str();
 }
 
+// The line printed when a run ends.
+void print_run_line(const solver::RunRecord& r) {
+    const auto& s = r.summary;
+    std::fprintf(stderr, "%s bed %d: final Y %+.3f m, attack %+.2f deg, %.0f s wall\n", r.board_name.c_str(),
+                 r.bed_index + 1, s.final_lateral_m, s.mean_attack_angle_rad * 180 / 3.141592653589793, s.wall_s);
+}
+
+// Runs the study's (board, bed) pairs `jobs` at a time, each on threads_each
+// OpenMP threads: on few cores, two runs of one thread each waste less than
+// one run's threads waiting for each other. Results go to `outputs` in study
+// order, each as soon as those before it are in. The first failure stops the
+// other runs and is rethrown.
+void run_concurrently(const solver::Study& study, const std::vector<solver::SnowBed>& beds, int jobs,
+                      int threads_each, ProgressPrinter& printer, StudyOutputs& outputs) {
+    struct Task {
+        const solver::BoardDesign* board;
+        int bed;
+    };
+    std::vector<Task> tasks;
+    for (const auto& board : study.boards)
+        for (int k = 0; k < study.bed_count; ++k) tasks.push_back({&board, k});
+    std::mutex mutex;  // guards everything below, the printer and the outputs
+    std::vector<std::optional<solver::RunRecord>> finished(tasks.size());
+    std::vector<std::optional<solver::Progress>> running(tasks.size());
+    std::size_t next = 0, added = 0;
+    std::exception_ptr failure;
+    // one progress line for all running runs (caller holds the mutex)
+    const auto report = [&] {
+        solver::Progress all;
+        all.phase = "runs " + std::to_string(added) + "/" + std::to_string(tasks.size()) + " done:";
+        double fraction = static_cast<double>(added);
+        for (std::size_t i = 0; i < tasks.size(); ++i) {
+            if (!running[i]) continue;
+            char part[96];
+            std::snprintf(part, sizeof part, " %s %.0f%%", tasks[i].board->name.c_str(), 100 * running[i]->fraction);
+            all.phase += part;
+            fraction += i >= added ? running[i]->fraction : 0;
+            all.particle_steps_per_s += running[i]->particle_steps_per_s;
+            all.eta_s = std::max(all.eta_s, running[i]->eta_s);
+        }
+        all.fraction = fraction / tasks.size();
+        printer(all);
+    };
+    const auto work = [&] {
+        omp_set_num_threads(threads_each);  // this thread's parallel regions
+        for (;;) {
+            std::size_t i;
+            {
+                const std::lock_guard<std::mutex> hold(mutex);
+                if (failure || next == tasks.size()) return;
+                i = next++;
+                running[i] = solver::Progress{};
+            }
+            try {
+                solver::Observer observer;
+                observer.on_progress = [&, i](const solver::Progress& p) {
+                    const std::lock_guard<std::mutex> hold(mutex);
+                    running[i] = p;
+                    report();
+                    return !failure;
+                };
+                solver::RunRecord r = solver::run_board(study, *tasks[i].board, beds[tasks[i].bed], tasks[i].bed, observer);
+                const std::lock_guard<std::mutex> hold(mutex);
+                running[i].reset();
+                finished[i] = std::move(r);
+                for (; added < tasks.size() && finished[added]; ++added) {
+                    printer.finish();
+                    print_run_line(*finished[added]);
+                    outputs.add(std::move(*finished[added]));
+                }
+            } catch (...) {
+                const std::lock_guard<std::mutex> hold(mutex);
+                running[i].reset();
+                if (!failure) failure = std::current_exception();
+                return;
+            }
+        }
+    };
+    std::vector<std::thread> pool;
+    for (int j = 0; j < jobs; ++j) pool.emplace_back(work);
+    for (auto& t : pool) t.join();
+    if (failure) std::rethrow_exception(failure);
+}
+
 }  // namespace
 
 int cmd_run(const Args& argv) {
     std::unique_ptr<CliArgs> args;
     try {
-        args = std::make_unique<CliArgs>(argv, std::set<std::string>{"out", "threads", "bed-cache", "vtk-every", "frame-interval"},
+        args = std::make_unique<CliArgs>(argv, std::set<std::string>{"out", "threads", "jobs", "bed-cache", "vtk-every", "frame-interval"},
                                          std::set<std::string>{"frames", "top-view"});
         if (args->positionals().size() != 1 || !args->has("out")) throw UsageError("need STUDY.json and --out DIR");
     } catch (const UsageError& e) {
@@ -69,17 +156,23 @@ int cmd_run(const Args& argv) {
         return 2;
     }
     const solver::Study& study = *decoded.value;
-    long threads = 0;
+    long threads = 0, jobs = 1;
     double vtk_every_s = 0, frame_interval_s = 0.05;
     const bool frames = args->has("frames");
     try {
         threads = args->get_long("threads", omp_get_max_threads(), 1, 256);
+        jobs = args->get_long("jobs", 1, 1, 64);
         vtk_every_s = args->get_double("vtk-every", 0, 0, 1e3);
         frame_interval_s = args->get_double("frame-interval", 0.05, 1e-4, 1e3);
     } catch (const UsageError& e) {
         std::fprintf(stderr, "snowdem run: %s\n%s", e.what(), kRunUsage);
         return 2;
     }
+    if (jobs > 1 && (frames || vtk_every_s > 0)) {
+        std::fprintf(stderr, "snowdem run: --frames and --vtk-every write one run at a time: --jobs %ld ignored\n", jobs);
+        jobs = 1;
+    }
+    jobs = std::min<long>(jobs, static_cast<long>(study.boards.size()) * study.bed_count);
     omp_set_num_threads(static_cast<int>(threads));
     const char* env_cache = std::getenv("SNOWDEM_BED_CACHE");
     const solver::BedCache cache(args->get("bed-cache", env_cache ? env_cache : "bed-cache"));
@@ -89,9 +182,9 @@ int cmd_run(const Args& argv) {
     solver::Observer observer;
     observer.on_progress = [&](const solver::Progress& p) { return printer(p); };
     const auto start = std::chrono::steady_clock::now();
-    std::fprintf(stderr, "snowdem run: study '%s', %zu boards x %d beds, %d threads, bed cache %s\n",
+    std::fprintf(stderr, "snowdem run: study '%s', %zu boards x %d beds, %d threads%s, bed cache %s\n",
                  study.name.c_str(), study.boards.size(), study.bed_count, static_cast<int>(threads),
-                 cache.directory().c_str());
+                 jobs > 1 ? (", " + std::to_string(jobs) + " runs at a time").c_str() : "", cache.directory().c_str());
 
     StudyOutputs outputs(out_dir, study);
     try {
@@ -103,8 +196,11 @@ int cmd_run(const Args& argv) {
                          beds.back().particles.count(solver::kMobile), beds.back().particles.count(solver::kFixed),
                          1e3 * beds.back().surface_height_m, beds.back().key.c_str());
         }
+        if (jobs > 1)
+            run_concurrently(study, beds, static_cast<int>(jobs), std::max(1, static_cast<int>(threads / jobs)), printer,
+                             outputs);
         for (const auto& board : study.boards)
-            for (int k = 0; k < study.bed_count; ++k) {
+            for (int k = 0; jobs == 1 && k < study.bed_count; ++k) {
                 solver::Observer run_observer = observer;
                 const std::string board_dir = outputs.run_directory(board.name, k);
                 std::unique_ptr<VtkWriter> vtk;
@@ -135,9 +231,7 @@ int cmd_run(const Args& argv) {
                     if (!anim.written) std::fprintf(stderr, "snowdem run: no animation: %s\n", anim.message.c_str());
                 }
                 printer.finish();
-                const auto& s = outputs.runs().back().summary;
-                std::fprintf(stderr, "%s bed %d: final Y %+.3f m, attack %+.2f deg, %.0f s wall\n", board.name.c_str(),
-                             k + 1, s.final_lateral_m, s.mean_attack_angle_rad * 180 / 3.141592653589793, s.wall_s);
+                print_run_line(outputs.runs().back());
             }
     } catch (const solver::NumericalFailure& e) {
         printer.finish();

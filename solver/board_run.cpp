@@ -64,6 +64,7 @@ RunRecord run_board(const Study& study, const BoardDesign& board, const SnowBed&
     cfg.skin_m = run.skin_m > 0 ? run.skin_m : 0.1 * bed.snow.particle_diameter_m;
     cfg.speed_limit_m_s = run.speed_limit_m_s;
     cfg.active_region.enabled = run.active_region;
+    cfg.active_region.board_margin_m = run.active_region_margin_m;
 
     DemState s;
     s.particles = bed.particles;

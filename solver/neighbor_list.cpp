@@ -246,6 +246,11 @@ void rebuild_neighbor_list(const Particles& p, double skin_m, NeighborList& list
 #pragma omp parallel for schedule(static) num_threads(threads) if (have_old)
     for (std::size_t i = 0; i < (have_old ? n : 0); ++i) {
         std::uint32_t a = old.row_start[i], a_end = old.row_start[i + 1];
+        if (partial && !search[i] && p.flag[i] != kLost) {  // a copied row: its springs as they are
+            std::copy(old.spring_m.begin() + 3 * std::size_t{a}, old.spring_m.begin() + 3 * std::size_t{a_end},
+                      next.spring_m.begin() + 3 * std::size_t{next.row_start[i]});
+            continue;
+        }
         for (std::uint32_t b = next.row_start[i]; b < next.row_start[i + 1] && a < a_end; ++b) {
             while (a < a_end && old.neighbor[a] < next.neighbor[b]) ++a;
             if (a < a_end && old.neighbor[a] == next.neighbor[b])

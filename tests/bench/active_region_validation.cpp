@@ -5,6 +5,7 @@
 //
 // usage: active_region_validation STUDY.json [BED_CACHE_DIR] [DURATION_S]
 //                                 [--boards NAME,NAME,...] [--csv DIR] [--noise-threads N]
+//                                 [--ensemble K]
 //   BED_CACHE_DIR  settled beds (default ./bed-cache); built there the first time
 //   DURATION_S     overrides run.duration_s
 //   --boards       only these boards of the study
@@ -14,6 +15,13 @@
 //                  from the first full run is the round-off (chaos) floor that
 //                  no approximation can beat. Printed, not judged (and its
 //                  series in DIR/<board>-noise.csv with --csv).
+//   --ensemble K   runs each board K times in each mode, member k starting
+//                  k micrometres further down the slope (physically nothing,
+//                  but the bed is chaotic: a round-off's difference grows to
+//                  the bed's own spread within ~0.1 s, so one run against one
+//                  run compares two draws). Judges the members' means, and
+//                  prints each mode's spread and the standard error of the
+//                  difference of the means (what K runs can resolve).
 //
 // e.g. (README, Performance; the paper bed's four boards took 40 min on the
 // shared 2-core VM at load 8-13, ~1.5 min a full board on quiet cores):
@@ -94,20 +102,60 @@ struct AwakeMeter {
     double mean() const { return frames ? sum / frames : NAN; }
 };
 
-struct Row {
+// The judged metrics of one run, in the order of kMetrics.
+constexpr int kMetricCount = 7;
+struct MetricInfo {
     const char* name;
-    double full, active, tolerance_abs;  // pass: |diff| <= 2 % of |full| or <= tolerance_abs
-    double noise = NAN;                  // full stepping on other threads, if run
+    double tolerance_abs;  // pass: |diff| <= 2 % of |full| or <= this
+};
+constexpr MetricInfo kMetrics[kMetricCount] = {
+    {"Y(0.6 s) (m)", 0.002},          {"Y(0.8 s) (m)", 0.002},        {"final Y (m)", 0.002},
+    {"max |F_Y| (N)", 2.0},           {"mean attack angle (deg)", 0.1}, {"mean edge angle (deg)", 0.1},
+    {"sink (m)", 0.001},
 };
 
-void print_row(const Row& r, bool& all_ok) {
-    const double diff = r.active - r.full;
-    const double rel = r.full != 0 ? diff / std::abs(r.full) : 0;
-    const bool ok = std::abs(rel) <= 0.02 || std::abs(diff) <= r.tolerance_abs;
+std::vector<double> metrics_of(const RunRecord& r) {
+    const auto& m = r.summary;
+    return {lateral_at(r, 0.6),
+            lateral_at(r, 0.8),
+            m.final_lateral_m,
+            m.max_abs_force_Y_N,
+            m.mean_attack_angle_rad * kDeg,
+            m.mean_edge_angle_rad * kDeg,
+            m.sink_m};
+}
+
+double mean_of(const std::vector<double>& v) {
+    double sum = 0;
+    for (double x : v) sum += x;
+    return v.empty() ? NAN : sum / v.size();
+}
+
+// Sample standard deviation (NaN for fewer than two values).
+double sd_of(const std::vector<double>& v) {
+    if (v.size() < 2) return NAN;
+    const double m = mean_of(v);
+    double sum = 0;
+    for (double x : v) sum += (x - m) * (x - m);
+    return std::sqrt(sum / (v.size() - 1));
+}
+
+// One metric: the means of the full and active members side by side.
+void print_row(const MetricInfo& info, const std::vector<double>& full, const std::vector<double>& active,
+               double noise, bool& all_ok) {
+    const double f = mean_of(full), a = mean_of(active);
+    const double diff = a - f;
+    const double rel = f != 0 ? diff / std::abs(f) : 0;
+    const bool ok = std::abs(rel) <= 0.02 || std::abs(diff) <= info.tolerance_abs;
     all_ok = all_ok && ok;
-    std::printf("  %-26s %12.5f %12.5f %+11.5f %+8.2f%%  %-7s", r.name, r.full, r.active, diff, 100 * rel,
+    std::printf("  %-26s %12.5f %12.5f %+11.5f %+8.2f%%  %-7s", info.name, f, a, diff, 100 * rel,
                 ok ? "ok" : "OUTSIDE");
-    if (!std::isnan(r.noise)) std::printf(" %+11.5f", r.noise - r.full);
+    if (full.size() > 1) {
+        const double sf = sd_of(full), sa = sd_of(active);
+        const double se = std::sqrt((sf * sf + sa * sa) / full.size());
+        std::printf(" %10.5f %10.5f %10.5f (%5.2f%%)", sf, sa, se, f != 0 ? 100 * se / std::abs(f) : 0.0);
+    }
+    if (!std::isnan(noise)) std::printf(" %+11.5f", noise - f);
     std::printf("\n");
 }
 
@@ -145,16 +193,18 @@ int main(int argc, char** argv) {
     std::set<std::string> only;
     std::string csv_dir;
     int noise_threads = 0;
+    int members = 1;
     for (int k = 1; k < argc; ++k) {
         if (!std::strcmp(argv[k], "--boards") && k + 1 < argc) only = split_names(argv[++k]);
         else if (!std::strcmp(argv[k], "--csv") && k + 1 < argc) csv_dir = argv[++k];
         else if (!std::strcmp(argv[k], "--noise-threads") && k + 1 < argc) noise_threads = std::stoi(argv[++k]);
+        else if (!std::strcmp(argv[k], "--ensemble") && k + 1 < argc) members = std::stoi(argv[++k]);
         else positional.emplace_back(argv[k]);
     }
-    if (positional.empty() || positional.size() > 3) {
+    if (positional.empty() || positional.size() > 3 || members < 1 || noise_threads < 0) {
         std::fprintf(stderr,
                      "usage: %s STUDY.json [BED_CACHE_DIR] [DURATION_S] [--boards NAME,...] [--csv DIR] "
-                     "[--noise-threads N]\n",
+                     "[--noise-threads N] [--ensemble K]\n",
                      argv[0]);
         return 2;
     }
@@ -175,51 +225,70 @@ int main(int argc, char** argv) {
                 bed.key.c_str(), bed.particles.size(), study.run.duration_s, omp_get_max_threads());
     std::printf("pass: |difference| <= 2 %% of the full-stepping value, or <= the absolute tolerance\n");
     std::printf("(0.002 m for Y, 2 N for F_Y, 0.1 deg for angles, 1 mm for sink: near zero a relative figure means nothing)\n");
+    if (members > 1)
+        std::printf("ensemble: %d runs a mode, member k starting k um further down; full and active are the "
+                    "members' means, sd their spread, se the standard error of the difference\n",
+                    members);
     bool all_ok = true;
     int ran = 0;
     double wall_full = 0, wall_active = 0;
     for (const auto& board : study.boards) {
         if (!only.empty() && !only.count(board.name)) continue;
         ++ran;
+        // member 0 of each mode, and the noise run, are kept whole (CSV, path gap)
         RunRecord runs[3];  // full, active, full on noise_threads
-        AwakeMeter awake[3];
+        AwakeMeter awake[2];
+        std::vector<double> values[2][kMetricCount];
+        double wall[2] = {0, 0};
+        bool left[2] = {false, false};
         const int threads = omp_get_max_threads();
-        for (int mode = 0; mode < (noise_threads > 0 ? 3 : 2); ++mode) {
-            study.run.active_region = mode == 1;
-            omp_set_num_threads(mode == 2 ? noise_threads : threads);
-            runs[mode] = snowdem::solver::run_board(study, board, bed, 0, awake[mode].observer());
-        }
-        omp_set_num_threads(threads);
+        const double start_m = study.run.start_from_uphill_m;
+        for (int mode = 0; mode < 2; ++mode)
+            for (int k = 0; k < members; ++k) {
+                study.run.active_region = mode == 1;
+                study.run.start_from_uphill_m = start_m + 1e-6 * k;
+                RunRecord r = snowdem::solver::run_board(study, board, bed, 0, awake[mode].observer());
+                const std::vector<double> m = metrics_of(r);
+                for (int q = 0; q < kMetricCount; ++q) values[mode][q].push_back(m[q]);
+                wall[mode] += r.summary.wall_s;
+                left[mode] = left[mode] || r.summary.left_slope;
+                if (k == 0) runs[mode] = std::move(r);
+            }
+        study.run.start_from_uphill_m = start_m;
         const bool noise = noise_threads > 0;
-        const auto &a = runs[0].summary, &b = runs[1].summary, &c = runs[2].summary;
-        wall_full += a.wall_s;
-        wall_active += b.wall_s;
+        if (noise) {
+            study.run.active_region = false;
+            omp_set_num_threads(noise_threads);
+            runs[2] = snowdem::solver::run_board(study, board, bed, 0);
+            omp_set_num_threads(threads);
+        }
+        const std::vector<double> noise_values = noise ? metrics_of(runs[2]) : std::vector<double>(kMetricCount, NAN);
+        wall_full += wall[0];
+        wall_active += wall[1];
         std::printf("\n%s: wall full %.1f s, active region %.1f s (%.2fx); mobile particles moving: %.0f %% (full), "
                     "%.0f %% (active)\n",
-                    board.name.c_str(), a.wall_s, b.wall_s, a.wall_s / b.wall_s, 100 * awake[0].mean(),
+                    board.name.c_str(), wall[0], wall[1], wall[0] / wall[1], 100 * awake[0].mean(),
                     100 * awake[1].mean());
         std::printf("  %-26s %12s %12s %11s %9s  %-7s", "metric", "full", "active", "diff", "rel", "");
+        if (members > 1) std::printf(" %10s %10s %10s %8s", "sd full", "sd active", "se diff", "(of full)");
         if (noise) std::printf(" noise (full on %d thread%s - full)", noise_threads, noise_threads > 1 ? "s" : "");
         std::printf("\n");
-        const auto nz = [&](double value) { return noise ? value : NAN; };
-        print_row({"Y(0.6 s) (m)", lateral_at(runs[0], 0.6), lateral_at(runs[1], 0.6), 0.002, nz(lateral_at(runs[2], 0.6))},
-                  all_ok);
-        print_row({"Y(0.8 s) (m)", lateral_at(runs[0], 0.8), lateral_at(runs[1], 0.8), 0.002, nz(lateral_at(runs[2], 0.8))},
-                  all_ok);
-        print_row({"final Y (m)", a.final_lateral_m, b.final_lateral_m, 0.002, nz(c.final_lateral_m)}, all_ok);
-        print_row({"max |F_Y| (N)", a.max_abs_force_Y_N, b.max_abs_force_Y_N, 2.0, nz(c.max_abs_force_Y_N)}, all_ok);
-        print_row({"mean attack angle (deg)", a.mean_attack_angle_rad * kDeg, b.mean_attack_angle_rad * kDeg, 0.1,
-                   nz(c.mean_attack_angle_rad * kDeg)},
-                  all_ok);
-        print_row({"mean edge angle (deg)", a.mean_edge_angle_rad * kDeg, b.mean_edge_angle_rad * kDeg, 0.1,
-                   nz(c.mean_edge_angle_rad * kDeg)},
-                  all_ok);
-        print_row({"sink (m)", a.sink_m, b.sink_m, 0.001, nz(c.sink_m)}, all_ok);
-        std::printf("  left slope: full %s, active %s\n", a.left_slope ? "yes" : "no", b.left_slope ? "yes" : "no");
+        for (int q = 0; q < kMetricCount; ++q) print_row(kMetrics[q], values[0][q], values[1][q], noise_values[q], all_ok);
+        if (members > 1)
+            for (int q = 0; q < kMetricCount; ++q) {
+                std::printf("  (members) %-24s", kMetrics[q].name);
+                for (int mode = 0; mode < 2; ++mode) {
+                    std::printf(mode ? " | active" : " full");
+                    for (double v : values[mode][q]) std::printf(" %.5g", v);
+                }
+                std::printf("\n");
+            }
+        std::printf("  left slope: full %s, active %s\n", left[0] ? "yes" : "no", left[1] ? "yes" : "no");
         std::printf("  (not judged) largest |Y_active(t) - Y_full(t)| over the run: %.5f m", max_path_gap(runs[0], runs[1]));
         if (noise) std::printf("; full on %d vs full: %.5f m", noise_threads, max_path_gap(runs[0], runs[2]));
+        if (members > 1) std::printf(" (member 0 of each)");
         std::printf("\n");
-        all_ok = all_ok && a.left_slope == b.left_slope;
+        all_ok = all_ok && left[0] == left[1];
         if (!csv_dir.empty()) {
             write_csv(csv_dir + "/" + board.name + ".csv", runs[0], runs[1], "active");
             if (noise) write_csv(csv_dir + "/" + board.name + "-noise.csv", runs[0], runs[2], "noise");

@@ -44,6 +44,39 @@ std::string maps_of(int pid) {
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+/// summary.json's runs without the timings (which differ from run to run).
+json results_of(const std::string& dir) {
+    std::ifstream in(dir + "/summary.json");
+    json runs = json::parse(in)["runs"];
+    for (auto& r : runs) {
+        r.erase("wall_s");
+        r.erase("particle_steps_per_s");
+    }
+    return runs;
+}
+
+// `snowdem run --jobs 2` runs two boards at a time, one thread each: the same
+// results as one board at a time on one thread, bit for bit, in study order.
+TEST(RunCommand, TwoJobsAtATimeGiveTheResultsOfOneAtATime) {
+    TempDir dir;
+    {
+        std::ofstream out(dir.file("study.json"));
+        out << tiny_study(3, 0.05).dump();
+    }
+    Child one({"run", dir.file("study.json"), "--out", dir.file("one"), "--threads", "1", "--bed-cache",
+               shared_bed_cache()});
+    ASSERT_EQ(one.wait(120), 0);
+    Child two({"run", dir.file("study.json"), "--out", dir.file("two"), "--threads", "2", "--jobs", "2",
+               "--bed-cache", shared_bed_cache()});
+    ASSERT_EQ(two.wait(120), 0);
+    const json a = results_of(dir.file("one")), b = results_of(dir.file("two"));
+    ASSERT_EQ(a.size(), 3u);
+    EXPECT_EQ(a, b);
+    EXPECT_EQ(b[0]["board"], "R5");
+    EXPECT_EQ(b[2]["board"], "R15");
+    EXPECT_TRUE(std::filesystem::exists(dir.file("two") + "/R15/timeseries.csv"));
+}
+
 TEST_F(ProcessTest, TwoWorkerProcessesNeverClaimTheSameJob) {
     start_server(0);  // the API only; the work is done by the two processes
     auto res = post_json("/v1/studies", tiny_study(6));
