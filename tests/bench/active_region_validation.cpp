@@ -5,7 +5,7 @@
 //
 // usage: active_region_validation STUDY.json [BED_CACHE_DIR] [DURATION_S]
 //                                 [--boards NAME,NAME,...] [--csv DIR] [--noise-threads N]
-//                                 [--ensemble K]
+//                                 [--ensemble K] [--active-only] [--margin M]
 //   BED_CACHE_DIR  settled beds (default ./bed-cache); built there the first time
 //   DURATION_S     overrides run.duration_s
 //   --boards       only these boards of the study
@@ -15,6 +15,9 @@
 //                  from the first full run is the round-off (chaos) floor that
 //                  no approximation can beat. Printed, not judged (and its
 //                  series in DIR/<board>-noise.csv with --csv).
+//   --active-only  skips full stepping (to try a setting against full figures
+//                  at hand: the table's full column is then empty)
+//   --margin M     run.active_region_margin_m for the active runs (m)
 //   --ensemble K   runs each board K times in each mode, member k starting
 //                  k micrometres further down the slope (physically nothing,
 //                  but the bed is chaotic: a round-off's difference grows to
@@ -194,17 +197,21 @@ int main(int argc, char** argv) {
     std::string csv_dir;
     int noise_threads = 0;
     int members = 1;
+    bool active_only = false;  // a trial setting against full-stepping figures already at hand
+    double margin_m = NAN;
     for (int k = 1; k < argc; ++k) {
         if (!std::strcmp(argv[k], "--boards") && k + 1 < argc) only = split_names(argv[++k]);
         else if (!std::strcmp(argv[k], "--csv") && k + 1 < argc) csv_dir = argv[++k];
         else if (!std::strcmp(argv[k], "--noise-threads") && k + 1 < argc) noise_threads = std::stoi(argv[++k]);
         else if (!std::strcmp(argv[k], "--ensemble") && k + 1 < argc) members = std::stoi(argv[++k]);
+        else if (!std::strcmp(argv[k], "--active-only")) active_only = true;
+        else if (!std::strcmp(argv[k], "--margin") && k + 1 < argc) margin_m = std::stod(argv[++k]);
         else positional.emplace_back(argv[k]);
     }
     if (positional.empty() || positional.size() > 3 || members < 1 || noise_threads < 0) {
         std::fprintf(stderr,
                      "usage: %s STUDY.json [BED_CACHE_DIR] [DURATION_S] [--boards NAME,...] [--csv DIR] "
-                     "[--noise-threads N] [--ensemble K]\n",
+                     "[--noise-threads N] [--ensemble K] [--active-only] [--margin M]\n",
                      argv[0]);
         return 2;
     }
@@ -218,6 +225,7 @@ int main(int argc, char** argv) {
     }
     snowdem::solver::Study study = *decoded.value;
     if (positional.size() > 2) study.run.duration_s = std::stod(positional[2]);
+    if (!std::isnan(margin_m)) study.run.active_region_margin_m = margin_m;
     if (!csv_dir.empty()) std::filesystem::create_directories(csv_dir);
     const snowdem::solver::BedCache cache(positional.size() > 1 ? positional[1] : "bed-cache");
     const snowdem::solver::SnowBed bed = cache.get(study.snow, study.bed, study.bed.seed);
@@ -244,7 +252,7 @@ int main(int argc, char** argv) {
         const int threads = omp_get_max_threads();
         const double start_m = study.run.start_from_uphill_m;
         for (int mode = 0; mode < 2; ++mode)
-            for (int k = 0; k < members; ++k) {
+            for (int k = 0; k < (mode == 0 && active_only ? 0 : members); ++k) {
                 study.run.active_region = mode == 1;
                 study.run.start_from_uphill_m = start_m + 1e-6 * k;
                 RunRecord r = snowdem::solver::run_board(study, board, bed, 0, awake[mode].observer());

@@ -48,6 +48,16 @@ TEST(ScenarioCodec, PaperExampleDecodesToPaperStudy) {
     EXPECT_EQ(d.value->boards[3].sidecut_radius_m, 5.0);
 }
 
+TEST(ScenarioCodec, FastPaperExampleIsThePaperStudyWithTheActiveRegion) {
+    const auto d = decode_study_text(test::schema_file("examples/paper_study_fast.json"));
+    ASSERT_TRUE(d.ok()) << listed(d.errors);
+    solver::Study expected = solver::paper_study();
+    expected.name = "paper_study_fast";
+    expected.run.active_region = true;
+    const auto diff = differences(*d.value, expected);
+    EXPECT_TRUE(diff.empty()) << joined(diff);
+}
+
 TEST(ScenarioCodec, QuickExampleDecodesToCoarserBedWithSameBoards) {
     const auto d = decode_study_text(test::schema_file("examples/quick_study.json"));
     ASSERT_TRUE(d.ok()) << listed(d.errors);
