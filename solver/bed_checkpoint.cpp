@@ -6,10 +6,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <optional>
 #include <stdexcept>
-#include <fcntl.h>
-#include <sys/file.h>
 #include <unistd.h>
 
 namespace snowdem::solver {
@@ -158,50 +155,16 @@ BedCache::BedCache(std::string directory) : directory_(std::move(directory)) {}
 
 std::string BedCache::path_for(const std::string& key) const { return directory_ + "/bed-" + key + ".bin"; }
 
-namespace {
-
-// An exclusive flock() on PATH.lock for as long as it lives, so that two
-// workers (threads or processes) that need the same bed build it once: the
-// second waits, then loads the first one's checkpoint. Without a writable
-// directory there is no lock (and nothing to save either).
-class BuildLock {
-public:
-    explicit BuildLock(const std::string& path) {
-        std::error_code ec;
-        std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
-        fd_ = ::open((path + ".lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-        if (fd_ >= 0 && ::flock(fd_, LOCK_EX) != 0) {
-            ::close(fd_);
-            fd_ = -1;
-        }
-    }
-    ~BuildLock() {
-        if (fd_ >= 0) ::close(fd_);  // closing releases the lock
-    }
-    BuildLock(const BuildLock&) = delete;
-    BuildLock& operator=(const BuildLock&) = delete;
-
-private:
-    int fd_ = -1;
-};
-
-}  // namespace
-
 SnowBed BedCache::get(const SnowParams& snow, const BedParams& bed, std::uint64_t seed, const Observer& observer) const {
     const std::string key = bed_key(snow, bed, seed);
     const std::string path = path_for(key);
-    // a damaged or foreign file counts as none: it is built again
-    const auto cached = [&]() -> std::optional<SnowBed> {
-        if (!std::filesystem::exists(path)) return std::nullopt;
+    if (std::filesystem::exists(path)) {
         try {
             return load_bed(path);
         } catch (const std::exception&) {
-            return std::nullopt;
+            // a damaged or foreign file: build it again below
         }
-    };
-    if (auto found = cached()) return std::move(*found);
-    const BuildLock lock(path);
-    if (auto found = cached()) return std::move(*found);  // another worker built it while we waited
+    }
     SnowBed built = build_bed(snow, bed, seed, observer);
     std::filesystem::create_directories(directory_);
     save_bed(built, path);

@@ -81,8 +81,9 @@ double max_radius(const Particles& p) {
 }
 
 struct Row {
-    std::vector<std::uint32_t> neighbor;
-    std::vector<std::uint32_t> row_length;  // per particle of the thread's block
+    std::size_t begin = 0, end = 0;         // the thread's block of particles
+    std::vector<std::uint32_t> neighbor;    // the searched rows' neighbours, in order
+    std::vector<std::uint32_t> row_length;  // per particle of the block
 };
 
 }  // namespace
@@ -181,13 +182,12 @@ void rebuild_neighbor_list(const Particles& p, double skin_m, NeighborList& list
         const int nt = omp_get_num_threads();
         const std::size_t begin = n * t / nt, end = n * (t + 1) / nt;
         Row& row = rows[t];
+        row.begin = begin, row.end = end;
         row.row_length.assign(end - begin, 0);
         std::vector<std::uint32_t> found;
         for (std::size_t i = begin; i < end; ++i) {
             if (p.flag[i] == kLost) continue;
-            if (partial && !search[i]) {
-                row.neighbor.insert(row.neighbor.end(), old.neighbor.begin() + old.row_start[i],
-                                    old.neighbor.begin() + old.row_start[i + 1]);
+            if (partial && !search[i]) {  // copied from the old list below
                 row.row_length[i - begin] = old.row_start[i + 1] - old.row_start[i];
                 continue;
             }
@@ -235,7 +235,22 @@ void rebuild_neighbor_list(const Particles& p, double skin_m, NeighborList& list
             }
         next.neighbor.reserve(next.row_start[n]);
         for (Row& row : rows) {
-            next.neighbor.insert(next.neighbor.end(), row.neighbor.begin(), row.neighbor.end());
+            if (!partial) {
+                next.neighbor.insert(next.neighbor.end(), row.neighbor.begin(), row.neighbor.end());
+            } else {  // runs of copied rows from the old list, searched rows from the block's
+                auto searched = row.neighbor.begin();
+                for (std::size_t i = row.begin; i < row.end;) {
+                    std::size_t j = i;
+                    while (j < row.end && !search[j]) ++j;
+                    next.neighbor.insert(next.neighbor.end(), old.neighbor.begin() + old.row_start[i],
+                                         old.neighbor.begin() + old.row_start[j]);
+                    for (; j < row.end && search[j]; ++j) {
+                        next.neighbor.insert(next.neighbor.end(), searched, searched + row.row_length[j - row.begin]);
+                        searched += row.row_length[j - row.begin];
+                    }
+                    i = j;
+                }
+            }
             std::vector<std::uint32_t>().swap(row.neighbor);  // peak memory: free as we go
         }
     }

@@ -56,8 +56,6 @@ void save_bed(const SnowBed& bed, const std::string& path);
 SnowBed load_bed(const std::string& path);
 
 /// Beds on disk by key: get() loads the checkpoint or builds and saves it.
-/// A build holds a lock file (KEY.bin.lock) so that concurrent callers build
-/// a bed once: the others wait and load it.
 class BedCache {
 public:
     explicit BedCache(std::string directory);

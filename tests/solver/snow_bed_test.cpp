@@ -5,9 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <atomic>
 #include <filesystem>
-#include <thread>
 
 namespace snowdem {
 namespace {
@@ -117,35 +115,6 @@ TEST(SnowBed, KeyDependsOnEverythingButBoardFriction) {
     auto s3 = s;
     s3.friction_board = 0.2;
     EXPECT_EQ(k, solver::bed_key(s3, b, 1));
-}
-
-// Two workers asking the cache for the same new bed at once: one builds it,
-// the other waits for its lock and loads the checkpoint.
-TEST(SnowBed, CacheBuildsABedOnceForConcurrentCallers) {
-    const auto dir = std::filesystem::temp_directory_path() / ("snowdem-cache-" + std::to_string(::getpid()));
-    std::filesystem::remove_all(dir);
-    const solver::BedCache cache(dir.string());
-    solver::BedParams b = small_bed();
-    b.length_m = 0.5;  // quick, and not the shared bed's key
-    std::atomic<int> builders{0};
-    solver::SnowBed got[2];
-    auto ask = [&](int k) {
-        std::atomic<bool> built{false};
-        solver::Observer o;
-        o.on_progress = [&](const solver::Progress&) {
-            if (!built.exchange(true)) ++builders;
-            return true;
-        };
-        got[k] = cache.get(soft_snow(), b, 7, o);
-    };
-    std::thread first(ask, 0), second(ask, 1);
-    first.join();
-    second.join();
-    EXPECT_EQ(builders.load(), 1);
-    EXPECT_EQ(got[0].key, got[1].key);
-    EXPECT_EQ(got[0].particles.position_m, got[1].particles.position_m);
-    EXPECT_TRUE(std::filesystem::exists(cache.path_for(got[0].key)));
-    std::filesystem::remove_all(dir);
 }
 
 TEST(SnowBed, SameSeedGivesTheSameBed) {
