@@ -10,6 +10,7 @@ add_library(snowdem_solver STATIC
   pair_forces.cpp
   dem_world.cpp
   active_region.cpp
+  stepped_rows.cpp
   snow_bed.cpp
   bed_checkpoint.cpp
   board_run.cpp

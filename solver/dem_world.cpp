@@ -3,6 +3,7 @@
 #include "active_region.h"
 #include "errors.h"
 #include "pair_forces.h"
+#include "stepped_rows.h"
 
 #include <omp.h>
 
@@ -38,28 +39,6 @@ ContactParams board_contact_params(const SnowParams& snow) {
 }
 
 namespace {
-
-// Below this many particles a step runs on one thread: the barriers of a
-// parallel region cost more than they save.
-constexpr std::size_t kParallelMin = 4096;
-
-// Calls visit(lo, hi) for each stepped interval of rows inside [begin, end)
-// (one thread's block; DemState::active_rows).
-template <class Visit>
-void for_active_rows(const DemState& s, std::uint32_t begin, std::uint32_t end, Visit&& visit) {
-    const auto& runs = s.active_rows;
-    // the first interval that ends after begin (binary search over the ends)
-    std::size_t lo = 0, hi = runs.size() / 2;
-    while (lo < hi) {
-        const std::size_t mid = (lo + hi) / 2;
-        if (runs[2 * mid + 1] <= begin)
-            lo = mid + 1;
-        else
-            hi = mid;
-    }
-    for (std::size_t r = lo; 2 * r < runs.size() && runs[2 * r] < end; ++r)
-        visit(std::max(runs[2 * r], begin), std::min(runs[2 * r + 1], end));
-}
 
 // ---- phase: integrate -------------------------------------------------------
 
@@ -168,43 +147,6 @@ void mark_lost(const DemConfig& cfg, Particles& p) {
             for (int d = 0; d < 3; ++d) p.velocity_m_s[3 * i + d] = p.angular_velocity_rad_s[3 * i + d] = 0;
         }
     }
-}
-
-// Splits rows into contiguous per-thread blocks with about equal counts of
-// stepped pairs (those in the stepped rows).
-void split_rows(DemState& s, int threads) {
-    const auto& rs = s.neighbors.row_start;
-    const auto& runs = s.active_rows;
-    const std::size_t n = s.particles.size();
-    s.row_split.assign(threads + 1, static_cast<std::uint32_t>(n));
-    s.row_split[0] = 0;
-    double total = 0;
-    for (std::size_t r = 0; r < runs.size(); r += 2) total += rs[runs[r + 1]] - rs[runs[r]];
-    double done = 0;  // pairs in the intervals before r
-    std::size_t r = 0;
-    for (int t = 1; t < threads; ++t) {
-        const double target = total * t / threads;
-        while (r < runs.size() && done + (rs[runs[r + 1]] - rs[runs[r]]) < target) {
-            done += rs[runs[r + 1]] - rs[runs[r]];
-            r += 2;
-        }
-        if (r == runs.size()) break;
-        // the first row of interval r whose pairs before it reach the target
-        const double want = rs[runs[r]] + (target - done);
-        std::uint32_t i = runs[r];
-        while (i < runs[r + 1] && rs[i] < want) ++i;
-        s.row_split[t] = i;
-    }
-}
-
-// The stepped rows (every row unless snow sleeps) and the threads' blocks.
-void set_active_rows(const DemConfig& cfg, DemState& s) {
-    const auto n = static_cast<std::uint32_t>(s.particles.size());
-    if (!s.awake.empty() && cfg.active_region.compact)
-        s.active_rows = awake_rows(s);
-    else
-        s.active_rows = {0, n};
-    split_rows(s, n >= kParallelMin ? omp_get_max_threads() : 1);
 }
 
 // Particles within reach of the board: its body-frame box grown by the

@@ -30,6 +30,17 @@ Pairs list_pairs(const solver::NeighborList& nl) {
     return out;
 }
 
+// Tags every listed pair's spring with its identity (i, j, 1); returns the pairs.
+Pairs tag_springs(solver::NeighborList& nl) {
+    const Pairs pairs = list_pairs(nl);
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+        nl.spring_m[3 * k] = pairs[k].first;
+        nl.spring_m[3 * k + 1] = pairs[k].second;
+        nl.spring_m[3 * k + 2] = 1.0;
+    }
+    return pairs;
+}
+
 TEST(NeighborList, EqualsBruteForceOnRandomClouds) {
     for (std::uint64_t seed = 1; seed <= 5; ++seed) {
         const solver::Particles p = random_cloud(seed, 1500);
@@ -62,13 +73,7 @@ TEST(NeighborList, SpringsSurviveARebuild) {
     solver::NeighborList nl;
     solver::rebuild_neighbor_list(p, 0.002, nl);
     ASSERT_GT(nl.pairs(), 10u);
-    // tag every pair's spring with its identity
-    const Pairs before = list_pairs(nl);
-    for (std::size_t k = 0; k < before.size(); ++k) {
-        nl.spring_m[3 * k] = before[k].first;
-        nl.spring_m[3 * k + 1] = before[k].second;
-        nl.spring_m[3 * k + 2] = 1.0;
-    }
+    const Pairs before = tag_springs(nl);
     // move a little (pairs come and go), rebuild
     solver::Rng rng(5);
     for (std::size_t i = 0; i < p.size(); ++i)
@@ -102,12 +107,7 @@ TEST(NeighborList, KeepingStillRowsStillListsEveryPairInRange) {
     solver::rebuild_neighbor_list(p, 0.002, nl);
     solver::Rng rng(8);
     for (int round = 0; round < 3; ++round) {
-        const Pairs before = list_pairs(nl);
-        for (std::size_t k = 0; k < before.size(); ++k) {
-            nl.spring_m[3 * k] = before[k].first;
-            nl.spring_m[3 * k + 1] = before[k].second;
-            nl.spring_m[3 * k + 2] = 1.0;
-        }
+        const Pairs before = tag_springs(nl);
         // only the snow at small x moves, by up to 5 skins: some of it into the still part
         std::size_t moved = 0;
         for (std::size_t i = 0; i < p.size(); ++i)

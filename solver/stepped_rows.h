@@ -1,0 +1,39 @@
+#pragma once
+// The rows a step visits (DemState::active_rows) and how they are shared
+// between threads (DemState::row_split): every row with full stepping, only
+// the rows of awake snow while some sleeps. A thread owns a contiguous block
+// of rows and their particles; blocks are balanced by the pairs they step.
+#include "dem_world.h"
+
+#include <algorithm>
+#include <cstdint>
+
+namespace snowdem::solver {
+
+/// Below this many particles a step runs on one thread: the barriers of a
+/// parallel region cost more than they save.
+inline constexpr std::size_t kParallelMin = 4096;
+
+/// Calls visit(lo, hi) for each stepped interval of rows inside [begin, end)
+/// (one thread's block; DemState::active_rows).
+template <class Visit>
+void for_active_rows(const DemState& s, std::uint32_t begin, std::uint32_t end, Visit&& visit) {
+    const auto& runs = s.active_rows;
+    // the first interval that ends after begin (binary search over the ends)
+    std::size_t lo = 0, hi = runs.size() / 2;
+    while (lo < hi) {
+        const std::size_t mid = (lo + hi) / 2;
+        if (runs[2 * mid + 1] <= begin)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    for (std::size_t r = lo; 2 * r < runs.size() && runs[2 * r] < end; ++r)
+        visit(std::max(runs[2 * r], begin), std::min(runs[2 * r + 1], end));
+}
+
+/// Recomputes the stepped rows (from the awake states and the list) and the
+/// threads' blocks; after every rebuild and every update of who sleeps.
+void set_active_rows(const DemConfig& cfg, DemState& s);
+
+}  // namespace snowdem::solver
