@@ -78,7 +78,7 @@ void run_concurrently(const solver::Study& study, const std::vector<solver::Snow
             char part[96];
             std::snprintf(part, sizeof part, " %s %.0f%%", tasks[i].board->name.c_str(), 100 * running[i]->fraction);
             all.phase += part;
-            fraction += i >= added ? running[i]->fraction : 0;
+            fraction += running[i]->fraction;  // a running run is not among the `added`
             all.particle_steps_per_s += running[i]->particle_steps_per_s;
             all.eta_s = std::max(all.eta_s, running[i]->eta_s);
         }
@@ -103,7 +103,8 @@ void run_concurrently(const solver::Study& study, const std::vector<solver::Snow
                     report();
                     return !failure;
                 };
-                solver::RunRecord r = solver::run_board(study, *tasks[i].board, beds[tasks[i].bed], tasks[i].bed, observer);
+                const Task& task = tasks[i];
+                solver::RunRecord r = solver::run_board(study, *task.board, beds[task.bed], task.bed, observer);
                 const std::lock_guard<std::mutex> hold(mutex);
                 running[i].reset();
                 finished[i] = std::move(r);
@@ -196,43 +197,45 @@ int cmd_run(const Args& argv) {
                          beds.back().particles.count(solver::kMobile), beds.back().particles.count(solver::kFixed),
                          1e3 * beds.back().surface_height_m, beds.back().key.c_str());
         }
+        const int threads_each = std::max(1, static_cast<int>(threads / jobs));
         if (jobs > 1)
-            run_concurrently(study, beds, static_cast<int>(jobs), std::max(1, static_cast<int>(threads / jobs)), printer,
-                             outputs);
-        for (const auto& board : study.boards)
-            for (int k = 0; jobs == 1 && k < study.bed_count; ++k) {
-                solver::Observer run_observer = observer;
-                const std::string board_dir = outputs.run_directory(board.name, k);
-                std::unique_ptr<VtkWriter> vtk;
-                std::unique_ptr<render::FrameWriter> png;
-                if (vtk_every_s > 0) vtk = std::make_unique<VtkWriter>(board_dir + "/vtk");
-                if (frames) {
-                    render::FrameWriterSettings settings;
-                    if (args->has("top-view")) settings.top_view = true;
-                    png = std::make_unique<render::FrameWriter>(board_dir, settings);
-                    render::write_board_stl(solver::BoardShape(board), board_dir + "/board.stl");
-                }
-                // one frame clock: PNG frames every frame_interval_s, VTK frames
-                // at the first frame time past each multiple of vtk_every_s
-                run_observer.frame_interval_s = frames ? frame_interval_s : vtk_every_s;
-                long vtk_written = 0;
-                run_observer.on_frame = [&](const solver::FrameView& v) {
-                    if (png) (*png)(v);
-                    if (vtk && v.t_s + 1e-9 >= vtk_written * vtk_every_s) {
-                        vtk->write(v);
-                        ++vtk_written;
+            run_concurrently(study, beds, static_cast<int>(jobs), threads_each, printer, outputs);
+        else
+            for (const auto& board : study.boards)
+                for (int k = 0; k < study.bed_count; ++k) {
+                    solver::Observer run_observer = observer;
+                    const std::string board_dir = outputs.run_directory(board.name, k);
+                    std::unique_ptr<VtkWriter> vtk;
+                    std::unique_ptr<render::FrameWriter> png;
+                    if (vtk_every_s > 0) vtk = std::make_unique<VtkWriter>(board_dir + "/vtk");
+                    if (frames) {
+                        render::FrameWriterSettings settings;
+                        if (args->has("top-view")) settings.top_view = true;
+                        png = std::make_unique<render::FrameWriter>(board_dir, settings);
+                        render::write_board_stl(solver::BoardShape(board), board_dir + "/board.stl");
                     }
-                };
-                if (!frames && !vtk) run_observer.on_frame = nullptr, run_observer.frame_interval_s = 0;
-                outputs.add(solver::run_board(study, board, beds[k], k, run_observer));
-                if (png) {
-                    png->finish();
-                    const auto anim = render::make_animation(png->frames_dir(), board_dir + "/run.mp4");
-                    if (!anim.written) std::fprintf(stderr, "snowdem run: no animation: %s\n", anim.message.c_str());
+                    // one frame clock: PNG frames every frame_interval_s, VTK frames
+                    // at the first frame time past each multiple of vtk_every_s
+                    run_observer.frame_interval_s = frames ? frame_interval_s : vtk_every_s;
+                    long vtk_written = 0;
+                    run_observer.on_frame = [&](const solver::FrameView& v) {
+                        if (png) (*png)(v);
+                        if (vtk && v.t_s + 1e-9 >= vtk_written * vtk_every_s) {
+                            vtk->write(v);
+                            ++vtk_written;
+                        }
+                    };
+                    if (!frames && !vtk) run_observer.on_frame = nullptr, run_observer.frame_interval_s = 0;
+                    outputs.add(solver::run_board(study, board, beds[k], k, run_observer));
+                    if (png) {
+                        png->finish();
+                        const auto anim = render::make_animation(png->frames_dir(), board_dir + "/run.mp4");
+                        if (!anim.written)
+                            std::fprintf(stderr, "snowdem run: no animation: %s\n", anim.message.c_str());
+                    }
+                    printer.finish();
+                    print_run_line(outputs.runs().back());
                 }
-                printer.finish();
-                print_run_line(outputs.runs().back());
-            }
     } catch (const solver::NumericalFailure& e) {
         printer.finish();
         outputs.fail(e.what());
