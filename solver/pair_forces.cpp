@@ -94,12 +94,19 @@ void reference_rows(const DemConfig& cfg, DemState& s, std::uint32_t begin, std:
 
 // Pairs of one batch of rows, structure of arrays. Filled for every listed
 // pair, but only the touching ones are kept (the write index advances by 0 or 1).
-constexpr std::uint32_t kBatch = 256;  // pairs, and rows, per batch: ~40 kB, stays in L1/L2
+// Everything the law reads is copied in here by the (scalar) filter, so the
+// law's loop reads only unit-stride arrays: gathered per lane, the particles'
+// velocities cost more than the law's arithmetic (perf, AVX-512 clone).
+constexpr std::uint32_t kBatch = 128;  // pairs, and rows, per batch: ~32 kB, stays in L1
 
 struct PairBatch {
     std::uint32_t row_of[kBatch + 1];  // (listed pairs) the row of each listed pair; first a count of row starts
     std::uint32_t i[kBatch], j[kBatch], k[kBatch];
-    double dx0[kBatch], dx1[kBatch], dx2[kBatch], dist2[kBatch], rsum[kBatch], rj[kBatch];
+    double dx0[kBatch], dx1[kBatch], dx2[kBatch], dist2[kBatch], rsum[kBatch], ri[kBatch], rj[kBatch];
+    double dv0[kBatch], dv1[kBatch], dv2[kBatch];  // v_i - v_j (m/s)
+    double q0[kBatch], q1[kBatch], q2[kBatch];     // r_i w_i + r_j w_j (m/s)
+    double dw0[kBatch], dw1[kBatch], dw2[kBatch];  // w_i - w_j (rad/s), rolling friction only
+    double inv_m_sum[kBatch];                      // 1/m_i + 1/m_j (1/kg)
     double s0[kBatch], s1[kBatch], s2[kBatch];  // spring in, then out (m)
     double f0[kBatch], f1[kBatch], f2[kBatch];  // force on i (N)
     double ti0[kBatch], ti1[kBatch], ti2[kBatch], tj0[kBatch], tj1[kBatch], tj2[kBatch];  // torques (N m)
@@ -111,10 +118,13 @@ struct PairBatch {
 // as it is). One flat loop over the pairs, no loop per row: rows hold about
 // three pairs, and a loop that short mispredicts its exit nearly every time.
 // Returns the touching count.
-template <bool kSleepers>
+template <bool kSleepers, bool kRolling>
 std::uint32_t gather_pairs(DemState& s, std::uint32_t r0, std::uint32_t r1, PairBatch& __restrict b) {
     const Particles& p = s.particles;
     const double* __restrict x = p.position_m.data();
+    const double* __restrict v = p.velocity_m_s.data();
+    const double* __restrict w = p.angular_velocity_rad_s.data();
+    const double* __restrict inv_m = s.inverse_mass_per_kg.data();
     const double* __restrict rad = p.radius_m.data();
     const std::uint8_t* __restrict flag = p.flag.data();
     const std::uint8_t* __restrict awake = s.awake.data();
@@ -131,13 +141,14 @@ std::uint32_t gather_pairs(DemState& s, std::uint32_t r0, std::uint32_t r1, Pair
     for (std::size_t e = 0; e < listed; ++e) {
         const std::size_t i = row_of[e], j = nb[e];
         const double dx0 = x[3 * i] - x[3 * j], dx1 = x[3 * i + 1] - x[3 * j + 1], dx2 = x[3 * i + 2] - x[3 * j + 2];
-        const double rj = rad[j];
+        const double ri = rad[i], rj = rad[j];
         const double dist2 = dx0 * dx0 + dx1 * dx1 + dx2 * dx2;
-        const double rsum = rad[i] + rj;
+        const double rsum = ri + rj;
         const bool sleeping = kSleepers && !(awake[i] | awake[j]);
         b.i[m] = static_cast<std::uint32_t>(i), b.j[m] = static_cast<std::uint32_t>(j);
         b.k[m] = base + static_cast<std::uint32_t>(e);
-        b.dx0[m] = dx0, b.dx1[m] = dx1, b.dx2[m] = dx2, b.dist2[m] = dist2, b.rsum[m] = rsum, b.rj[m] = rj;
+        b.dx0[m] = dx0, b.dx1[m] = dx1, b.dx2[m] = dx2, b.dist2[m] = dist2, b.rsum[m] = rsum;
+        b.ri[m] = ri, b.rj[m] = rj;
         const float s0 = spring[3 * e], s1 = spring[3 * e + 1], s2 = spring[3 * e + 2];
         b.s0[m] = s0, b.s1[m] = s1, b.s2[m] = s2;
         if constexpr (kSleepers) {
@@ -148,6 +159,17 @@ std::uint32_t gather_pairs(DemState& s, std::uint32_t r0, std::uint32_t r1, Pair
         }
         m += static_cast<std::uint32_t>(!(dist2 >= rsum * rsum) & !((flag[i] | flag[j]) & kLost) & !sleeping);
     }
+    // the touching pairs' motion (the law's other inputs): loaded for them only
+    for (std::uint32_t e = 0; e < m; ++e) {
+        const std::size_t i = b.i[e], j = b.j[e];
+        const double ri = b.ri[e], rj = b.rj[e];
+        b.dv0[e] = v[3 * i] - v[3 * j], b.dv1[e] = v[3 * i + 1] - v[3 * j + 1], b.dv2[e] = v[3 * i + 2] - v[3 * j + 2];
+        const double wi0 = w[3 * i], wi1 = w[3 * i + 1], wi2 = w[3 * i + 2];
+        const double wj0 = w[3 * j], wj1 = w[3 * j + 1], wj2 = w[3 * j + 2];
+        b.q0[e] = ri * wi0 + rj * wj0, b.q1[e] = ri * wi1 + rj * wj1, b.q2[e] = ri * wi2 + rj * wj2;
+        if constexpr (kRolling) b.dw0[e] = wi0 - wj0, b.dw1[e] = wi1 - wj1, b.dw2[e] = wi2 - wj2;
+        b.inv_m_sum[e] = inv_m[i] + inv_m[j];
+    }
     return m;
 }
 
@@ -155,33 +177,26 @@ std::uint32_t gather_pairs(DemState& s, std::uint32_t r0, std::uint32_t r1, Pair
 // contact_force_fast() with its branches as selects, so the loop vectorises
 // and every result is the reference's bit for bit (IEEE +, *, /, sqrt).
 template <bool kRolling>
-[[gnu::always_inline]] inline void batch_law(const DemConfig& cfg, const DemState& s, std::uint32_t m, PairBatch& b) {
+[[gnu::always_inline]] inline void batch_law(const DemConfig& cfg, std::uint32_t m, PairBatch& b) {
     const ContactParams& law = cfg.particle;
     const double dt = cfg.dt_s;
     const double kn = law.normal_stiffness_N_m, kt = law.tangential_stiffness_N_m, mu = law.friction;
     const double inv_kt = 1.0 / kt;
     const double cn = law.normal_damping_per_sqrt_kg, ct = law.tangential_damping_per_sqrt_kg;
     const double mu_r = law.rolling_friction;
-    const double* v = s.particles.velocity_m_s.data();
-    const double* w = s.particles.angular_velocity_rad_s.data();
-    const double* rad = s.particles.radius_m.data();
-    const double* inv_m = s.inverse_mass_per_kg.data();
 #pragma omp simd
     for (std::uint32_t e = 0; e < m; ++e) {
-        const std::uint32_t i = b.i[e], j = b.j[e];
-        const double ri = rad[i], rj = b.rj[e], rsum = b.rsum[e];
+        const double ri = b.ri[e], rj = b.rj[e], rsum = b.rsum[e];
         const double dist = std::sqrt(b.dist2[e]);
         const double inv_dist = 1.0 / dist;
         const double n0 = b.dx0[e] * inv_dist, n1 = b.dx1[e] * inv_dist, n2 = b.dx2[e] * inv_dist;
         // contact-point velocities: v_i + w_i x (-r_i n) minus v_j + w_j x (r_j n)
-        const double wi0 = w[3 * i], wi1 = w[3 * i + 1], wi2 = w[3 * i + 2];
-        const double wj0 = w[3 * j], wj1 = w[3 * j + 1], wj2 = w[3 * j + 2];
-        const double q0 = ri * wi0 + rj * wj0, q1 = ri * wi1 + rj * wj1, q2 = ri * wi2 + rj * wj2;
-        const double vr0 = v[3 * i] - v[3 * j] - (q1 * n2 - q2 * n1);
-        const double vr1 = v[3 * i + 1] - v[3 * j + 1] - (q2 * n0 - q0 * n2);
-        const double vr2 = v[3 * i + 2] - v[3 * j + 2] - (q0 * n1 - q1 * n0);
+        const double q0 = b.q0[e], q1 = b.q1[e], q2 = b.q2[e];
+        const double vr0 = b.dv0[e] - (q1 * n2 - q2 * n1);
+        const double vr1 = b.dv1[e] - (q2 * n0 - q0 * n2);
+        const double vr2 = b.dv2[e] - (q0 * n1 - q1 * n0);
         // m* = 1 / (w_i + w_j), w = 0 for a fixed sphere; eta = 2 zeta sqrt(m* k)
-        const double sqrt_m = 1.0 / std::sqrt(inv_m[i] + inv_m[j]);
+        const double sqrt_m = 1.0 / std::sqrt(b.inv_m_sum[e]);
         const double vn = vr0 * n0 + vr1 * n1 + vr2 * n2;
         const double vt0 = vr0 - vn * n0, vt1 = vr1 - vn * n1, vt2 = vr2 - vn * n2;
         const double eta_n = cn * sqrt_m, eta_t = ct * sqrt_m;
@@ -226,7 +241,7 @@ template <bool kRolling>
         double ti0 = -ri * c0, ti1 = -ri * c1, ti2 = -ri * c2;
         double tj0 = -rj * c0, tj1 = -rj * c1, tj2 = -rj * c2;
         if constexpr (kRolling) {
-            const double r0 = wi0 - wj0, r1 = wi1 - wj1, r2 = wi2 - wj2;
+            const double r0 = b.dw0[e], r1 = b.dw1[e], r2 = b.dw2[e];
             const double w_len = std::sqrt(r0 * r0 + r1 * r1 + r2 * r2);
             const double c = mu_r * (ri * rj / rsum) * fn / w_len;
             ti0 = w_len > 0 ? ti0 - c * r0 : ti0;
@@ -250,11 +265,11 @@ template <bool kRolling>
 #else
 #define SNOWDEM_LAW_CLONES
 #endif
-SNOWDEM_LAW_CLONES void batch_law_plain(const DemConfig& cfg, const DemState& s, std::uint32_t m, PairBatch& b) {
-    batch_law<false>(cfg, s, m, b);
+SNOWDEM_LAW_CLONES void batch_law_plain(const DemConfig& cfg, std::uint32_t m, PairBatch& b) {
+    batch_law<false>(cfg, m, b);
 }
-SNOWDEM_LAW_CLONES void batch_law_rolling(const DemConfig& cfg, const DemState& s, std::uint32_t m, PairBatch& b) {
-    batch_law<true>(cfg, s, m, b);
+SNOWDEM_LAW_CLONES void batch_law_rolling(const DemConfig& cfg, std::uint32_t m, PairBatch& b) {
+    batch_law<true>(cfg, m, b);
 }
 
 // Sums pair by pair in list order, as the reference does, and writes the
@@ -305,11 +320,14 @@ void pair_forces(const DemConfig& cfg, DemState& s, std::uint32_t begin, std::ui
             r0 = r0 + 1;
             continue;
         }
-        const std::uint32_t m = sleepers ? gather_pairs<true>(s, r0, r1, b) : gather_pairs<false>(s, r0, r1, b);
+        const std::uint32_t m = rolling ? (sleepers ? gather_pairs<true, true>(s, r0, r1, b)
+                                                    : gather_pairs<false, true>(s, r0, r1, b))
+                                        : (sleepers ? gather_pairs<true, false>(s, r0, r1, b)
+                                                    : gather_pairs<false, false>(s, r0, r1, b));
         if (rolling)
-            batch_law_rolling(cfg, s, m, b);
+            batch_law_rolling(cfg, m, b);
         else
-            batch_law_plain(cfg, s, m, b);
+            batch_law_plain(cfg, m, b);
         scatter_pairs(s, own_end, m, b, f, tq, out);
         r0 = r1;
     }
