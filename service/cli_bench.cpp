@@ -95,11 +95,11 @@ int cmd_bench(const Args& argv) {
     s.neighbors = solver::neighbor_list_from_contacts(s.particles.size(), bed.contacts);  // settled springs
     std::vector<solver::ContactRecord>().swap(bed.contacts);  // the list holds them now
     solver::dem_initialize(cfg, s);
-    for (int k = 0; k < 50; ++k) solver::dem_step(cfg, s);  // warm-up
+    solver::dem_steps(cfg, s, 50);  // warm-up
     const long builds0 = s.neighbors.builds;
     const auto start = std::chrono::steady_clock::now();
     const double cpu0 = cpu_seconds();
-    for (long k = 0; k < steps; ++k) solver::dem_step(cfg, s);
+    solver::dem_steps(cfg, s, steps);
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double cpu_s = cpu_seconds() - cpu0;
     const double rate = mobile * static_cast<double>(steps) / wall_s;

@@ -9,6 +9,7 @@ add_library(snowdem_solver STATIC
   rigid_body.cpp
   pair_forces.cpp
   dem_world.cpp
+  particle_integrator.cpp
   active_region.cpp
   stepped_rows.cpp
   snow_bed.cpp

@@ -8,6 +8,7 @@
 #include "time_step.h"
 #include "version.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -108,11 +109,17 @@ RunRecord run_board(const Study& study, const BoardDesign& board, const SnowBed&
     rec.samples.push_back(make_sample(*s.board, s.t_s, theta));
     if (frame_every && observer.on_frame) frame();
     const std::string phase = "run " + board.name + " bed " + std::to_string(bed_index + 1);
-    for (long step = 1; step <= total_steps; ++step) {
-        dem_step(cfg, s);
+    const auto off_bed = [&](const DemState& st) { return !on_bed(st.board->state.position_m, bed.bed); };
+    for (long step = 0; step < total_steps;) {
+        // step up to the next step something looks at (dem_steps fuses the steps between)
+        const auto next_multiple = [&](long every) { return (step / every + 1) * every; };
+        long next = std::min(total_steps, next_multiple(output_every));
+        if (frame_every && observer.on_frame) next = std::min(next, next_multiple(frame_every));
+        if (observer.on_progress) next = std::min(next, next_multiple(progress_every));
+        step += dem_steps(cfg, s, next - step, off_bed);
         if (step % output_every == 0 || step == total_steps) rec.samples.push_back(make_sample(*s.board, s.t_s, theta));
         if (frame_every && observer.on_frame && step % frame_every == 0) frame();
-        if (!on_bed(s.board->state.position_m, bed.bed)) {
+        if (off_bed(s)) {
             if (step % output_every) rec.samples.push_back(make_sample(*s.board, s.t_s, theta));
             rec.summary.left_slope = true;
             rec.summary.left_slope_t_s = s.t_s;

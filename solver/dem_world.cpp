@@ -3,12 +3,14 @@
 #include "active_region.h"
 #include "errors.h"
 #include "pair_forces.h"
+#include "particle_integrator.h"
 #include "stepped_rows.h"
 
 #include <omp.h>
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <sstream>
 
@@ -40,92 +42,11 @@ ContactParams board_contact_params(const SnowParams& snow) {
 
 namespace {
 
-// ---- phase: integrate -------------------------------------------------------
-
-// Velocity Verlet with a predicted velocity for the dashpots. Before the
-// force pass: x += (v + a dt/2) dt and v += a dt, so the damping sees
-// v(t + dt) to O(dt^2) rather than the half-step velocity (whose O(dt) lag
-// costs several per cent of restitution at dt = t_c/20). After it:
-// v += (a_new - a_old) dt/2, which gives velocity Verlet's v(t + dt) exactly.
+// ---- phase: integrate (particle_integrator.cpp) ------------------------------
 
 // Mobile and awake (a particle waking this step is not integrated until the next).
 bool integrated(const DemState& s, std::size_t i) {
     return s.particles.flag[i] == kMobile && (s.awake.empty() || s.awake[i] == kAwake);
-}
-
-// Predicts every integrated particle from the forces at t (force_old) and
-// starts the new force arrays at gravity (mobile) or zero, over [lo, hi).
-// Returns the largest squared displacement of an integrated particle since
-// the neighbour list's build (m^2). Branch-free: fixed and mobile particles
-// interleave in cell order, so a branch on the flag would mispredict often.
-template <bool kSleepers, bool kRef>
-double predict_rows(const DemConfig& cfg, DemState& s, std::size_t lo, std::size_t hi) {
-    Particles& p = s.particles;
-    const double dt = cfg.dt_s;
-    const double g0 = cfg.gravity_m_s2.x(), g1 = cfg.gravity_m_s2.y(), g2 = cfg.gravity_m_s2.z();
-    const double* __restrict f_old = s.force_old_N.data();
-    const double* __restrict t_old = s.torque_old_Nm.data();
-    const double* __restrict ref = s.neighbors.reference_position_m.data();
-    const double* __restrict inv_mass = s.inverse_mass_per_kg.data();
-    const double* __restrict mass = p.mass_kg.data();
-    const double* __restrict rad = p.radius_m.data();
-    const std::uint8_t* __restrict flag = p.flag.data();
-    const std::uint8_t* __restrict awake = s.awake.data();
-    double* __restrict x = p.position_m.data();
-    double* __restrict v = p.velocity_m_s.data();
-    double* __restrict w = p.angular_velocity_rad_s.data();
-    double* __restrict f = p.force_N.data();
-    double* __restrict tq = p.torque_Nm.data();
-    double moved2 = 0;
-    for (std::size_t i = lo; i < hi; ++i) {
-        const bool mobile = flag[i] == kMobile;
-        const bool integrate = mobile && (!kSleepers || awake[i] == kAwake);
-        const double inv_m = inv_mass[i];
-        const double inv_i = inv_m / (0.4 * rad[i] * rad[i]);
-        double d2 = 0;
-#pragma GCC unroll 3
-        for (std::size_t k = 3 * i; k < 3 * i + 3; ++k) {
-            const double a = f_old[k] * inv_m;
-            const double xk = x[k] + (v[k] + 0.5 * a * dt) * dt;
-            const double vk = v[k] + a * dt, wk = w[k] + t_old[k] * inv_i * dt;
-            x[k] = integrate ? xk : x[k];
-            v[k] = integrate ? vk : v[k];
-            w[k] = integrate ? wk : w[k];
-            if constexpr (kRef) d2 += (x[k] - ref[k]) * (x[k] - ref[k]);
-        }
-        moved2 = std::max(moved2, integrate ? d2 : 0.0);
-        f[3 * i] = mobile ? mass[i] * g0 : 0.0;
-        f[3 * i + 1] = mobile ? mass[i] * g1 : 0.0;
-        f[3 * i + 2] = mobile ? mass[i] * g2 : 0.0;
-        tq[3 * i] = tq[3 * i + 1] = tq[3 * i + 2] = 0.0;
-    }
-    return moved2;
-}
-
-// Returns the largest displacement of a mobile particle since the neighbour
-// list's build (m); infinite before the first build. Each thread predicts the
-// stepped rows of its block of the force pass (the same particles, in cache).
-double predict_particles(const DemConfig& cfg, DemState& s) {
-    const std::size_t n = s.particles.size();
-    const bool have_ref = s.neighbors.reference_position_m.size() == 3 * n;
-    const bool sleepers = !s.awake.empty();
-    const int threads = static_cast<int>(s.row_split.size()) - 1;
-    double moved2 = 0;
-#pragma omp parallel num_threads(threads) reduction(max : moved2)
-    {
-        const int first = omp_get_thread_num(), stride = omp_get_num_threads();
-        for (int t = first; t < threads; t += stride)
-            for_active_rows(s, s.row_split[t], s.row_split[t + 1], [&](std::size_t lo, std::size_t hi) {
-                double m2;
-                if (sleepers)
-                    m2 = have_ref ? predict_rows<true, true>(cfg, s, lo, hi) : predict_rows<true, false>(cfg, s, lo, hi);
-                else
-                    m2 = have_ref ? predict_rows<false, true>(cfg, s, lo, hi)
-                                  : predict_rows<false, false>(cfg, s, lo, hi);
-                moved2 = std::max(moved2, m2);
-            });
-    }
-    return have_ref ? std::sqrt(moved2) : std::numeric_limits<double>::infinity();
 }
 
 Vector3d board_total_force(const DemConfig& cfg, const BoardBody& b) {
@@ -294,64 +215,14 @@ void collect_forces(DemState& s, int t, std::uint32_t lo, std::uint32_t hi) {
     }
 }
 
-// The second half kick of the integrated particles [lo, hi). Returns the
-// largest squared speed among them (for the check; NaN counts as infinite).
-// A particle that woke at the last update only becomes integrated here.
-template <bool kSleepers>
-double correct_rows(const DemConfig& cfg, DemState& s, std::uint32_t lo, std::uint32_t hi) {
-    Particles& p = s.particles;
-    const double h = 0.5 * cfg.dt_s;
-    const bool damp = cfg.background_damping_per_s > 0;
-    const double decay = damp ? std::exp(-cfg.background_damping_per_s * cfg.dt_s) : 1.0;
-    const double* __restrict fp = p.force_N.data();
-    const double* __restrict tp = p.torque_Nm.data();
-    const double* __restrict f_old = s.force_old_N.data();
-    const double* __restrict t_old = s.torque_old_Nm.data();
-    const double* __restrict inv_mass = s.inverse_mass_per_kg.data();
-    const double* __restrict rad = p.radius_m.data();
-    const std::uint8_t* __restrict flag = p.flag.data();
-    std::uint8_t* __restrict awake = s.awake.data();
-    double* __restrict v = p.velocity_m_s.data();
-    double* __restrict w = p.angular_velocity_rad_s.data();
-    double worst2 = 0;
-    for (std::size_t i = lo; i < hi; ++i) {
-        bool integrate = flag[i] == kMobile;
-        if constexpr (kSleepers) {
-            integrate = integrate && awake[i] == kAwake;
-            if (awake[i] == kWaking) awake[i] = kAwake;  // at rest, its forces complete from here on
-        }
-        const double inv_m = inv_mass[i];
-        const double inv_i = inv_m / (0.4 * rad[i] * rad[i]);
-        double v2 = 0;
-#pragma GCC unroll 3
-        for (std::size_t k = 3 * i; k < 3 * i + 3; ++k) {
-            double vk = v[k] + h * (fp[k] - f_old[k]) * inv_m;
-            double wk = w[k] + h * (tp[k] - t_old[k]) * inv_i;
-            if (damp) {
-                vk *= decay;
-                wk *= decay;
-            }
-            v[k] = integrate ? vk : v[k];
-            w[k] = integrate ? wk : w[k];
-            v2 += v[k] * v[k];
-        }
-        worst2 = std::max(worst2, !integrate ? 0.0 : v2 == v2 ? v2 : std::numeric_limits<double>::infinity());
-    }
-    return worst2;
-}
-
-double correct_particles(const DemConfig& cfg, DemState& s, std::uint32_t lo, std::uint32_t hi) {
-    return s.awake.empty() ? correct_rows<false>(cfg, s, lo, hi) : correct_rows<true>(cfg, s, lo, hi);
-}
-
-// Forces at t + dt, then the second half kick. Each thread owns a block of
+// Forces at t + dt, then (with `kick`) the second half kick. Each thread owns a block of
 // rows (and their particles): it writes its pairs' forces straight into the
 // particle arrays, except those on particles of a later block, which it
 // leaves in s.boundary; thread 0 also does the board. After one barrier each
 // thread adds what was left for its block and kicks it. No full-size
 // per-thread buffers (memory, and a pass over them, saved).
 // Returns the largest squared speed of an integrated particle (for the check).
-double forces_and_correct(const DemConfig& cfg, DemState& s, bool correct) {
+double forces_and_kick(const DemConfig& cfg, DemState& s, bool kick) {
     const int threads = static_cast<int>(s.row_split.size()) - 1;
     s.boundary.resize(threads);
     double worst2 = 0;
@@ -370,9 +241,9 @@ double forces_and_correct(const DemConfig& cfg, DemState& s, bool correct) {
 #pragma omp barrier
         for (int t = first; t < threads; t += stride) {
             collect_forces(s, t, s.row_split[t], s.row_split[t + 1]);
-            if (correct)
+            if (kick)
                 for_active_rows(s, s.row_split[t], s.row_split[t + 1], [&](std::uint32_t lo, std::uint32_t hi) {
-                    worst2 = std::max(worst2, correct_particles(cfg, s, lo, hi));
+                    worst2 = std::max(worst2, kick_particles(cfg, s, lo, hi));
                 });
         }
     }
@@ -387,31 +258,86 @@ double forces_and_correct(const DemConfig& cfg, DemState& s, bool correct) {
     throw NumericalFailure(m.str());
 }
 
-// A particle faster than the limit (or NaN) stops the run, named; the board likewise.
-void check_state(const DemConfig& cfg, const DemState& s, double worst_speed2) {
-    const Particles& p = s.particles;
+// A particle faster than the limit (or NaN) stops the run, named: the fastest
+// one (a kick done in the next step's predict leaves the speeds predicted, so
+// the one over the limit may no longer be). `worst_speed2` is the kick's.
+void check_particles(const DemConfig& cfg, const DemState& s, double worst_speed2) {
     const double limit2 = cfg.speed_limit_m_s * cfg.speed_limit_m_s;
-    if (!(worst_speed2 <= limit2)) {
-        for (std::size_t i = 0; i < p.size(); ++i) {
-            if (!integrated(s, i)) continue;
-            const double v2 = V3CMap(&p.velocity_m_s[3 * i]).squaredNorm();
-            if (!(v2 <= limit2)) {
-                std::ostringstream m;
-                m << "particle " << p.id[i] << " has speed " << std::sqrt(v2) << " m/s (limit "
-                  << cfg.speed_limit_m_s << " m/s); the time step " << cfg.dt_s << " s is likely too large";
-                fail(s, m.str());
-            }
-        }
+    if (worst_speed2 <= limit2) return;
+    const Particles& p = s.particles;
+    std::size_t worst = 0;
+    double worst_v2 = -1;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (!integrated(s, i)) continue;
+        const double v2 = V3CMap(&p.velocity_m_s[3 * i]).squaredNorm();
+        if (!(v2 <= worst_v2)) worst = i, worst_v2 = v2 == v2 ? v2 : std::numeric_limits<double>::infinity();
     }
+    std::ostringstream m;
+    m << "particle " << p.id[worst] << " has speed " << std::sqrt(std::max(worst_v2, worst_speed2)) << " m/s (limit "
+      << cfg.speed_limit_m_s << " m/s); the time step " << cfg.dt_s << " s is likely too large";
+    fail(s, m.str());
+}
+
+void check_board(const DemConfig& cfg, const DemState& s) {
+    if (!s.board) return;
+    const auto& b = *s.board;
+    const double v = b.state.velocity_m_s.norm();
+    if (!(v <= cfg.speed_limit_m_s) || !b.state.attitude.coeffs().allFinite() ||
+        !b.state.angular_momentum.allFinite()) {
+        std::ostringstream m;
+        m << "the board's state is not finite or too fast (speed " << v << " m/s)";
+        fail(s, m.str());
+    }
+}
+
+// The particles' kick left pending by the last step, alone.
+void finish_kick(const DemConfig& cfg, DemState& s) {
+    const int threads = static_cast<int>(s.row_split.size()) - 1;
+    double worst2 = 0;
+#pragma omp parallel num_threads(threads) reduction(max : worst2)
+    {
+        const int first = omp_get_thread_num(), stride = omp_get_num_threads();
+        for (int t = first; t < threads; t += stride)
+            for_active_rows(s, s.row_split[t], s.row_split[t + 1], [&](std::uint32_t lo, std::uint32_t hi) {
+                worst2 = std::max(worst2, kick_particles(cfg, s, lo, hi));
+            });
+    }
+    check_particles(cfg, s, worst2);
+}
+
+// One step. `kick_pending`: the last step left its particles' kick to this
+// step's predict; `leave_kick`: this step leaves its own to the next.
+void step_once(const DemConfig& cfg, DemState& s, bool kick_pending, bool leave_kick) {
+    const double h = 0.5 * cfg.dt_s;
+    // the forces at t become the old ones; predict and drift with them
+    s.particles.force_N.swap(s.force_old_N);
+    s.particles.torque_Nm.swap(s.torque_old_Nm);
+    const PredictResult predicted = predict_particles(cfg, s, kick_pending);
+    if (kick_pending) check_particles(cfg, s, predicted.kick_speed2);  // (the last step's)
     if (s.board) {
-        const auto& b = *s.board;
-        const double v = b.state.velocity_m_s.norm();
-        if (!(v <= cfg.speed_limit_m_s) || !b.state.attitude.coeffs().allFinite() ||
-            !b.state.angular_momentum.allFinite()) {
-            std::ostringstream m;
-            m << "the board's state is not finite or too fast (speed " << v << " m/s)";
-            fail(s, m.str());
-        }
+        BoardBody& b = *s.board;
+        const Vector3d f = board_total_force(cfg, b), tq = board_total_torque(b, s.t_s);
+        kick(b.props, b.state, f, tq, h);
+        drift(b.props, b.state, cfg.dt_s);
+        b.predicted_dv_m_s = f * (h / b.props.mass_kg);
+        b.predicted_dl = tq * h;
+    }
+    s.t_s += cfg.dt_s;
+    ++s.step;
+    update_neighbors(cfg, s, false, predicted.moved_m);
+    // forces at t + dt, then kick with them
+    const double worst_speed2 = forces_and_kick(cfg, s, !leave_kick);
+    if (s.board) {
+        BoardBody& b = *s.board;
+        kick(b.props, b.state, board_total_force(cfg, b), board_total_torque(b, s.t_s), h);
+        b.predicted_dv_m_s.setZero();
+        b.predicted_dl.setZero();
+    }
+    if (!leave_kick) check_particles(cfg, s, worst_speed2);
+    check_board(cfg, s);
+    if (cfg.active_region.enabled && s.step % cfg.active_region.update_every == 0) {
+        update_active_region(cfg, s);
+        set_active_rows(cfg, s);
     }
 }
 
@@ -428,7 +354,7 @@ void dem_initialize(const DemConfig& cfg, DemState& s) {
             p.force_N[3 * i + d] = p.flag[i] == kMobile ? p.mass_kg[i] * cfg.gravity_m_s2[d] : 0.0;
             p.torque_Nm[3 * i + d] = 0;
         }
-    forces_and_correct(cfg, s, false);
+    forces_and_kick(cfg, s, false);
     s.force_old_N.resize(3 * n);
     s.torque_old_Nm.resize(3 * n);
     if (cfg.active_region.enabled) {
@@ -437,37 +363,23 @@ void dem_initialize(const DemConfig& cfg, DemState& s) {
     }
 }
 
-void dem_step(const DemConfig& cfg, DemState& s) {
-    const double h = 0.5 * cfg.dt_s;
-    // the forces at t become the old ones; predict and drift with them
-    s.particles.force_N.swap(s.force_old_N);
-    s.particles.torque_Nm.swap(s.torque_old_Nm);
-    const double moved_m = predict_particles(cfg, s);
-    if (s.board) {
-        BoardBody& b = *s.board;
-        const Vector3d f = board_total_force(cfg, b), tq = board_total_torque(b, s.t_s);
-        kick(b.props, b.state, f, tq, h);
-        drift(b.props, b.state, cfg.dt_s);
-        b.predicted_dv_m_s = f * (h / b.props.mass_kg);
-        b.predicted_dl = tq * h;
+long dem_steps(const DemConfig& cfg, DemState& s, long count, const std::function<bool(const DemState&)>& stop) {
+    bool kick_pending = false;
+    for (long k = 0; k < count; ++k) {
+        // the update of who sleeps reads the kicked velocities: no kick left over it
+        const bool update_after = cfg.active_region.enabled && (s.step + 1) % cfg.active_region.update_every == 0;
+        const bool leave_kick = k + 1 < count && !update_after;
+        step_once(cfg, s, kick_pending, leave_kick);
+        kick_pending = leave_kick;
+        if (stop && stop(s)) {
+            if (kick_pending) finish_kick(cfg, s);
+            return k + 1;
+        }
     }
-    s.t_s += cfg.dt_s;
-    ++s.step;
-    update_neighbors(cfg, s, false, moved_m);
-    // forces at t + dt, then correct with them
-    const double worst_speed2 = forces_and_correct(cfg, s, true);
-    if (s.board) {
-        BoardBody& b = *s.board;
-        kick(b.props, b.state, board_total_force(cfg, b), board_total_torque(b, s.t_s), h);
-        b.predicted_dv_m_s.setZero();
-        b.predicted_dl.setZero();
-    }
-    check_state(cfg, s, worst_speed2);
-    if (cfg.active_region.enabled && s.step % cfg.active_region.update_every == 0) {
-        update_active_region(cfg, s);
-        set_active_rows(cfg, s);
-    }
+    return count;
 }
+
+void dem_step(const DemConfig& cfg, DemState& s) { dem_steps(cfg, s, 1); }
 
 double mean_kinetic_energy(const Particles& p) {
     double e = 0;

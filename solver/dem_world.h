@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -104,6 +105,16 @@ ContactParams board_contact_params(const SnowParams& snow);
 void dem_initialize(const DemConfig& cfg, DemState& s);
 /// Advances one time step. Throws NumericalFailure on divergence.
 void dem_step(const DemConfig& cfg, DemState& s);
+
+/// Advances `count` steps, the same as `count` calls of dem_step() bit for
+/// bit, but leaving each step's particle kick to the next step's predict (one
+/// pass over the particle arrays a step instead of two; particle_integrator.h).
+/// After each step `stop` (if given) may end the run early: it sees the time,
+/// the step and the board, not the particles' velocities (their kick may be
+/// pending then). Returns the steps done. On return the state is complete;
+/// after a NumericalFailure the particles' velocities may be a kick short.
+long dem_steps(const DemConfig& cfg, DemState& s, long count,
+               const std::function<bool(const DemState&)>& stop = {});
 
 /// Mean kinetic energy of mobile particles, translation + rotation (J).
 double mean_kinetic_energy(const Particles& p);

@@ -251,8 +251,7 @@ SnowBed build_bed(const SnowParams& snow, const BedParams& bed_params, std::uint
     cfg.background_damping_per_s = 30.0;
     double relax_until = -1;
     while (true) {
-        dem_step(cfg, s);
-        if (s.step % check_every) continue;
+        dem_steps(cfg, s, check_every - s.step % check_every);
         drop_fallen(s.particles, bed_params, snow.particle_diameter_m);
         const double margin_m = std::min({0.15, bed_params.length_m / 4, bed_params.width_m / 4});
         const double ke = interior_kinetic_energy(s.particles, bed_params, margin_m);

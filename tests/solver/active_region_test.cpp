@@ -2,6 +2,7 @@
 // rebuilds that copy the rows nothing near has moved) against the sweep of
 // every row that skips sleeping pairs: the same motion bit for bit. And the
 // stepped rows hold every pair an awake particle is in.
+#include "tests/solver/board_scene.h"
 #include "solver/active_region.h"
 #include "solver/dem_world.h"
 #include "solver/snow_bed.h"
@@ -16,61 +17,10 @@
 namespace snowdem {
 namespace {
 
-// A settled bed small enough (< 4096 particles) to step on one thread.
-const solver::SnowBed& bed() {
-    static const solver::SnowBed b = [] {
-        solver::SnowParams s;
-        s.normal_stiffness_N_m = 1e4;
-        solver::BedParams p;
-        p.length_m = 1.0;
-        p.width_m = 0.5;
-        p.layers = 2;
-        p.settle_max_time_s = 0.25;
-        return solver::build_bed(s, p, 3);
-    }();
-    return b;
-}
-
-// A short board sliding down the bed at 1 m/s, edged about its x axis.
-solver::DemState board_on_bed(const solver::DemConfig& cfg) {
-    const auto& b = bed();
-    solver::BoardDesign d;
-    d.length_m = 0.4;
-    d.width_m = 0.15;
-    d.effective_edge_m = 0.3;
-    d.board_mass_kg = 1.0;
-    d.rider_mass_kg = 10.0;
-    d.inertia_kg_m2 = {0.01, 0.1, 0.1};
-    solver::DemState s;
-    s.particles = b.particles;
-    s.neighbors = solver::neighbor_list_from_contacts(s.particles.size(), b.contacts);
-    const double x0 = 0.3;
-    double top = 0;
-    for (std::size_t i = 0; i < s.particles.size(); ++i) {
-        const double* x = &s.particles.position_m[3 * i];
-        if (std::abs(x[0] - x0) < d.length_m / 2 && std::abs(x[1]) < d.width_m / 2)
-            top = std::max(top, x[2] + s.particles.radius_m[i]);
-    }
-    solver::BoardBody body{solver::BoardShape(d), {}, {}, {}, {}, {}, 0, {}, {}, {}};
-    body.props.mass_kg = d.board_mass_kg + d.rider_mass_kg;
-    body.props.inertia_kg_m2 = d.inertia_kg_m2;
-    body.loads = {{0.0, 1e9, Eigen::Vector3d(-2.0, 0, 0)}};
-    body.state.position_m = Eigen::Vector3d(x0, 0, top + d.thickness_m / 2 + 1e-4);
-    body.state.velocity_m_s = Eigen::Vector3d(1.0, 0, 0);
-    s.board = std::move(body);
-    solver::dem_initialize(cfg, s);
-    return s;
-}
+using test::board_on_bed;
 
 solver::DemConfig config(bool compact) {
-    const auto& b = bed();
-    solver::DemConfig cfg;
-    cfg.particle = solver::particle_contact_params(b.snow);
-    cfg.board = solver::board_contact_params(b.snow);
-    const double theta = b.bed.slope_angle_rad;
-    cfg.gravity_m_s2 = 9.81 * Eigen::Vector3d(std::sin(theta), 0, -std::cos(theta));
-    cfg.dt_s = solver::shortest_contact_time(b.snow) / 20;
-    cfg.skin_m = 0.002;
+    solver::DemConfig cfg = test::board_scene_config();
     cfg.active_region.enabled = true;
     cfg.active_region.compact = compact;
     cfg.active_region.board_margin_m = 0.05;  // a small bed: keep most of it asleep
@@ -78,7 +28,7 @@ solver::DemConfig config(bool compact) {
 }
 
 TEST(ActiveRegion, CompactSteppingMovesEverythingAsTheFullSweepBitForBit) {
-    ASSERT_LT(bed().particles.size(), 4096u);  // one thread: the same summation order
+    ASSERT_LT(test::board_scene_bed().particles.size(), 4096u);  // one thread: the same summation order
     const solver::DemConfig full_cfg = config(false), compact_cfg = config(true);
     solver::DemState full = board_on_bed(full_cfg), compact = board_on_bed(compact_cfg);
     const long mobile = static_cast<long>(full.particles.count(solver::kMobile));

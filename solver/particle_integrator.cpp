@@ -1,0 +1,170 @@
+#include "particle_integrator.h"
+
+#include "active_region.h"
+#include "stepped_rows.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace snowdem::solver {
+
+namespace {
+
+// Coefficients of the kick.
+struct KickCoefficients {
+    double half_dt_s;
+    bool damp;
+    double decay;  // exp(-c dt) of the settling's background damping, 1 without
+};
+
+KickCoefficients kick_coefficients(const DemConfig& cfg) {
+    const bool damp = cfg.background_damping_per_s > 0;
+    return {0.5 * cfg.dt_s, damp, damp ? std::exp(-cfg.background_damping_per_s * cfg.dt_s) : 1.0};
+}
+
+// The kick of particle i (three components); returns its squared speed if
+// integrated, else 0 (NaN as infinite). A waking particle becomes awake.
+template <bool kSleepers>
+[[gnu::always_inline]] inline double kick_one(const KickCoefficients& c, std::size_t i, bool mobile, double inv_m,
+                                              double inv_i, const double* __restrict f_new,
+                                              const double* __restrict t_new, const double* f_old,
+                                              const double* t_old, std::uint8_t* __restrict awake,
+                                              double* __restrict v, double* __restrict w) {
+    bool integrate = mobile;
+    if constexpr (kSleepers) {
+        integrate = integrate && awake[i] == kAwake;
+        if (awake[i] == kWaking) awake[i] = kAwake;  // at rest, its forces complete from here on
+    }
+    double v2 = 0;
+#pragma GCC unroll 3
+    for (std::size_t k = 3 * i; k < 3 * i + 3; ++k) {
+        double vk = v[k] + c.half_dt_s * (f_new[k] - f_old[k]) * inv_m;
+        double wk = w[k] + c.half_dt_s * (t_new[k] - t_old[k]) * inv_i;
+        if (c.damp) {
+            vk *= c.decay;
+            wk *= c.decay;
+        }
+        v[k] = integrate ? vk : v[k];
+        w[k] = integrate ? wk : w[k];
+        v2 += v[k] * v[k];
+    }
+    return !integrate ? 0.0 : v2 == v2 ? v2 : std::numeric_limits<double>::infinity();
+}
+
+// Predict of rows [lo, hi), after the pending kick with kKick. Branch-free:
+// fixed and mobile particles interleave in cell order, so a branch on the
+// flag would mispredict often. Returns the largest squared displacement from
+// the list's reference (kRef) and the largest squared speed after the kick.
+template <bool kSleepers, bool kRef, bool kKick>
+PredictResult predict_rows(const DemConfig& cfg, DemState& s, std::size_t lo, std::size_t hi) {
+    Particles& p = s.particles;
+    const double dt = cfg.dt_s;
+    const KickCoefficients c = kick_coefficients(cfg);
+    const double g0 = cfg.gravity_m_s2.x(), g1 = cfg.gravity_m_s2.y(), g2 = cfg.gravity_m_s2.z();
+    const double* __restrict f_old = s.force_old_N.data();  // forces at t (at t for the kick: its a_new)
+    const double* __restrict t_old = s.torque_old_Nm.data();
+    const double* __restrict ref = s.neighbors.reference_position_m.data();
+    const double* __restrict inv_mass = s.inverse_mass_per_kg.data();
+    const double* __restrict mass = p.mass_kg.data();
+    const double* __restrict rad = p.radius_m.data();
+    const std::uint8_t* __restrict flag = p.flag.data();
+    std::uint8_t* __restrict awake = s.awake.data();
+    double* __restrict x = p.position_m.data();
+    double* __restrict v = p.velocity_m_s.data();
+    double* __restrict w = p.angular_velocity_rad_s.data();
+    double* __restrict f = p.force_N.data();  // the kick's a_old on entry, then the new forces' start
+    double* __restrict tq = p.torque_Nm.data();
+    double moved2 = 0, speed2 = 0;
+    for (std::size_t i = lo; i < hi; ++i) {
+        const bool mobile = flag[i] == kMobile;
+        const double inv_m = inv_mass[i];
+        const double inv_i = inv_m / (0.4 * rad[i] * rad[i]);
+        if constexpr (kKick)
+            speed2 = std::max(speed2, kick_one<kSleepers>(c, i, mobile, inv_m, inv_i, f_old, t_old, f, tq, awake, v, w));
+        const bool integrate = mobile && (!kSleepers || awake[i] == kAwake);
+        double d2 = 0;
+#pragma GCC unroll 3
+        for (std::size_t k = 3 * i; k < 3 * i + 3; ++k) {
+            const double a = f_old[k] * inv_m;
+            const double xk = x[k] + (v[k] + 0.5 * a * dt) * dt;
+            const double vk = v[k] + a * dt, wk = w[k] + t_old[k] * inv_i * dt;
+            x[k] = integrate ? xk : x[k];
+            v[k] = integrate ? vk : v[k];
+            w[k] = integrate ? wk : w[k];
+            if constexpr (kRef) d2 += (x[k] - ref[k]) * (x[k] - ref[k]);
+        }
+        moved2 = std::max(moved2, integrate ? d2 : 0.0);
+        f[3 * i] = mobile ? mass[i] * g0 : 0.0;
+        f[3 * i + 1] = mobile ? mass[i] * g1 : 0.0;
+        f[3 * i + 2] = mobile ? mass[i] * g2 : 0.0;
+        tq[3 * i] = tq[3 * i + 1] = tq[3 * i + 2] = 0.0;
+    }
+    return {moved2, speed2};
+}
+
+template <bool kSleepers, bool kRef>
+PredictResult predict_rows(const DemConfig& cfg, DemState& s, std::size_t lo, std::size_t hi, bool kick) {
+    return kick ? predict_rows<kSleepers, kRef, true>(cfg, s, lo, hi)
+                : predict_rows<kSleepers, kRef, false>(cfg, s, lo, hi);
+}
+
+template <bool kSleepers>
+double kick_rows(const DemConfig& cfg, DemState& s, std::uint32_t lo, std::uint32_t hi) {
+    Particles& p = s.particles;
+    const KickCoefficients c = kick_coefficients(cfg);
+    const double* __restrict fp = p.force_N.data();
+    const double* __restrict tp = p.torque_Nm.data();
+    const double* __restrict f_old = s.force_old_N.data();
+    const double* __restrict t_old = s.torque_old_Nm.data();
+    const double* __restrict inv_mass = s.inverse_mass_per_kg.data();
+    const double* __restrict rad = p.radius_m.data();
+    const std::uint8_t* __restrict flag = p.flag.data();
+    std::uint8_t* __restrict awake = s.awake.data();
+    double* __restrict v = p.velocity_m_s.data();
+    double* __restrict w = p.angular_velocity_rad_s.data();
+    double worst2 = 0;
+    for (std::size_t i = lo; i < hi; ++i) {
+        const double inv_m = inv_mass[i];
+        const double inv_i = inv_m / (0.4 * rad[i] * rad[i]);
+        worst2 = std::max(worst2, kick_one<kSleepers>(c, i, flag[i] == kMobile, inv_m, inv_i, fp, tp, f_old, t_old,
+                                                      awake, v, w));
+    }
+    return worst2;
+}
+
+}  // namespace
+
+PredictResult predict_particles(const DemConfig& cfg, DemState& s, bool pending_kick) {
+    const std::size_t n = s.particles.size();
+    const bool have_ref = s.neighbors.reference_position_m.size() == 3 * n;
+    const bool sleepers = !s.awake.empty();
+    const int threads = static_cast<int>(s.row_split.size()) - 1;
+    double moved2 = 0, speed2 = 0;
+    // each thread predicts the stepped rows of its block of the force pass (the same particles, in cache)
+#pragma omp parallel num_threads(threads) reduction(max : moved2, speed2)
+    {
+        const int first = omp_get_thread_num(), stride = omp_get_num_threads();
+        for (int t = first; t < threads; t += stride)
+            for_active_rows(s, s.row_split[t], s.row_split[t + 1], [&](std::size_t lo, std::size_t hi) {
+                PredictResult r;
+                if (sleepers)
+                    r = have_ref ? predict_rows<true, true>(cfg, s, lo, hi, pending_kick)
+                                 : predict_rows<true, false>(cfg, s, lo, hi, pending_kick);
+                else
+                    r = have_ref ? predict_rows<false, true>(cfg, s, lo, hi, pending_kick)
+                                 : predict_rows<false, false>(cfg, s, lo, hi, pending_kick);
+                moved2 = std::max(moved2, r.moved_m);
+                speed2 = std::max(speed2, r.kick_speed2);
+            });
+    }
+    return {have_ref ? std::sqrt(moved2) : std::numeric_limits<double>::infinity(), speed2};
+}
+
+double kick_particles(const DemConfig& cfg, DemState& s, std::uint32_t lo, std::uint32_t hi) {
+    return s.awake.empty() ? kick_rows<false>(cfg, s, lo, hi) : kick_rows<true>(cfg, s, lo, hi);
+}
+
+}  // namespace snowdem::solver
