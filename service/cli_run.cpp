@@ -68,7 +68,9 @@ void run_concurrently(const solver::Study& study, const std::vector<solver::Snow
     std::vector<std::optional<solver::Progress>> running(tasks.size());
     std::size_t next = 0, added = 0;
     std::exception_ptr failure;
-    // one progress line for all running runs (caller holds the mutex)
+    const auto start = std::chrono::steady_clock::now();
+    // one progress line for all running runs (caller holds the mutex); the
+    // ETA is the whole study's, queued runs included, from the pace so far
     const auto report = [&] {
         solver::Progress all;
         all.phase = "runs " + std::to_string(added) + "/" + std::to_string(tasks.size()) + " done:";
@@ -80,9 +82,10 @@ void run_concurrently(const solver::Study& study, const std::vector<solver::Snow
             all.phase += part;
             fraction += running[i]->fraction;  // a running run is not among the `added`
             all.particle_steps_per_s += running[i]->particle_steps_per_s;
-            all.eta_s = std::max(all.eta_s, running[i]->eta_s);
         }
         all.fraction = fraction / tasks.size();
+        const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        all.eta_s = all.fraction > 0 ? elapsed_s * (1 - all.fraction) / all.fraction : 0;
         printer(all);
     };
     const auto work = [&] {
