@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
 # snowdem vs Debian's LAMMPS (pair gran/hooke/history) on the same settled bed,
 # same physics, dt, skin and step count, at 1 and 2 threads / MPI ranks.
-# usage: tests/bench/lammps_compare.sh [PARTICLES=100000] [STEPS=2000] [BUILD_DIR=build]
+# usage: [REPEAT=R] tests/bench/lammps_compare.sh [PARTICLES=100000] [STEPS=2000] [BUILD_DIR=build]
+# REPEAT=R (default 1) runs R rounds, each code in turn, and ends with the
+# median of each column: on a machine shared with other work one round's ratio
+# carries the noise of both codes' runs (±25 % each on the development VM).
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
 particles="${1:-100000}"
 steps="${2:-2000}"
+rounds="${REPEAT:-1}"
 build="${3:-$root/build}"
 snowdem="$build/service/snowdem"
 command -v lmp >/dev/null || { echo "lammps_compare: Debian's lammps is not installed (apt-get install lammps)"; exit 2; }
@@ -44,11 +48,24 @@ echo "bed: $particles loose particles, $steps steps (bed cache $cache)"
 printf '%-8s %18s %18s %7s %18s %18s %7s\n' threads "snowdem p-steps/s" "LAMMPS p-steps/s" ratio \
   "snowdem per cpu-s" "LAMMPS per cpu-s" ratio
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", a / b }'; }
-for t in 1 2; do
-  s=$(rate_snowdem "$t")
-  l=$(rate_lammps "$t")
-  sc=$(cpu_rate_snowdem "$t")
-  lc=$(cpu_rate_lammps "$t" "$l")
-  printf '%-8s %18s %18s %7s %18s %18s %7s\n' "$t" "$s" "$l" "$(ratio "$s" "$l")" "$sc" "$lc" "$(ratio "$sc" "$lc")"
+median() { tr ' ' '\n' | grep -v '^$' | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+declare -A all
+for round in $(seq "$rounds"); do
+  for t in 1 2; do
+    s=$(rate_snowdem "$t")
+    l=$(rate_lammps "$t")
+    sc=$(cpu_rate_snowdem "$t")
+    lc=$(cpu_rate_lammps "$t" "$l")
+    printf '%-8s %18s %18s %7s %18s %18s %7s\n' "$t" "$s" "$l" "$(ratio "$s" "$l")" "$sc" "$lc" "$(ratio "$sc" "$lc")"
+    all[$t,s]+=" $s"; all[$t,l]+=" $l"; all[$t,sc]+=" $sc"; all[$t,lc]+=" $lc"
+  done
 done
+if [ "$rounds" -gt 1 ]; then
+  echo "median of $rounds rounds:"
+  for t in 1 2; do
+    s=$(echo "${all[$t,s]}" | median); l=$(echo "${all[$t,l]}" | median)
+    sc=$(echo "${all[$t,sc]}" | median); lc=$(echo "${all[$t,lc]}" | median)
+    printf '%-8s %18.0f %18.0f %7s %18.0f %18.0f %7s\n' "$t" "$s" "$l" "$(ratio "$s" "$l")" "$sc" "$lc" "$(ratio "$sc" "$lc")"
+  done
+fi
 grep -E '^(bed|pairs|peak)' "$work/snowdem-1.txt"
