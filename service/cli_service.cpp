@@ -75,7 +75,10 @@ int cmd_serve(const Args& args) {
         const CliArgs f = parse_options(args, options);
         parse_listen(f.get("listen", "127.0.0.1:8080"), &o.host, &o.port);
         o.db_path = f.get("db", "snowdem.db");
-        o.workers = static_cast<int>(f.get_long("workers", 1, 0, 64));
+        // two runs at a time where there are two cores: a compact run scales
+        // only ~1.4x from 1 to 2 threads; two runs side by side get ~1.5x more done (README, Performance)
+        const long cores = std::max(1u, std::thread::hardware_concurrency());
+        o.workers = static_cast<int>(f.get_long("workers", std::min(2L, cores), 0, 64));
         if (f.has("token-file")) o.token = read_token_file(f.get("token-file", ""));
         o.limits.max_queued = f.get_long("max-queued", static_cast<long>(o.limits.max_queued), 1, 1'000'000);
         o.limits.max_particles = f.get_long("max-particles", static_cast<long>(o.limits.max_particles), 1, 100'000'000);
