@@ -49,13 +49,58 @@ void print_run_line(const solver::RunRecord& r) {
                  r.bed_index + 1, s.final_lateral_m, s.mean_attack_angle_rad * 180 / 3.141592653589793, s.wall_s);
 }
 
+// What a run writes besides its results: PNG frames (with the board's STL and
+// an MP4) and ParaView frames, on one frame clock.
+struct RunExtras {
+    bool frames = false;
+    bool top_view = false;
+    double frame_interval_s = 0.05;
+    double vtk_every_s = 0;
+};
+
+// One (board, bed) run, its frames written into board_dir as it goes. Each
+// call renders with its own FrameRenderer (its own GL context): calls may run
+// in several threads at once.
+solver::RunRecord run_with_extras(const solver::Study& study, const solver::BoardDesign& board,
+                                  const solver::SnowBed& bed, int bed_index, solver::Observer observer,
+                                  const RunExtras& x, const std::string& board_dir) {
+    std::unique_ptr<VtkWriter> vtk;
+    std::unique_ptr<render::FrameWriter> png;
+    if (x.vtk_every_s > 0) vtk = std::make_unique<VtkWriter>(board_dir + "/vtk");
+    if (x.frames) {
+        render::FrameWriterSettings settings;
+        settings.top_view = x.top_view;
+        png = std::make_unique<render::FrameWriter>(board_dir, settings);
+        render::write_board_stl(solver::BoardShape(board), board_dir + "/board.stl");
+    }
+    // one frame clock: PNG frames every frame_interval_s, VTK frames at the
+    // first frame time past each multiple of vtk_every_s
+    observer.frame_interval_s = x.frames ? x.frame_interval_s : x.vtk_every_s;
+    long vtk_written = 0;
+    observer.on_frame = [&](const solver::FrameView& v) {
+        if (png) (*png)(v);
+        if (vtk && v.t_s + 1e-9 >= vtk_written * x.vtk_every_s) {
+            vtk->write(v);
+            ++vtk_written;
+        }
+    };
+    if (!png && !vtk) observer.on_frame = nullptr, observer.frame_interval_s = 0;
+    solver::RunRecord r = solver::run_board(study, board, bed, bed_index, observer);
+    if (png) {
+        png->finish();
+        const auto anim = render::make_animation(png->frames_dir(), board_dir + "/run.mp4");
+        if (!anim.written) std::fprintf(stderr, "snowdem run: no animation: %s\n", anim.message.c_str());
+    }
+    return r;
+}
+
 // Runs the study's (board, bed) pairs `jobs` at a time, each on threads_each
 // OpenMP threads: on few cores, two runs of one thread each waste less than
 // one run's threads waiting for each other. Results go to `outputs` in study
 // order, each as soon as those before it are in. The first failure stops the
 // other runs and is rethrown.
 void run_concurrently(const solver::Study& study, const std::vector<solver::SnowBed>& beds, int jobs,
-                      int threads_each, ProgressPrinter& printer, StudyOutputs& outputs) {
+                      int threads_each, const RunExtras& extras, ProgressPrinter& printer, StudyOutputs& outputs) {
     struct Task {
         const solver::BoardDesign* board;
         int bed;
@@ -92,11 +137,13 @@ void run_concurrently(const solver::Study& study, const std::vector<solver::Snow
         omp_set_num_threads(threads_each);  // this thread's parallel regions
         for (;;) {
             std::size_t i;
+            std::string board_dir;
             {
                 const std::lock_guard<std::mutex> hold(mutex);
                 if (failure || next == tasks.size()) return;
                 i = next++;
                 running[i] = solver::Progress{};
+                board_dir = outputs.run_directory(tasks[i].board->name, tasks[i].bed);
             }
             try {
                 solver::Observer observer;
@@ -107,7 +154,8 @@ void run_concurrently(const solver::Study& study, const std::vector<solver::Snow
                     return !failure;
                 };
                 const Task& task = tasks[i];
-                solver::RunRecord r = solver::run_board(study, *task.board, beds[task.bed], task.bed, observer);
+                solver::RunRecord r =
+                    run_with_extras(study, *task.board, beds[task.bed], task.bed, observer, extras, board_dir);
                 const std::lock_guard<std::mutex> hold(mutex);
                 running[i].reset();
                 finished[i] = std::move(r);
@@ -172,10 +220,6 @@ int cmd_run(const Args& argv) {
         std::fprintf(stderr, "snowdem run: %s\n%s", e.what(), kRunUsage);
         return 2;
     }
-    if (jobs > 1 && (frames || vtk_every_s > 0)) {
-        std::fprintf(stderr, "snowdem run: --frames and --vtk-every write one run at a time: --jobs %ld ignored\n", jobs);
-        jobs = 1;
-    }
     jobs = std::min<long>(jobs, static_cast<long>(study.boards.size()) * study.bed_count);
     omp_set_num_threads(static_cast<int>(threads));
     const char* env_cache = std::getenv("SNOWDEM_BED_CACHE");
@@ -201,41 +245,18 @@ int cmd_run(const Args& argv) {
                          1e3 * beds.back().surface_height_m, beds.back().key.c_str());
         }
         const int threads_each = std::max(1, static_cast<int>(threads / jobs));
+        RunExtras extras;
+        extras.frames = frames;
+        extras.top_view = args->has("top-view");
+        extras.frame_interval_s = frame_interval_s;
+        extras.vtk_every_s = vtk_every_s;
         if (jobs > 1)
-            run_concurrently(study, beds, static_cast<int>(jobs), threads_each, printer, outputs);
+            run_concurrently(study, beds, static_cast<int>(jobs), threads_each, extras, printer, outputs);
         else
             for (const auto& board : study.boards)
                 for (int k = 0; k < study.bed_count; ++k) {
-                    solver::Observer run_observer = observer;
                     const std::string board_dir = outputs.run_directory(board.name, k);
-                    std::unique_ptr<VtkWriter> vtk;
-                    std::unique_ptr<render::FrameWriter> png;
-                    if (vtk_every_s > 0) vtk = std::make_unique<VtkWriter>(board_dir + "/vtk");
-                    if (frames) {
-                        render::FrameWriterSettings settings;
-                        if (args->has("top-view")) settings.top_view = true;
-                        png = std::make_unique<render::FrameWriter>(board_dir, settings);
-                        render::write_board_stl(solver::BoardShape(board), board_dir + "/board.stl");
-                    }
-                    // one frame clock: PNG frames every frame_interval_s, VTK frames
-                    // at the first frame time past each multiple of vtk_every_s
-                    run_observer.frame_interval_s = frames ? frame_interval_s : vtk_every_s;
-                    long vtk_written = 0;
-                    run_observer.on_frame = [&](const solver::FrameView& v) {
-                        if (png) (*png)(v);
-                        if (vtk && v.t_s + 1e-9 >= vtk_written * vtk_every_s) {
-                            vtk->write(v);
-                            ++vtk_written;
-                        }
-                    };
-                    if (!frames && !vtk) run_observer.on_frame = nullptr, run_observer.frame_interval_s = 0;
-                    outputs.add(solver::run_board(study, board, beds[k], k, run_observer));
-                    if (png) {
-                        png->finish();
-                        const auto anim = render::make_animation(png->frames_dir(), board_dir + "/run.mp4");
-                        if (!anim.written)
-                            std::fprintf(stderr, "snowdem run: no animation: %s\n", anim.message.c_str());
-                    }
+                    outputs.add(run_with_extras(study, board, beds[k], k, observer, extras, board_dir));
                     printer.finish();
                     print_run_line(outputs.runs().back());
                 }

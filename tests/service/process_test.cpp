@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <set>
 
 namespace snowdem::test {
@@ -75,6 +76,39 @@ TEST(RunCommand, TwoJobsAtATimeGiveTheResultsOfOneAtATime) {
     EXPECT_EQ(b[0]["board"], "R5");
     EXPECT_EQ(b[2]["board"], "R15");
     EXPECT_TRUE(std::filesystem::exists(dir.file("two") + "/R15/timeseries.csv"));
+}
+
+// With --frames, two runs at a time each render their own frames (a GL
+// context per thread), and the frames change no result.
+TEST(RunCommand, TwoJobsAtATimeRenderEveryRunsFrames) {
+    TempDir dir;
+    {
+        std::ofstream out(dir.file("study.json"));
+        out << tiny_study(2, 0.05).dump();
+    }
+    Child plain({"run", dir.file("study.json"), "--out", dir.file("plain"), "--threads", "1", "--bed-cache",
+                 shared_bed_cache()});
+    ASSERT_EQ(plain.wait(120), 0);
+    Child framed({"run", dir.file("study.json"), "--out", dir.file("framed"), "--threads", "2", "--jobs", "2",
+                  "--frames", "--frame-interval", "0.01", "--bed-cache", shared_bed_cache()});
+    ASSERT_EQ(framed.wait(180), 0);
+    EXPECT_EQ(results_of(dir.file("plain")), results_of(dir.file("framed")));
+    std::map<std::string, std::pair<std::filesystem::file_time_type, std::filesystem::file_time_type>> written;
+    for (const std::string board : {"R5", "R10"}) {
+        const std::string run_dir = dir.file("framed") + "/" + board;
+        long pngs = 0;
+        auto& [first, last] = written[board];
+        first = std::filesystem::file_time_type::max(), last = std::filesystem::file_time_type::min();
+        for (const auto& e : std::filesystem::directory_iterator(run_dir + "/frames")) {
+            if (e.path().extension() != ".png") continue;
+            ++pngs;
+            first = std::min(first, e.last_write_time()), last = std::max(last, e.last_write_time());
+        }
+        EXPECT_GE(pngs, 5) << board;  // t = 0, 0.01, ..., 0.05 s
+        EXPECT_TRUE(std::filesystem::exists(run_dir + "/board.stl")) << board;
+    }
+    // at the same time: the second run's first frame before the first run's last
+    EXPECT_LT(written["R10"].first, written["R5"].second);
 }
 
 TEST_F(ProcessTest, TwoWorkerProcessesNeverClaimTheSameJob) {
