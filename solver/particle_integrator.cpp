@@ -83,7 +83,8 @@ PredictResult predict_rows(const DemConfig& cfg, DemState& s, std::size_t lo, st
         const double inv_m = inv_mass[i];
         const double inv_i = inv_m / (0.4 * rad[i] * rad[i]);
         if constexpr (kKick)
-            speed2 = std::max(speed2, kick_one<kSleepers>(c, i, mobile, inv_m, inv_i, f_old, t_old, f, tq, awake, v, w));
+            speed2 =
+                std::max(speed2, kick_one<kSleepers>(c, i, mobile, inv_m, inv_i, f_old, t_old, f, tq, awake, v, w));
         const bool integrate = mobile && (!kSleepers || awake[i] == kAwake);
         double d2 = 0;
 #pragma GCC unroll 3

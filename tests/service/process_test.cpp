@@ -56,20 +56,26 @@ json results_of(const std::string& dir) {
     return runs;
 }
 
+// `snowdem run STUDY --out DIR/OUT ARGS... --bed-cache (shared)` on a tiny
+// study of `boards` boards written to DIR/study.json; its exit code (none on a timeout).
+std::optional<int> run_tiny_study(const TempDir& dir, int boards, const std::string& out,
+                                  const std::vector<std::string>& args, int timeout_s = 120) {
+    {
+        std::ofstream file(dir.file("study.json"));
+        file << tiny_study(boards, 0.05).dump();
+    }
+    std::vector<std::string> argv = {"run", dir.file("study.json"), "--out", dir.file(out), "--bed-cache",
+                                     shared_bed_cache()};
+    argv.insert(argv.end(), args.begin(), args.end());
+    return Child(argv).wait(timeout_s);
+}
+
 // `snowdem run --jobs 2` runs two boards at a time, one thread each: the same
 // results as one board at a time on one thread, bit for bit, in study order.
 TEST(RunCommand, TwoJobsAtATimeGiveTheResultsOfOneAtATime) {
     TempDir dir;
-    {
-        std::ofstream out(dir.file("study.json"));
-        out << tiny_study(3, 0.05).dump();
-    }
-    Child one({"run", dir.file("study.json"), "--out", dir.file("one"), "--threads", "1", "--bed-cache",
-               shared_bed_cache()});
-    ASSERT_EQ(one.wait(120), 0);
-    Child two({"run", dir.file("study.json"), "--out", dir.file("two"), "--threads", "2", "--jobs", "2",
-               "--bed-cache", shared_bed_cache()});
-    ASSERT_EQ(two.wait(120), 0);
+    ASSERT_EQ(run_tiny_study(dir, 3, "one", {"--threads", "1"}), 0);
+    ASSERT_EQ(run_tiny_study(dir, 3, "two", {"--threads", "2", "--jobs", "2"}), 0);
     const json a = results_of(dir.file("one")), b = results_of(dir.file("two"));
     ASSERT_EQ(a.size(), 3u);
     EXPECT_EQ(a, b);
@@ -82,16 +88,9 @@ TEST(RunCommand, TwoJobsAtATimeGiveTheResultsOfOneAtATime) {
 // context per thread), and the frames change no result.
 TEST(RunCommand, TwoJobsAtATimeRenderEveryRunsFrames) {
     TempDir dir;
-    {
-        std::ofstream out(dir.file("study.json"));
-        out << tiny_study(2, 0.05).dump();
-    }
-    Child plain({"run", dir.file("study.json"), "--out", dir.file("plain"), "--threads", "1", "--bed-cache",
-                 shared_bed_cache()});
-    ASSERT_EQ(plain.wait(120), 0);
-    Child framed({"run", dir.file("study.json"), "--out", dir.file("framed"), "--threads", "2", "--jobs", "2",
-                  "--frames", "--frame-interval", "0.01", "--bed-cache", shared_bed_cache()});
-    ASSERT_EQ(framed.wait(180), 0);
+    ASSERT_EQ(run_tiny_study(dir, 2, "plain", {"--threads", "1"}), 0);
+    const std::vector<std::string> framed = {"--threads", "2", "--jobs", "2", "--frames", "--frame-interval", "0.01"};
+    ASSERT_EQ(run_tiny_study(dir, 2, "framed", framed, 180), 0);
     EXPECT_EQ(results_of(dir.file("plain")), results_of(dir.file("framed")));
     std::map<std::string, std::pair<std::filesystem::file_time_type, std::filesystem::file_time_type>> written;
     for (const std::string board : {"R5", "R10"}) {
