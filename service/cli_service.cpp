@@ -29,9 +29,11 @@ std::string bed_cache_for(const CliArgs& f) {
     return env && *env ? env : "bed-cache";
 }
 
+int core_count() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
+
 /// Solver threads of one job: --threads, else the cores shared among the workers.
 int solver_threads(const CliArgs& f, int workers) {
-    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const int cores = core_count();
     return static_cast<int>(f.get_long("threads", std::max(1, cores / std::max(1, workers)), 1, 1024));
 }
 
@@ -77,8 +79,7 @@ int cmd_serve(const Args& args) {
         o.db_path = f.get("db", "snowdem.db");
         // two runs at a time where there are two cores: a compact run scales
         // only ~1.4x from 1 to 2 threads; two runs side by side get ~1.5x more done (README, Performance)
-        const long cores = std::max(1u, std::thread::hardware_concurrency());
-        o.workers = static_cast<int>(f.get_long("workers", std::min(2L, cores), 0, 64));
+        o.workers = static_cast<int>(f.get_long("workers", std::min(2, core_count()), 0, 64));
         if (f.has("token-file")) o.token = read_token_file(f.get("token-file", ""));
         o.limits.max_queued = f.get_long("max-queued", static_cast<long>(o.limits.max_queued), 1, 1'000'000);
         o.limits.max_particles = f.get_long("max-particles", static_cast<long>(o.limits.max_particles), 1, 100'000'000);

@@ -290,21 +290,6 @@ void check_board(const DemConfig& cfg, const DemState& s) {
     }
 }
 
-// The particles' kick left pending by the last step, alone.
-void finish_kick(const DemConfig& cfg, DemState& s) {
-    const int threads = static_cast<int>(s.row_split.size()) - 1;
-    double worst2 = 0;
-#pragma omp parallel num_threads(threads) reduction(max : worst2)
-    {
-        const int first = omp_get_thread_num(), stride = omp_get_num_threads();
-        for (int t = first; t < threads; t += stride)
-            for_active_rows(s, s.row_split[t], s.row_split[t + 1], [&](std::uint32_t lo, std::uint32_t hi) {
-                worst2 = std::max(worst2, kick_particles(cfg, s, lo, hi));
-            });
-    }
-    check_particles(cfg, s, worst2);
-}
-
 // One step. `kick_pending`: the last step left its particles' kick to this
 // step's predict; `leave_kick`: this step leaves its own to the next.
 void step_once(const DemConfig& cfg, DemState& s, bool kick_pending, bool leave_kick) {
@@ -372,7 +357,7 @@ long dem_steps(const DemConfig& cfg, DemState& s, long count, const std::functio
         step_once(cfg, s, kick_pending, leave_kick);
         kick_pending = leave_kick;
         if (stop && stop(s)) {
-            if (kick_pending) finish_kick(cfg, s);
+            if (kick_pending) check_particles(cfg, s, kick_all_particles(cfg, s));  // its kick, alone
             return k + 1;
         }
     }

@@ -168,4 +168,18 @@ double kick_particles(const DemConfig& cfg, DemState& s, std::uint32_t lo, std::
     return s.awake.empty() ? kick_rows<false>(cfg, s, lo, hi) : kick_rows<true>(cfg, s, lo, hi);
 }
 
+double kick_all_particles(const DemConfig& cfg, DemState& s) {
+    const int threads = static_cast<int>(s.row_split.size()) - 1;
+    double worst2 = 0;
+#pragma omp parallel num_threads(threads) reduction(max : worst2)
+    {
+        const int first = omp_get_thread_num(), stride = omp_get_num_threads();
+        for (int t = first; t < threads; t += stride)
+            for_active_rows(s, s.row_split[t], s.row_split[t + 1], [&](std::uint32_t lo, std::uint32_t hi) {
+                worst2 = std::max(worst2, kick_particles(cfg, s, lo, hi));
+            });
+    }
+    return worst2;
+}
+
 }  // namespace snowdem::solver

@@ -38,4 +38,8 @@ PredictResult predict_particles(const DemConfig& cfg, DemState& s, bool pending_
 /// largest squared speed among them (NaN counts as infinite).
 double kick_particles(const DemConfig& cfg, DemState& s, std::uint32_t lo, std::uint32_t hi);
 
+/// The same kick on every stepped particle, on the threads' blocks (a kick
+/// left pending, done on its own). Returns the largest squared speed.
+double kick_all_particles(const DemConfig& cfg, DemState& s);
+
 }  // namespace snowdem::solver
