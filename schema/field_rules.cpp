@@ -88,6 +88,7 @@ std::span<const Field<RunParams>> run_fields() {
         field("skid_threshold_deg", kNum, &RunParams::skid_threshold_deg, closed(0, 90)),
         field("active_region", FieldType::boolean, &RunParams::active_region, closed(0, 0)),
         field("active_region_margin_m", kNum, &RunParams::active_region_margin_m, closed(0, 2)),
+        field("active_region_wake_speed_m_s", kNum, &RunParams::active_region_wake_speed_m_s, above(0, 10)),
     };
     return fields;
 }

@@ -138,6 +138,7 @@ TEST(ScenarioCodec, RoundTripKeepsEveryFieldChangedFromItsDefault) {
     s.run.skid_threshold_deg = 2.5;
     s.run.active_region = true;
     s.run.active_region_margin_m = 0.08;
+    s.run.active_region_wake_speed_m_s = 0.004;
     s.run.torques = {{0.1, 0.7, {-20, 1, 2}}, {0.05, kInf, {0, 0, 3}}, {0.5, 0.6, {1, -1, 0}}};
     solver::BoardDesign b;
     b.name = "custom";
@@ -153,7 +154,7 @@ TEST(ScenarioCodec, RoundTripKeepsEveryFieldChangedFromItsDefault) {
     s.boards = {b, solver::BoardDesign{}};
 
     // every field really differs from its default, so a dropped field would show
-    EXPECT_EQ(differences(s, kDefaults).size(), 48u) << joined(differences(s, kDefaults));
+    EXPECT_EQ(differences(s, kDefaults).size(), 49u) << joined(differences(s, kDefaults));
 
     const auto d = decode_study(encode_study(s));
     ASSERT_TRUE(d.ok()) << listed(d.errors);

@@ -1,6 +1,7 @@
 #include "solver/board_run.h"
 #include "solver/errors.h"
 #include "solver/time_step.h"
+#include "tests/solver/board_scene.h"
 
 #include <gtest/gtest.h>
 
@@ -87,6 +88,42 @@ TEST(BoardRun, BoardThatLeavesTheBedEndsItsRun) {
     EXPECT_GT(r.summary.left_slope_t_s, 0.2);
     EXPECT_LT(r.summary.left_slope_t_s, 0.4);  // 0.3 m at ~1.1 m/s
     EXPECT_LT(r.samples.back().t_s, 0.5);
+}
+
+// run.active_region_wake_speed_m_s reaches the solver: with a lower wake
+// speed, more of the snow the board disturbs stays awake (moves at all).
+TEST(BoardRun, LowerWakeSpeedKeepsMoreSnowAwake) {
+    const solver::SnowBed& bed = test::board_scene_bed();
+    solver::Study study;
+    study.snow = bed.snow;
+    study.bed = bed.bed;
+    study.run.duration_s = 0.03;
+    study.run.start_from_uphill_m = 0.3;
+    study.run.active_region = true;
+    study.run.active_region_margin_m = 0.02;  // a small bed: keep most of it asleep
+    solver::BoardDesign& d = study.boards[0];
+    d.length_m = 0.4, d.width_m = 0.15, d.effective_edge_m = 0.3;
+    d.board_mass_kg = 1.0, d.rider_mass_kg = 10.0, d.inertia_kg_m2 = {0.01, 0.1, 0.1};
+    const auto moving_at_end = [&](double wake_m_s) {
+        study.run.active_region_wake_speed_m_s = wake_m_s;
+        long moving = 0;
+        solver::Observer watch;
+        watch.frame_interval_s = study.run.duration_s;
+        watch.on_frame = [&](const solver::FrameView& f) {
+            moving = 0;
+            const solver::Particles& p = *f.particles;
+            for (std::size_t i = 0; i < p.size(); ++i)
+                moving += p.flag[i] == solver::kMobile &&
+                          (p.velocity_m_s[3 * i] != 0 || p.velocity_m_s[3 * i + 1] != 0 || p.velocity_m_s[3 * i + 2] != 0);
+        };
+        solver::run_board(study, study.boards[0], bed, 0, watch);
+        return moving;
+    };
+    const long fast = moving_at_end(0.02), slow = moving_at_end(1e-4);
+    const long mobile = static_cast<long>(bed.particles.count(solver::kMobile));
+    EXPECT_GT(fast, 20);
+    EXPECT_LT(fast, mobile);
+    EXPECT_GT(slow, fast + fast / 10);
 }
 
 TEST(BoardRun, TimeStepAboveATenthOfTheContactTimeIsRefused) {
