@@ -69,13 +69,18 @@ void dilate(const DemState& s, std::vector<std::uint8_t>& active) {
     const Particles& p = s.particles;
     const std::vector<std::uint32_t> rows = merge_intervals(s.active_rows, rows_listing_new(s, active));
     std::vector<std::uint8_t> grown = active;
+    // without branches: whether a partner is marked is a coin toss near the region's edge
     for (std::size_t r = 0; r < rows.size(); r += 2)
-        for (std::uint32_t i = rows[r]; i < rows[r + 1]; ++i)
+        for (std::uint32_t i = rows[r]; i < rows[r + 1]; ++i) {
+            const std::uint8_t marked_i = active[i];
+            std::uint8_t any_marked = 0;
             for (std::uint32_t k = nl.row_start[i]; k < nl.row_start[i + 1]; ++k) {
                 const std::uint32_t j = nl.neighbor[k];
-                if (active[i]) grown[j] = 1;
-                if (active[j]) grown[i] = 1;
+                grown[j] |= marked_i;
+                any_marked |= active[j];
             }
+            grown[i] |= any_marked;
+        }
     const std::size_t n = p.size();
     for (std::size_t i = 0; i < n; ++i) active[i] = grown[i] && p.flag[i] == kMobile;
 }
@@ -132,10 +137,9 @@ std::vector<std::uint32_t> awake_rows(const DemState& s) {
     std::vector<std::uint32_t> runs;
     for (std::size_t r = 0; r < candidates.size(); r += 2)
         for (std::uint32_t i = candidates[r]; i < candidates[r + 1]; ++i) {
-            bool visit = s.awake[i] != kAsleep;
-            for (std::uint32_t k = nl.row_start[i]; !visit && k < nl.row_start[i + 1]; ++k)
-                visit = s.awake[nl.neighbor[k]] != kAsleep;
-            if (visit) add_interval(runs, i, i + 1, kGap);
+            std::uint8_t awake = s.awake[i];  // kAsleep is 0: any other state makes it nonzero
+            for (std::uint32_t k = nl.row_start[i]; k < nl.row_start[i + 1]; ++k) awake |= s.awake[nl.neighbor[k]];
+            if (awake != kAsleep) add_interval(runs, i, i + 1, kGap);
         }
     return runs;
 }

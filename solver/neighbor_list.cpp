@@ -192,26 +192,41 @@ void rebuild_neighbor_list(const Particles& p, double skin_m, NeighborList& list
                 continue;
             }
             const double* xi = &p.position_m[3 * i];
+            const double ri = p.radius_m[i];
+            const bool i_fixed = p.flag[i] == kFixed;  // (lost particles are not in the grid)
             long c[3];
             for (int d = 0; d < 3; ++d)
                 c[d] = std::clamp(static_cast<long>((xi[d] - grid->origin[d]) / grid->cell_m), 0L, grid->dims[d] - 1);
-            found.clear();
+            // the 3 x 3 columns of cells around i; a column's three cells along
+            // z are adjacent in the grid, so their members are one run
+            const long e_lo = std::max(c[2] - 1, 0L), e_hi = std::min(c[2] + 1, grid->dims[2] - 1);
+            std::uint32_t runs[9][2], candidates = 0;
+            int run_count = 0;
             for (long a = std::max(c[0] - 1, 0L); a <= std::min(c[0] + 1, grid->dims[0] - 1); ++a)
-                for (long b = std::max(c[1] - 1, 0L); b <= std::min(c[1] + 1, grid->dims[1] - 1); ++b)
-                    for (long e = std::max(c[2] - 1, 0L); e <= std::min(c[2] + 1, grid->dims[2] - 1); ++e) {
-                        const long cell = (a * grid->dims[1] + b) * grid->dims[2] + e;
-                        for (std::uint32_t k = grid->cell_start[cell]; k < grid->cell_start[cell + 1]; ++k) {
-                            const std::uint32_t j = grid->members[k];
-                            if (j <= i || !pair_interacts(p.flag[i], p.flag[j])) continue;
-                            const double* xj = &p.position_m[3 * j];
-                            const double dx = xi[0] - xj[0], dy = xi[1] - xj[1], dz = xi[2] - xj[2];
-                            const double cut = p.radius_m[i] + p.radius_m[j] + skin_m;
-                            if (dx * dx + dy * dy + dz * dz < cut * cut) found.push_back(j);
-                        }
-                    }
-            std::sort(found.begin(), found.end());
-            row.neighbor.insert(row.neighbor.end(), found.begin(), found.end());
-            row.row_length[i - begin] = static_cast<std::uint32_t>(found.size());
+                for (long b = std::max(c[1] - 1, 0L); b <= std::min(c[1] + 1, grid->dims[1] - 1); ++b) {
+                    const long column = (a * grid->dims[1] + b) * grid->dims[2];
+                    runs[run_count][0] = grid->cell_start[column + e_lo];
+                    runs[run_count][1] = grid->cell_start[column + e_hi + 1];
+                    candidates += runs[run_count][1] - runs[run_count][0];
+                    ++run_count;
+                }
+            // every candidate tested without branches (j > i, in range, not
+            // both fixed), the accepted ones written at the running count
+            if (found.size() < candidates) found.resize(2 * candidates);
+            std::uint32_t count = 0;
+            for (int r = 0; r < run_count; ++r)
+                for (std::uint32_t k = runs[r][0]; k < runs[r][1]; ++k) {
+                    const std::uint32_t j = grid->members[k];
+                    const double* xj = &p.position_m[3 * j];
+                    const double dx = xi[0] - xj[0], dy = xi[1] - xj[1], dz = xi[2] - xj[2];
+                    const double cut = ri + p.radius_m[j] + skin_m;
+                    found[count] = j;
+                    count += static_cast<std::uint32_t>((j > i) & (dx * dx + dy * dy + dz * dz < cut * cut) &
+                                                        !(i_fixed & (p.flag[j] == kFixed)));
+                }
+            std::sort(found.begin(), found.begin() + count);
+            row.neighbor.insert(row.neighbor.end(), found.begin(), found.begin() + count);
+            row.row_length[i - begin] = count;
         }
     }
 
