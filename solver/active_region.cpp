@@ -137,7 +137,8 @@ std::vector<std::uint32_t> awake_rows(const DemState& s) {
     std::vector<std::uint32_t> runs;
     for (std::size_t r = 0; r < candidates.size(); r += 2)
         for (std::uint32_t i = candidates[r]; i < candidates[r + 1]; ++i) {
-            std::uint8_t awake = s.awake[i];  // kAsleep is 0: any other state makes it nonzero
+            static_assert(kAsleep == 0, "the OR of awake states is nonzero iff one is not asleep");
+            std::uint8_t awake = s.awake[i];
             for (std::uint32_t k = nl.row_start[i]; k < nl.row_start[i + 1]; ++k) awake |= s.awake[nl.neighbor[k]];
             if (awake != kAsleep) add_interval(runs, i, i + 1, kGap);
         }
