@@ -5,7 +5,7 @@
 //
 // usage: active_region_validation STUDY.json [BED_CACHE_DIR] [DURATION_S]
 //                                 [--boards NAME,NAME,...] [--csv DIR] [--noise-threads N]
-//                                 [--ensemble K] [--active-only] [--margin M] [--wake-speed V]
+//                                 [--ensemble K] [--first-member F] [--active-only] [--margin M] [--wake-speed V]
 //   BED_CACHE_DIR  settled beds (default ./bed-cache); built there the first time
 //   DURATION_S     overrides run.duration_s
 //   --boards       only these boards of the study
@@ -26,6 +26,9 @@
 //                  run compares two draws). Judges the members' means, and
 //                  prints each mode's spread and the standard error of the
 //                  difference of the means (what K runs can resolve).
+//   --first-member F  members F .. F+K-1 instead of 0 .. K-1 (starting F um
+//                  further down): a second invocation adds K new members to
+//                  a first one's, whose printed values can then be pooled.
 //
 // e.g. (README, Performance; the paper bed's four boards took 40 min on the
 // shared 2-core VM at load 8-13, ~1.5 min a full board on quiet cores):
@@ -197,7 +200,7 @@ int main(int argc, char** argv) {
     std::set<std::string> only;
     std::string csv_dir;
     int noise_threads = 0;
-    int members = 1;
+    int members = 1, first_member = 0;
     bool active_only = false;  // a trial setting against full-stepping figures already at hand
     double margin_m = NAN, wake_m_s = NAN;
     for (int k = 1; k < argc; ++k) {
@@ -205,15 +208,16 @@ int main(int argc, char** argv) {
         else if (!std::strcmp(argv[k], "--csv") && k + 1 < argc) csv_dir = argv[++k];
         else if (!std::strcmp(argv[k], "--noise-threads") && k + 1 < argc) noise_threads = std::stoi(argv[++k]);
         else if (!std::strcmp(argv[k], "--ensemble") && k + 1 < argc) members = std::stoi(argv[++k]);
+        else if (!std::strcmp(argv[k], "--first-member") && k + 1 < argc) first_member = std::stoi(argv[++k]);
         else if (!std::strcmp(argv[k], "--active-only")) active_only = true;
         else if (!std::strcmp(argv[k], "--margin") && k + 1 < argc) margin_m = std::stod(argv[++k]);
         else if (!std::strcmp(argv[k], "--wake-speed") && k + 1 < argc) wake_m_s = std::stod(argv[++k]);
         else positional.emplace_back(argv[k]);
     }
-    if (positional.empty() || positional.size() > 3 || members < 1 || noise_threads < 0) {
+    if (positional.empty() || positional.size() > 3 || members < 1 || first_member < 0 || noise_threads < 0) {
         std::fprintf(stderr,
                      "usage: %s STUDY.json [BED_CACHE_DIR] [DURATION_S] [--boards NAME,...] [--csv DIR] "
-                     "[--noise-threads N] [--ensemble K] [--active-only] [--margin M] [--wake-speed V]\n",
+                     "[--noise-threads N] [--ensemble K] [--first-member F] [--active-only] [--margin M] [--wake-speed V]\n",
                      argv[0]);
         return 2;
     }
@@ -237,9 +241,9 @@ int main(int argc, char** argv) {
     std::printf("pass: |difference| <= 2 %% of the full-stepping value, or <= the absolute tolerance\n");
     std::printf("(0.002 m for Y, 2 N for F_Y, 0.1 deg for angles, 1 mm for sink: near zero a relative figure means nothing)\n");
     if (members > 1)
-        std::printf("ensemble: %d runs a mode, member k starting k um further down; full and active are the "
-                    "members' means, sd their spread, se the standard error of the difference\n",
-                    members);
+        std::printf("ensemble: %d runs a mode (members %d to %d), member k starting k um further down; full and "
+                    "active are the members' means, sd their spread, se the standard error of the difference\n",
+                    members, first_member, first_member + members - 1);
     bool all_ok = true;
     int ran = 0;
     double wall_full = 0, wall_active = 0;
@@ -257,7 +261,7 @@ int main(int argc, char** argv) {
         for (int mode = 0; mode < 2; ++mode)
             for (int k = 0; k < (mode == 0 && active_only ? 0 : members); ++k) {
                 study.run.active_region = mode == 1;
-                study.run.start_from_uphill_m = start_m + 1e-6 * k;
+                study.run.start_from_uphill_m = start_m + 1e-6 * (first_member + k);
                 RunRecord r = snowdem::solver::run_board(study, board, bed, 0, awake[mode].observer());
                 const std::vector<double> m = metrics_of(r);
                 for (int q = 0; q < kMetricCount; ++q) values[mode][q].push_back(m[q]);
