@@ -127,6 +127,7 @@ void update_active_region(const DemConfig& cfg, DemState& s) {
 }
 
 std::vector<std::uint32_t> awake_rows(const DemState& s) {
+    static_assert(kAsleep == 0, "the OR of awake states is nonzero iff one is not asleep");
     constexpr std::uint32_t kGap = 16;  // rows: a shorter gap is swept rather than split
     const NeighborList& nl = s.neighbors;
     const auto n = static_cast<std::uint32_t>(s.particles.size());
@@ -137,7 +138,6 @@ std::vector<std::uint32_t> awake_rows(const DemState& s) {
     std::vector<std::uint32_t> runs;
     for (std::size_t r = 0; r < candidates.size(); r += 2)
         for (std::uint32_t i = candidates[r]; i < candidates[r + 1]; ++i) {
-            static_assert(kAsleep == 0, "the OR of awake states is nonzero iff one is not asleep");
             std::uint8_t awake = s.awake[i];
             for (std::uint32_t k = nl.row_start[i]; k < nl.row_start[i + 1]; ++k) awake |= s.awake[nl.neighbor[k]];
             if (awake != kAsleep) add_interval(runs, i, i + 1, kGap);

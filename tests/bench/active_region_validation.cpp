@@ -250,7 +250,7 @@ int main(int argc, char** argv) {
     for (const auto& board : study.boards) {
         if (!only.empty() && !only.count(board.name)) continue;
         ++ran;
-        // member 0 of each mode, and the noise run, are kept whole (CSV, path gap)
+        // the first member of each mode, and the noise run, are kept whole (CSV, path gap)
         RunRecord runs[3];  // full, active, full on noise_threads
         AwakeMeter awake[2];
         std::vector<double> values[2][kMetricCount];
@@ -301,7 +301,7 @@ int main(int argc, char** argv) {
         std::printf("  left slope: full %s, active %s\n", left[0] ? "yes" : "no", left[1] ? "yes" : "no");
         std::printf("  (not judged) largest |Y_active(t) - Y_full(t)| over the run: %.5f m", max_path_gap(runs[0], runs[1]));
         if (noise) std::printf("; full on %d vs full: %.5f m", noise_threads, max_path_gap(runs[0], runs[2]));
-        if (members > 1) std::printf(" (member 0 of each)");
+        if (members > 1) std::printf(" (member %d of each)", first_member);
         std::printf("\n");
         all_ok = all_ok && left[0] == left[1];
         if (!csv_dir.empty()) {
