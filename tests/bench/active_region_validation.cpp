@@ -10,6 +10,10 @@
 //   DURATION_S     overrides run.duration_s
 //   --boards       only these boards of the study
 //   --csv DIR      DIR/<board>.csv: t, Y, F_Y, attack and edge angle of both runs
+//                  (the first member of each); with --ensemble also
+//                  DIR/<board>-bins.csv: each 0.1 s bin's members' means of
+//                  both modes (F_Y, Y, attack and edge angle) and the standard
+//                  error of their difference, to see when the modes part
 //   --noise-threads N  also runs full stepping on N threads: the same physics
 //                  with the forces summed in another order, so its difference
 //                  from the first full run is the round-off (chaos) floor that
@@ -185,6 +189,38 @@ void write_csv(const std::string& path, const RunRecord& full, const RunRecord& 
     }
 }
 
+// The averaging bins of every member of both modes: per bin, each mode's
+// mean of F_Y, Y, attack and edge angle, and the difference's standard error.
+void write_bins_csv(const std::string& path, const std::vector<std::vector<snowdem::solver::AverageBin>> (&bins)[2]) {
+    if (bins[0].empty() || bins[1].empty()) return;  // (--active-only: nothing to compare)
+    std::ofstream out(path);
+    out << "t_start_s,t_end_s,F_Y_full_N,F_Y_active_N,F_Y_diff_se_N,y_full_m,y_active_m,y_diff_se_m,"
+           "attack_full_deg,attack_active_deg,attack_diff_se_deg,edge_full_deg,edge_active_deg,edge_diff_se_deg\n";
+    std::size_t n = SIZE_MAX;
+    for (const auto& mode : bins)
+        for (const auto& member : mode) n = std::min(n, member.size());
+    using Get = double (*)(const snowdem::solver::AverageBin&);
+    const Get fields[4] = {[](const snowdem::solver::AverageBin& b) { return b.snow_force_N.y(); },
+                           [](const snowdem::solver::AverageBin& b) { return b.y_m; },
+                           [](const snowdem::solver::AverageBin& b) { return b.attack_angle_rad * kDeg; },
+                           [](const snowdem::solver::AverageBin& b) { return b.edge_angle_rad * kDeg; }};
+    for (std::size_t k = 0; k < n; ++k) {
+        out << bins[0][0][k].t_start_s << ',' << bins[0][0][k].t_end_s;
+        for (const Get get : fields) {
+            double mean[2], var_of_mean[2];
+            for (int mode = 0; mode < 2; ++mode) {
+                std::vector<double> xs;
+                for (const auto& member : bins[mode]) xs.push_back(get(member[k]));
+                const double sd = sd_of(xs);
+                mean[mode] = mean_of(xs);
+                var_of_mean[mode] = sd * sd / xs.size();
+            }
+            out << ',' << mean[0] << ',' << mean[1] << ',' << std::sqrt(var_of_mean[0] + var_of_mean[1]);
+        }
+        out << '\n';
+    }
+}
+
 std::set<std::string> split_names(const std::string& list) {
     std::set<std::string> names;
     std::stringstream in(list);
@@ -254,6 +290,7 @@ int main(int argc, char** argv) {
         RunRecord runs[3];  // full, active, full on noise_threads
         AwakeMeter awake[2];
         std::vector<double> values[2][kMetricCount];
+        std::vector<std::vector<snowdem::solver::AverageBin>> bins[2];  // every member's, for the bins CSV
         double wall[2] = {0, 0};
         bool left[2] = {false, false};
         const int threads = omp_get_max_threads();
@@ -267,6 +304,7 @@ int main(int argc, char** argv) {
                 for (int q = 0; q < kMetricCount; ++q) values[mode][q].push_back(m[q]);
                 wall[mode] += r.summary.wall_s;
                 left[mode] = left[mode] || r.summary.left_slope;
+                bins[mode].push_back(r.averages);
                 if (k == 0) runs[mode] = std::move(r);
             }
         study.run.start_from_uphill_m = start_m;
@@ -307,6 +345,7 @@ int main(int argc, char** argv) {
         if (!csv_dir.empty()) {
             write_csv(csv_dir + "/" + board.name + ".csv", runs[0], runs[1], "active");
             if (noise) write_csv(csv_dir + "/" + board.name + "-noise.csv", runs[0], runs[2], "noise");
+            if (members > 1) write_bins_csv(csv_dir + "/" + board.name + "-bins.csv", bins);
         }
         std::fflush(stdout);
     }
