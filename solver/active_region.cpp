@@ -126,15 +126,20 @@ void update_active_region(const DemConfig& cfg, DemState& s) {
     s.awake_count = count;
 }
 
-std::vector<std::uint32_t> awake_rows(const DemState& s) {
+std::vector<std::uint32_t> awake_rows(const DemState& s, bool same_list) {
     static_assert(kAsleep == 0, "the OR of awake states is nonzero iff one is not asleep");
     constexpr std::uint32_t kGap = 16;  // rows: a shorter gap is swept rather than split
     const NeighborList& nl = s.neighbors;
     const auto n = static_cast<std::uint32_t>(s.particles.size());
     // candidates: rows [i - reach, i] of each awake i (the only rows that can list it)
     std::vector<std::uint32_t> candidates;
+    const bool since_stepped = same_list && !s.active_rows.empty();
     for (std::uint32_t i = 0; i < n; ++i)
-        if (s.awake[i] != kAsleep) add_interval(candidates, i >= nl.reach ? i - nl.reach : 0, i + 1, 0);
+        if (since_stepped ? s.awake[i] == kWaking : s.awake[i] != kAsleep)
+            add_interval(candidates, i >= nl.reach ? i - nl.reach : 0, i + 1, 0);
+    // on the list the stepped rows were found with, a row that holds a particle
+    // awake then, or a pair with one, is among them: only the woken add rows
+    if (since_stepped) candidates = merge_intervals(s.active_rows, candidates);
     std::vector<std::uint32_t> runs;
     for (std::size_t r = 0; r < candidates.size(); r += 2)
         for (std::uint32_t i = candidates[r]; i < candidates[r + 1]; ++i) {

@@ -125,7 +125,7 @@ void update_neighbors(const DemConfig& cfg, DemState& s, bool force, double move
         // with sleeping snow, most rows are where they were: copy those
         const bool keep_still = !force && !s.awake.empty() && cfg.active_region.compact;
         rebuild_neighbor_list(s.particles, cfg.skin_m, s.neighbors, keep_still);
-        set_active_rows(cfg, s);
+        set_active_rows(cfg, s, /*same_list=*/false);
         set_inverse_masses(s);
     }
     if (!s.board) return;
@@ -322,7 +322,7 @@ void step_once(const DemConfig& cfg, DemState& s, bool kick_pending, bool leave_
     check_board(cfg, s);
     if (cfg.active_region.enabled && s.step % cfg.active_region.update_every == 0) {
         update_active_region(cfg, s);
-        set_active_rows(cfg, s);
+        set_active_rows(cfg, s, /*same_list=*/true);
     }
 }
 
@@ -344,7 +344,7 @@ void dem_initialize(const DemConfig& cfg, DemState& s) {
     s.torque_old_Nm.resize(3 * n);
     if (cfg.active_region.enabled) {
         update_active_region(cfg, s);
-        set_active_rows(cfg, s);
+        set_active_rows(cfg, s, /*same_list=*/true);
     }
 }
 

@@ -37,10 +37,10 @@ void split_rows(DemState& s, int threads) {
 
 }  // namespace
 
-void set_active_rows(const DemConfig& cfg, DemState& s) {
+void set_active_rows(const DemConfig& cfg, DemState& s, bool same_list) {
     const auto n = static_cast<std::uint32_t>(s.particles.size());
     if (!s.awake.empty() && cfg.active_region.compact)
-        s.active_rows = awake_rows(s);
+        s.active_rows = awake_rows(s, same_list);
     else
         s.active_rows = {0, n};
     split_rows(s, n >= kParallelMin ? omp_get_max_threads() : 1);

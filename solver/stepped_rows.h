@@ -33,7 +33,8 @@ void for_active_rows(const DemState& s, std::uint32_t begin, std::uint32_t end, 
 }
 
 /// Recomputes the stepped rows (from the awake states and the list) and the
-/// threads' blocks; after every rebuild and every update of who sleeps.
-void set_active_rows(const DemConfig& cfg, DemState& s);
+/// threads' blocks; after every rebuild (`same_list` false) and every update
+/// of who sleeps (true: the list is the one the stepped rows were found with).
+void set_active_rows(const DemConfig& cfg, DemState& s, bool same_list);
 
 }  // namespace snowdem::solver

@@ -1,7 +1,8 @@
 // The active region's compact stepping (only the rows of awake snow, and
 // rebuilds that copy the rows nothing near has moved) against the sweep of
-// every row that skips sleeping pairs: the same motion bit for bit. And the
-// stepped rows hold every pair an awake particle is in.
+// every row that skips sleeping pairs: the same motion bit for bit. The
+// stepped rows hold every pair an awake particle is in, and an update finds
+// the rows a search from scratch finds.
 #include "tests/solver/board_scene.h"
 #include "solver/active_region.h"
 #include "solver/dem_world.h"
@@ -12,6 +13,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace snowdem {
@@ -84,6 +86,24 @@ TEST(ActiveRegion, SteppedRowsHoldEveryPairOfAnAwakeParticle) {
             }
     }
     EXPECT_GT(pairs_with_awake, 100);
+}
+
+// At an update of who sleeps the stepped rows are found from the last ones
+// and the rows that can list a particle woken since: the same rows as a
+// search from every awake particle.
+TEST(ActiveRegion, RowsFoundAtAnUpdateEqualThoseFoundFromScratch) {
+    const solver::DemConfig cfg = config(true);
+    solver::DemState s = board_on_bed(cfg);
+    long updates = 0, woken = 0;
+    for (int k = 0; k < 600; ++k) {
+        solver::dem_step(cfg, s);
+        if (s.step % cfg.active_region.update_every != 0) continue;
+        ++updates;
+        woken += std::count(s.awake.begin(), s.awake.end(), solver::kWaking);
+        ASSERT_EQ(s.active_rows, solver::awake_rows(s, /*same_list=*/false)) << "step " << s.step;
+    }
+    EXPECT_EQ(updates, 60);
+    EXPECT_GT(woken, 100);  // the board wakes snow as it goes
 }
 
 }  // namespace
