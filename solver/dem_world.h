@@ -82,6 +82,12 @@ struct DemState {
     double t_s = 0;
     long step = 0;
     std::vector<std::uint32_t> row_split;        ///< (threads + 1) rows per thread, balanced by stepped pairs; a thread owns its rows' particles
+    /// (threads + 1) the per-particle passes' blocks (predict, kick): equal
+    /// counts of stepped rows. Their work is per particle, not per pair, and a
+    /// bed's pairs are not spread like its particles (a falling bed's top has
+    /// none), so one split cannot balance both. A particle's predict and kick
+    /// do not depend on the thread that does them: the bits are the same.
+    std::vector<std::uint32_t> particle_split;
     /// Rows stepped, as intervals [lo, hi) flattened (lo0, hi0, lo1, hi1, ...),
     /// ascending: every row when nobody sleeps; with sleepers (compact), the rows
     /// of awake particles and of pairs with an awake partner. A particle outside

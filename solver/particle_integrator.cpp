@@ -142,14 +142,14 @@ PredictResult predict_particles(const DemConfig& cfg, DemState& s, bool pending_
     const std::size_t n = s.particles.size();
     const bool have_ref = s.neighbors.reference_position_m.size() == 3 * n;
     const bool sleepers = !s.awake.empty();
-    const int threads = static_cast<int>(s.row_split.size()) - 1;
+    const int threads = static_cast<int>(s.particle_split.size()) - 1;
     double moved2 = 0, speed2 = 0;
-    // each thread predicts the stepped rows of its block of the force pass (the same particles, in cache)
+    // each thread predicts its block of stepped rows (DemState::particle_split)
 #pragma omp parallel num_threads(threads) reduction(max : moved2, speed2)
     {
         const int first = omp_get_thread_num(), stride = omp_get_num_threads();
         for (int t = first; t < threads; t += stride)
-            for_active_rows(s, s.row_split[t], s.row_split[t + 1], [&](std::size_t lo, std::size_t hi) {
+            for_active_rows(s, s.particle_split[t], s.particle_split[t + 1], [&](std::size_t lo, std::size_t hi) {
                 PredictResult r;
                 if (sleepers)
                     r = have_ref ? predict_rows<true, true>(cfg, s, lo, hi, pending_kick)
@@ -169,13 +169,13 @@ double kick_particles(const DemConfig& cfg, DemState& s, std::uint32_t lo, std::
 }
 
 double kick_all_particles(const DemConfig& cfg, DemState& s) {
-    const int threads = static_cast<int>(s.row_split.size()) - 1;
+    const int threads = static_cast<int>(s.particle_split.size()) - 1;
     double worst2 = 0;
 #pragma omp parallel num_threads(threads) reduction(max : worst2)
     {
         const int first = omp_get_thread_num(), stride = omp_get_num_threads();
         for (int t = first; t < threads; t += stride)
-            for_active_rows(s, s.row_split[t], s.row_split[t + 1], [&](std::uint32_t lo, std::uint32_t hi) {
+            for_active_rows(s, s.particle_split[t], s.particle_split[t + 1], [&](std::uint32_t lo, std::uint32_t hi) {
                 worst2 = std::max(worst2, kick_particles(cfg, s, lo, hi));
             });
     }

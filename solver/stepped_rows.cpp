@@ -35,6 +35,27 @@ void split_rows(DemState& s, int threads) {
     }
 }
 
+// Splits the stepped rows into contiguous per-thread blocks of about equal
+// row counts (DemState::particle_split).
+void split_particles(DemState& s, int threads) {
+    const auto& runs = s.active_rows;
+    s.particle_split.assign(threads + 1, static_cast<std::uint32_t>(s.particles.size()));
+    s.particle_split[0] = 0;
+    std::size_t total = 0;
+    for (std::size_t r = 0; r < runs.size(); r += 2) total += runs[r + 1] - runs[r];
+    std::size_t done = 0;  // rows in the intervals before r
+    std::size_t r = 0;
+    for (int t = 1; t < threads; ++t) {
+        const std::size_t target = total * t / threads;
+        while (r < runs.size() && done + (runs[r + 1] - runs[r]) <= target) {
+            done += runs[r + 1] - runs[r];
+            r += 2;
+        }
+        if (r == runs.size()) break;
+        s.particle_split[t] = static_cast<std::uint32_t>(runs[r] + (target - done));
+    }
+}
+
 }  // namespace
 
 void set_active_rows(const DemConfig& cfg, DemState& s, bool same_list) {
@@ -43,7 +64,9 @@ void set_active_rows(const DemConfig& cfg, DemState& s, bool same_list) {
         s.active_rows = awake_rows(s, same_list);
     else
         s.active_rows = {0, n};
-    split_rows(s, n >= kParallelMin ? omp_get_max_threads() : 1);
+    const int threads = n >= kParallelMin ? omp_get_max_threads() : 1;
+    split_rows(s, threads);
+    split_particles(s, threads);
 }
 
 }  // namespace snowdem::solver

@@ -1,8 +1,10 @@
 #pragma once
 // The rows a step visits (DemState::active_rows) and how they are shared
-// between threads (DemState::row_split): every row with full stepping, only
-// the rows of awake snow while some sleeps. A thread owns a contiguous block
-// of rows and their particles; blocks are balanced by the pairs they step.
+// between threads: every row with full stepping, only the rows of awake snow
+// while some sleeps. In the force pass a thread owns a contiguous block of
+// rows and their particles, balanced by the pairs they step
+// (DemState::row_split); the per-particle passes split the same rows into
+// blocks of equal row counts (DemState::particle_split).
 #include "dem_world.h"
 
 #include <algorithm>
