@@ -223,10 +223,10 @@ void collect_forces(DemState& s, int t, std::uint32_t lo, std::uint32_t hi) {
 // per-thread buffers (memory, and a pass over them, saved).
 // Returns the largest squared speed of an integrated particle (for the check).
 double forces_and_kick(const DemConfig& cfg, DemState& s, bool kick) {
-    const int threads = static_cast<int>(s.row_split.size()) - 1;
+    const int threads = static_cast<int>(s.row_split.size()) - 1;  // blocks
     s.boundary.resize(threads);
     double worst2 = 0;
-#pragma omp parallel num_threads(threads) reduction(max : worst2)
+#pragma omp parallel num_threads(std::min(threads, omp_get_max_threads())) reduction(max : worst2)
     {
         // one block a thread; a team smaller than asked for takes several
         const int first = omp_get_thread_num(), stride = omp_get_num_threads();

@@ -40,6 +40,11 @@ struct DemConfig {
     double speed_limit_m_s = 30;      ///< faster is a numerical failure (m/s)
     double lost_below_z_m = -0.3;     ///< particles below this have left the slope (m)
     double background_damping_per_s = 0;  ///< v, omega decay as exp(-c t); settling only (1/s)
+    /// Blocks of rows the force pass is split into (DemState::row_split); 0:
+    /// one a thread. The split fixes the order in which a particle's forces
+    /// are summed, so a fixed count gives the same bits on any thread count
+    /// (the bed build: kBedForceBlocks); threads beyond it idle in that pass.
+    int force_blocks = 0;
     ActiveRegionParams active_region;     ///< sleeping of resting snow far from the board
 };
 

@@ -204,12 +204,12 @@ std::string bed_key(const SnowParams& snow, const BedParams& bed, std::uint64_t 
     char text[1024];
     std::snprintf(text, sizeof text,
                   "snowbed v%u|d=%.17g|s=%.17g|rho=%.17g|kn=%.17g|kt=%.17g|e=%.17g|mu=%.17g|mur=%.17g|"
-                  "theta=%.17g|L=%.17g|W=%.17g|layers=%d|settle=%.17g,%.17g|seed=%llu",
+                  "theta=%.17g|L=%.17g|W=%.17g|layers=%d|settle=%.17g,%.17g|seed=%llu|blocks=%d",
                   kBedFormatVersion, snow.particle_diameter_m, snow.diameter_spread, snow.density_kg_m3,
                   snow.normal_stiffness_N_m, snow.tangential_stiffness_ratio, snow.restitution,
                   snow.friction_particle, snow.rolling_friction, bed.slope_angle_rad,
                   bed.length_m, bed.width_m, bed.layers, bed.settle_max_time_s, bed.settle_kinetic_energy_J,
-                  static_cast<unsigned long long>(seed));
+                  static_cast<unsigned long long>(seed), kBedForceBlocks);
     // FNV-1a, 64 bit
     std::uint64_t h = 1469598103934665603ull;
     for (const char* c = text; *c; ++c) h = (h ^ static_cast<unsigned char>(*c)) * 1099511628211ull;
@@ -232,6 +232,7 @@ SnowBed build_bed(const SnowParams& snow, const BedParams& bed_params, std::uint
     cfg.gravity_m_s2 = 9.81 * Eigen::Vector3d(std::sin(theta), 0, -std::cos(theta));
     cfg.dt_s = shortest_contact_time(snow) / 20;
     cfg.skin_m = 0.1 * snow.particle_diameter_m;
+    cfg.force_blocks = kBedForceBlocks;
 
     DemState s;
     s.particles = deposit(snow, bed_params, seed);

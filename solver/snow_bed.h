@@ -15,6 +15,12 @@ namespace snowdem::solver {
 /// Version of the checkpoint format; part of every bed key.
 inline constexpr std::uint32_t kBedFormatVersion = 1;
 
+/// Blocks of the settling's force pass (DemConfig::force_blocks), whatever
+/// the thread count: a bed key then names one bed, bit for bit, on every
+/// machine (one thread takes both blocks; threads beyond two idle in that
+/// pass). Two: the beds built before it was fixed were built on two cores.
+inline constexpr int kBedForceBlocks = 2;
+
 /// One touching pair and its tangential spring, kept in the checkpoint.
 struct ContactRecord {
     std::uint32_t i = 0, j = 0;   ///< particle indices, i < j

@@ -64,9 +64,9 @@ void set_active_rows(const DemConfig& cfg, DemState& s, bool same_list) {
         s.active_rows = awake_rows(s, same_list);
     else
         s.active_rows = {0, n};
-    const int threads = n >= kParallelMin ? omp_get_max_threads() : 1;
-    split_rows(s, threads);
-    split_particles(s, threads);
+    const bool parallel = n >= kParallelMin;
+    split_rows(s, !parallel ? 1 : cfg.force_blocks > 0 ? cfg.force_blocks : omp_get_max_threads());
+    split_particles(s, parallel ? omp_get_max_threads() : 1);
 }
 
 }  // namespace snowdem::solver

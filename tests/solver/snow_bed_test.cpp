@@ -1,8 +1,11 @@
 #include "solver/dem_world.h"
 #include "solver/snow_bed.h"
+#include "solver/stepped_rows.h"
 #include "solver/time_step.h"
 
 #include <gtest/gtest.h>
+
+#include <omp.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -115,6 +118,33 @@ TEST(SnowBed, KeyDependsOnEverythingButBoardFriction) {
     auto s3 = s;
     s3.friction_board = 0.2;
     EXPECT_EQ(k, solver::bed_key(s3, b, 1));
+}
+
+// A bed key names one bed on every machine: the settling's force pass is
+// split into kBedForceBlocks blocks whatever the thread count.
+TEST(SnowBed, ThreadCountDoesNotChangeTheBed) {
+    solver::BedParams b = small_bed();
+    b.length_m = 1.2;  // above kParallelMin particles, so the steps run in blocks
+    b.width_m = 0.6;
+    b.settle_max_time_s = 0.15;
+    const int before = omp_get_max_threads();
+    std::vector<solver::SnowBed> beds;
+    for (int threads : {1, 2, 3}) {
+        omp_set_num_threads(threads);
+        beds.push_back(solver::build_bed(soft_snow(), b, 4));
+    }
+    omp_set_num_threads(before);
+    ASSERT_GT(beds[0].particles.size(), solver::kParallelMin);
+    for (std::size_t k = 1; k < beds.size(); ++k) {
+        EXPECT_EQ(beds[k].particles.position_m, beds[0].particles.position_m) << k + 1 << " threads";
+        EXPECT_EQ(beds[k].particles.flag, beds[0].particles.flag) << k + 1 << " threads";
+        ASSERT_EQ(beds[k].contacts.size(), beds[0].contacts.size()) << k + 1 << " threads";
+        for (std::size_t c = 0; c < beds[0].contacts.size(); ++c) {
+            const auto &x = beds[k].contacts[c], &y = beds[0].contacts[c];
+            ASSERT_TRUE(x.i == y.i && x.j == y.j && std::equal(x.spring_m, x.spring_m + 3, y.spring_m))
+                << k + 1 << " threads, contact " << c;
+        }
+    }
 }
 
 TEST(SnowBed, SameSeedGivesTheSameBed) {
