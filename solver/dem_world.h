@@ -86,7 +86,9 @@ struct DemState {
     std::optional<BoardBody> board;
     double t_s = 0;
     long step = 0;
-    std::vector<std::uint32_t> row_split;        ///< (threads + 1) rows per thread, balanced by stepped pairs; a thread owns its rows' particles
+    /// (blocks + 1) the force pass's blocks of rows, balanced by stepped pairs:
+    /// one a thread, or DemConfig::force_blocks; a block's thread owns its rows' particles
+    std::vector<std::uint32_t> row_split;
     /// (threads + 1) the per-particle passes' blocks (predict, kick): equal
     /// counts of stepped rows. Their work is per particle, not per pair, and a
     /// bed's pairs are not spread like its particles (a falling bed's top has
