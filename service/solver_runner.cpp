@@ -11,6 +11,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -74,6 +75,22 @@ private:
     std::filesystem::path path_;
 };
 
+// Raises this thread's OpenMP threads to at least `want` (at most the
+// machine's cores) for its lifetime, then puts the count back.
+class BedThreads {
+public:
+    explicit BedThreads(int want) : before_(omp_get_max_threads()) {
+        const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+        omp_set_num_threads(std::max(before_, std::min(want, cores)));
+    }
+    ~BedThreads() { omp_set_num_threads(before_); }
+    BedThreads(const BedThreads&) = delete;
+    BedThreads& operator=(const BedThreads&) = delete;
+
+private:
+    int before_;
+};
+
 }  // namespace
 
 JobRunner make_solver_runner(const std::string& bed_cache_dir, int threads, double frame_interval_s) {
@@ -99,6 +116,10 @@ JobRunner make_solver_runner(const std::string& bed_cache_dir, int threads, doub
         {
             // One builder per key across processes; the others then load its checkpoint.
             FileLock lock(cache.path_for(key) + ".lock", control, "waiting for bed " + key.substr(0, 12));
+            // A bed is the same on any thread count (solver::kBedForceBlocks), so it
+            // is settled on that many threads even by a one-thread worker: a study's
+            // other runs wait for this bed meanwhile, their cores idle.
+            const BedThreads bed_threads(solver::kBedForceBlocks);
             bed = cache.get(study.snow, study.bed, seed, bed_observer);
         }
         solver::Observer run_observer;
