@@ -31,10 +31,17 @@ std::vector<std::uint32_t> split_stepped_rows(const DemState& s, int blocks, Wei
         }
         if (r == runs.size()) break;
         // the first row of interval r whose weight before it reaches the target
+        // (a binary search: the weight does not decrease)
         const double want = double(weight_before(runs[r])) + (target - done);
-        std::uint32_t i = runs[r];
-        while (i < runs[r + 1] && double(weight_before(i)) < want) ++i;
-        split[t] = i;
+        std::uint32_t lo = runs[r], hi = runs[r + 1];
+        while (lo < hi) {
+            const std::uint32_t mid = lo + (hi - lo) / 2;
+            if (double(weight_before(mid)) < want)
+                lo = mid + 1;
+            else
+                hi = mid;
+        }
+        split[t] = lo;
     }
     return split;
 }
