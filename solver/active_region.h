@@ -18,7 +18,10 @@ enum AwakeState : std::uint8_t {
 };
 
 /// Recomputes who sleeps from the board's position and the particles'
-/// speeds; particles that fall asleep stop (v = omega = 0).
+/// speeds; particles that fall asleep stop (v = omega = 0). The seeds wake
+/// their neighbours two hops out along the neighbour list, which holds every
+/// pair within a skin: so with sleepers the skin also sets how far the waking
+/// reaches, and a wider skin gives (slightly) different results.
 void update_active_region(const DemConfig& cfg, DemState& s);
 
 /// The rows the step must visit while some snow sleeps: those of awake (or

@@ -29,7 +29,7 @@ const solver::SnowBed& bed() {
     return b;
 }
 
-std::vector<double> positions_after(int threads, int steps) {
+std::vector<double> positions_after(int threads, int steps, double skin_m = 0.002, long* builds = nullptr) {
     const int before = omp_get_max_threads();
     omp_set_num_threads(threads);
     const auto& b = bed();
@@ -38,7 +38,7 @@ std::vector<double> positions_after(int threads, int steps) {
     cfg.board = solver::board_contact_params(b.snow);
     cfg.gravity_m_s2 = Eigen::Vector3d(1.7, 0, -9.6);
     cfg.dt_s = solver::shortest_contact_time(b.snow) / 20;
-    cfg.skin_m = 0.002;
+    cfg.skin_m = skin_m;
     solver::DemState s;
     s.particles = b.particles;
     // kick every particle so that contacts slide and rebuilds happen
@@ -49,6 +49,7 @@ std::vector<double> positions_after(int threads, int steps) {
     for (int k = 0; k < steps; ++k) solver::dem_step(cfg, s);
     omp_set_num_threads(before);
     EXPECT_GT(s.neighbors.builds, 1);
+    if (builds) *builds = s.neighbors.builds;
     return s.particles.position_m;
 }
 
@@ -66,6 +67,18 @@ TEST(Determinism, OneAndTwoThreadsAgreeToRoundOff) {
     double worst = 0;
     for (std::size_t k = 0; k < a.size(); ++k) worst = std::max(worst, std::abs(a[k] - b[k]));
     EXPECT_LT(worst, 1e-9);  // chaos amplifies round-off, but not in 100 steps
+}
+
+// The skin sets when the list is rebuilt and how many pairs it holds, never
+// the order in which a particle's touching pairs are summed: on one thread
+// (one block of rows) it is a pure performance setting. (With sleepers it is
+// not: the active region's hops follow the list.)
+TEST(Determinism, SkinChangesNoBitOnOneThread) {
+    long builds_a = 0, builds_b = 0;
+    const auto a = positions_after(1, 150, 0.001, &builds_a);
+    const auto b = positions_after(1, 150, 0.003, &builds_b);
+    EXPECT_GT(builds_a, builds_b);  // other lists at other times
+    EXPECT_EQ(a, b);
 }
 
 }  // namespace
