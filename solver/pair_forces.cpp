@@ -279,14 +279,20 @@ void scatter_pairs(DemState& s, std::uint32_t own_end, std::uint32_t m, const Pa
     float* __restrict spring = s.neighbors.spring_m.data();
     for (std::uint32_t e = 0; e < m; ++e) {
         const std::size_t i = b.i[e], j = b.j[e], k = b.k[e];
-        spring[3 * k] = static_cast<float>(b.s0[e]), spring[3 * k + 1] = static_cast<float>(b.s1[e]);
-        spring[3 * k + 2] = static_cast<float>(b.s2[e]);
+        // each particle's three components through one pointer: one address
+        // computation a particle, not one a component
+        float* sk = spring + 3 * k;
+        sk[0] = static_cast<float>(b.s0[e]), sk[1] = static_cast<float>(b.s1[e]), sk[2] = static_cast<float>(b.s2[e]);
         const double f0 = b.f0[e], f1 = b.f1[e], f2 = b.f2[e];
-        f[3 * i] += f0, f[3 * i + 1] += f1, f[3 * i + 2] += f2;
-        tq[3 * i] += b.ti0[e], tq[3 * i + 1] += b.ti1[e], tq[3 * i + 2] += b.ti2[e];
+        double* fi = f + 3 * i;
+        double* ti = tq + 3 * i;
+        fi[0] += f0, fi[1] += f1, fi[2] += f2;
+        ti[0] += b.ti0[e], ti[1] += b.ti1[e], ti[2] += b.ti2[e];
         if (j < own_end) [[likely]] {
-            f[3 * j] -= f0, f[3 * j + 1] -= f1, f[3 * j + 2] -= f2;
-            tq[3 * j] += b.tj0[e], tq[3 * j + 1] += b.tj1[e], tq[3 * j + 2] += b.tj2[e];
+            double* fj = f + 3 * j;
+            double* tj = tq + 3 * j;
+            fj[0] -= f0, fj[1] -= f1, fj[2] -= f2;
+            tj[0] += b.tj0[e], tj[1] += b.tj1[e], tj[2] += b.tj2[e];
         } else {
             leave_for_owner(out, static_cast<std::uint32_t>(j), -f0, -f1, -f2, b.tj0[e], b.tj1[e], b.tj2[e]);
         }

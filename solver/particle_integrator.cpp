@@ -39,17 +39,26 @@ template <bool kSleepers>
         if (awake[i] == kWaking) awake[i] = kAwake;  // at rest, its forces complete from here on
     }
     double v2 = 0;
+    // the particle's three components through pointers: one address
+    // computation a particle, not one a component
+    const std::size_t o = 3 * i;
+    const double* fn = f_new + o;
+    const double* tn = t_new + o;
+    const double* fo = f_old + o;
+    const double* to = t_old + o;
+    double* vi = v + o;
+    double* wi = w + o;
 #pragma GCC unroll 3
-    for (std::size_t k = 3 * i; k < 3 * i + 3; ++k) {
-        double vk = v[k] + c.half_dt_s * (f_new[k] - f_old[k]) * inv_m;
-        double wk = w[k] + c.half_dt_s * (t_new[k] - t_old[k]) * inv_i;
+    for (int k = 0; k < 3; ++k) {
+        double vk = vi[k] + c.half_dt_s * (fn[k] - fo[k]) * inv_m;
+        double wk = wi[k] + c.half_dt_s * (tn[k] - to[k]) * inv_i;
         if (c.damp) {
             vk *= c.decay;
             wk *= c.decay;
         }
-        v[k] = integrate ? vk : v[k];
-        w[k] = integrate ? wk : w[k];
-        v2 += v[k] * v[k];
+        vi[k] = integrate ? vk : vi[k];
+        wi[k] = integrate ? wk : wi[k];
+        v2 += vi[k] * vi[k];
     }
     return !integrate ? 0.0 : v2 == v2 ? v2 : std::numeric_limits<double>::infinity();
 }
@@ -87,21 +96,30 @@ PredictResult predict_rows(const DemConfig& cfg, DemState& s, std::size_t lo, st
                 std::max(speed2, kick_one<kSleepers>(c, i, mobile, inv_m, inv_i, f_old, t_old, f, tq, awake, v, w));
         const bool integrate = mobile && (!kSleepers || awake[i] == kAwake);
         double d2 = 0;
+        const std::size_t o = 3 * i;  // (pointers to the components, as in the kick)
+        const double* fo = f_old + o;
+        const double* to = t_old + o;
+        const double* ri = ref + o;
+        double* xi = x + o;
+        double* vi = v + o;
+        double* wi = w + o;
 #pragma GCC unroll 3
-        for (std::size_t k = 3 * i; k < 3 * i + 3; ++k) {
-            const double a = f_old[k] * inv_m;
-            const double xk = x[k] + (v[k] + 0.5 * a * dt) * dt;
-            const double vk = v[k] + a * dt, wk = w[k] + t_old[k] * inv_i * dt;
-            x[k] = integrate ? xk : x[k];
-            v[k] = integrate ? vk : v[k];
-            w[k] = integrate ? wk : w[k];
-            if constexpr (kRef) d2 += (x[k] - ref[k]) * (x[k] - ref[k]);
+        for (int k = 0; k < 3; ++k) {
+            const double a = fo[k] * inv_m;
+            const double xk = xi[k] + (vi[k] + 0.5 * a * dt) * dt;
+            const double vk = vi[k] + a * dt, wk = wi[k] + to[k] * inv_i * dt;
+            xi[k] = integrate ? xk : xi[k];
+            vi[k] = integrate ? vk : vi[k];
+            wi[k] = integrate ? wk : wi[k];
+            if constexpr (kRef) d2 += (xi[k] - ri[k]) * (xi[k] - ri[k]);
         }
         moved2 = std::max(moved2, integrate ? d2 : 0.0);
-        f[3 * i] = mobile ? mass[i] * g0 : 0.0;
-        f[3 * i + 1] = mobile ? mass[i] * g1 : 0.0;
-        f[3 * i + 2] = mobile ? mass[i] * g2 : 0.0;
-        tq[3 * i] = tq[3 * i + 1] = tq[3 * i + 2] = 0.0;
+        double* fi = f + o;
+        double* ti = tq + o;
+        fi[0] = mobile ? mass[i] * g0 : 0.0;
+        fi[1] = mobile ? mass[i] * g1 : 0.0;
+        fi[2] = mobile ? mass[i] * g2 : 0.0;
+        ti[0] = ti[1] = ti[2] = 0.0;
     }
     return {moved2, speed2};
 }
