@@ -99,7 +99,6 @@ PredictResult predict_rows(const DemConfig& cfg, DemState& s, std::size_t lo, st
         const std::size_t o = 3 * i;  // (pointers to the components, as in the kick)
         const double* fo = f_old + o;
         const double* to = t_old + o;
-        const double* ri = ref + o;
         double* xi = x + o;
         double* vi = v + o;
         double* wi = w + o;
@@ -111,7 +110,7 @@ PredictResult predict_rows(const DemConfig& cfg, DemState& s, std::size_t lo, st
             xi[k] = integrate ? xk : xi[k];
             vi[k] = integrate ? vk : vi[k];
             wi[k] = integrate ? wk : wi[k];
-            if constexpr (kRef) d2 += (xi[k] - ri[k]) * (xi[k] - ri[k]);
+            if constexpr (kRef) d2 += (xi[k] - ref[o + k]) * (xi[k] - ref[o + k]);  // (ref is empty without)
         }
         moved2 = std::max(moved2, integrate ? d2 : 0.0);
         double* fi = f + o;
