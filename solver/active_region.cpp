@@ -1,5 +1,7 @@
 #include "active_region.h"
 
+#include "board_box.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -11,19 +13,17 @@ namespace {
 
 // Marks mobile particles inside the board's body-frame box grown by `margin`.
 void mark_near_board(const BoardBody& b, const Particles& p, double margin_m, std::vector<std::uint8_t>& active) {
-    const auto& d = b.shape.design();
-    const Eigen::Matrix3d rt = b.state.attitude.conjugate().toRotationMatrix();
+    const BoardBox box(b.shape, b.state, p.largest_radius_m() + margin_m);
     const std::size_t n = p.size();
+    // plain pointers: a byte store may alias anything, so through the vectors
+    // every iteration would load their data pointers again
+    const double* x = p.position_m.data();
+    const double* radius = p.radius_m.data();
+    const std::uint8_t* flag = p.flag.data();
+    std::uint8_t* marked = active.data();
 #pragma omp parallel for schedule(static) if (n >= 4096)
-    for (std::size_t i = 0; i < n; ++i) {
-        if (p.flag[i] != kMobile) continue;
-        const Eigen::Vector3d rel =
-            rt * (Eigen::Map<const Eigen::Vector3d>(&p.position_m[3 * i]) - b.state.position_m);
-        const double reach = p.radius_m[i] + margin_m;
-        if (std::abs(rel.x()) > d.length_m / 2 + reach || std::abs(rel.y()) > d.width_m / 2 + reach) continue;
-        if (rel.z() < -d.thickness_m / 2 - reach || rel.z() > d.thickness_m / 2 + d.kick_height_m + reach) continue;
-        active[i] = 1;
-    }
+    for (std::size_t i = 0; i < n; ++i)
+        if (flag[i] == kMobile && box.contains(x + 3 * i, radius[i] + margin_m)) marked[i] = 1;
 }
 
 // Appends [lo, hi) to ascending intervals, merging it with the last one
@@ -55,8 +55,9 @@ std::vector<std::uint32_t> rows_listing_new(const DemState& s, const std::vector
     const std::uint32_t n = static_cast<std::uint32_t>(active.size());
     const std::uint32_t reach = s.neighbors.reach;
     std::vector<std::uint32_t> runs;
+    const std::uint8_t* awake = s.awake.data();
     for (std::uint32_t i = 0; i < n; ++i)
-        if (active[i] && s.awake[i] == kAsleep) add_interval(runs, i >= reach ? i - reach : 0, i + 1, 0);
+        if (active[i] && awake[i] == kAsleep) add_interval(runs, i >= reach ? i - reach : 0, i + 1, 0);
     return runs;
 }
 
@@ -82,7 +83,9 @@ void dilate(const DemState& s, std::vector<std::uint8_t>& active) {
             grown[i] |= any_marked;
         }
     const std::size_t n = p.size();
-    for (std::size_t i = 0; i < n; ++i) active[i] = grown[i] && p.flag[i] == kMobile;
+    const std::uint8_t* flag = p.flag.data();
+    std::uint8_t* marked = active.data();
+    for (std::size_t i = 0; i < n; ++i) marked[i] = grown[i] && flag[i] == kMobile;
 }
 
 }  // namespace
@@ -97,15 +100,22 @@ void update_active_region(const DemConfig& cfg, DemState& s) {
     std::vector<std::uint8_t> active(n, 0);
     if (s.board) mark_near_board(*s.board, p, ar.board_margin_m, active);
     const double wake2 = ar.wake_speed_m_s * ar.wake_speed_m_s;
+    // (plain pointers, as in mark_near_board)
+    double* vel = p.velocity_m_s.data();
+    double* spin = p.angular_velocity_rad_s.data();
+    const double* radius = p.radius_m.data();
+    const std::uint8_t* flag = p.flag.data();
+    std::uint8_t* awake = s.awake.data();
+    std::uint8_t* marked = active.data();
 #pragma omp parallel for schedule(static) if (n >= 4096)
     for (std::size_t i = 0; i < n; ++i) {
-        if (p.flag[i] != kMobile || s.awake[i] == kAsleep) continue;
-        const double* v = &p.velocity_m_s[3 * i];
-        const double* w = &p.angular_velocity_rad_s[3 * i];
-        const double r2 = p.radius_m[i] * p.radius_m[i];
+        if (flag[i] != kMobile || awake[i] == kAsleep) continue;
+        const double* v = vel + 3 * i;
+        const double* w = spin + 3 * i;
+        const double r2 = radius[i] * radius[i];
         const double v2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
         const double w2 = (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]) * r2;
-        if (v2 > wake2 || w2 > wake2) active[i] = 1;
+        if (v2 > wake2 || w2 > wake2) marked[i] = 1;
     }
     // awake: the seeds and two neighbour hops around them, so a push reaches
     // awake snow before the next update
@@ -113,15 +123,15 @@ void update_active_region(const DemConfig& cfg, DemState& s) {
     dilate(s, active);
     long count = 0;
     for (std::size_t i = 0; i < n; ++i) {
-        if (!active[i]) {
-            if (s.awake[i] != kAsleep)
-                for (int d = 0; d < 3; ++d) p.velocity_m_s[3 * i + d] = p.angular_velocity_rad_s[3 * i + d] = 0;
-            s.awake[i] = kAsleep;
+        if (!marked[i]) {
+            if (awake[i] != kAsleep)
+                for (int d = 0; d < 3; ++d) vel[3 * i + d] = spin[3 * i + d] = 0;
+            awake[i] = kAsleep;
             continue;
         }
         ++count;
         // on the first update every particle is awake and integrated already
-        if (s.awake[i] == kAsleep) s.awake[i] = first ? kAwake : kWaking;
+        if (awake[i] == kAsleep) awake[i] = first ? kAwake : kWaking;
     }
     s.awake_count = count;
 }

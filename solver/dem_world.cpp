@@ -1,6 +1,7 @@
 #include "dem_world.h"
 
 #include "active_region.h"
+#include "board_box.h"
 #include "errors.h"
 #include "pair_forces.h"
 #include "particle_integrator.h"
@@ -77,16 +78,11 @@ void mark_lost(const DemConfig& cfg, Particles& p) {
 void refresh_board_candidates(const DemConfig& cfg, DemState& s, double particles_moved_m) {
     BoardBody& b = *s.board;
     const Particles& p = s.particles;
-    const auto& d = b.shape.design();
     std::vector<std::uint32_t> next;
-    const Eigen::Matrix3d rt = b.state.attitude.conjugate().toRotationMatrix();
+    const BoardBox box(b.shape, b.state, p.largest_radius_m() + 2 * cfg.skin_m);
     for (std::uint32_t i = 0; i < p.size(); ++i) {
         if (p.flag[i] == kLost) continue;
-        const Vector3d rel = rt * (V3CMap(&p.position_m[3 * i]) - b.state.position_m);
-        const double reach = p.radius_m[i] + 2 * cfg.skin_m;
-        if (std::abs(rel.x()) > d.length_m / 2 + reach || std::abs(rel.y()) > d.width_m / 2 + reach) continue;
-        if (rel.z() < -d.thickness_m / 2 - reach || rel.z() > d.thickness_m / 2 + d.kick_height_m + reach) continue;
-        next.push_back(i);
+        if (box.contains(&p.position_m[3 * i], p.radius_m[i] + 2 * cfg.skin_m)) next.push_back(i);
     }
     // hand springs over (both lists ascending)
     std::vector<double> spring(3 * next.size(), 0.0);

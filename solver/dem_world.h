@@ -98,7 +98,10 @@ struct DemState {
     /// Rows stepped, as intervals [lo, hi) flattened (lo0, hi0, lo1, hi1, ...),
     /// ascending: every row when nobody sleeps; with sleepers (compact), the rows
     /// of awake particles and of pairs with an awake partner. A particle outside
-    /// them is asleep with no awake neighbour: its force arrays are stale.
+    /// them is asleep with no awake neighbour. The force arrays of every
+    /// asleep particle are stale (the predict skips it; pairs with an awake
+    /// partner still add to them): they are set again in the predict after it
+    /// wakes, before its forces are first used.
     std::vector<std::uint32_t> active_rows;
     std::vector<std::vector<BoundaryForce>> boundary;  ///< (threads) per thread: its forces on particles of later threads
     std::vector<double> force_old_N, torque_old_Nm;  ///< (n x 3) forces of the previous step

@@ -88,6 +88,12 @@ PredictResult predict_rows(const DemConfig& cfg, DemState& s, std::size_t lo, st
     double* __restrict tq = p.torque_Nm.data();
     double moved2 = 0, speed2 = 0;
     for (std::size_t i = lo; i < hi; ++i) {
+        // a sleeper is neither kicked nor moved, and its forces are not read
+        // until it wakes (kWaking is predicted like the awake): skipped. In a
+        // stepped block, sleepers come in runs (rows before the awake ones that
+        // list them), so this branch is seldom mispredicted.
+        if constexpr (kSleepers)
+            if (awake[i] == kAsleep) continue;
         const bool mobile = flag[i] == kMobile;
         const double inv_m = inv_mass[i];
         const double inv_i = inv_m / (0.4 * rad[i] * rad[i]);
@@ -145,6 +151,8 @@ double kick_rows(const DemConfig& cfg, DemState& s, std::uint32_t lo, std::uint3
     double* __restrict w = p.angular_velocity_rad_s.data();
     double worst2 = 0;
     for (std::size_t i = lo; i < hi; ++i) {
+        if constexpr (kSleepers)
+            if (awake[i] == kAsleep) continue;  // (as in the predict)
         const double inv_m = inv_mass[i];
         const double inv_i = inv_m / (0.4 * rad[i] * rad[i]);
         worst2 = std::max(worst2, kick_one<kSleepers>(c, i, flag[i] == kMobile, inv_m, inv_i, fp, tp, f_old, t_old,

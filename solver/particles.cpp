@@ -39,6 +39,10 @@ std::size_t Particles::count(ParticleFlag f) const {
     return static_cast<std::size_t>(std::count(flag.begin(), flag.end(), static_cast<std::uint8_t>(f)));
 }
 
+double Particles::largest_radius_m() const {
+    return radius_m.empty() ? 0.0 : *std::max_element(radius_m.begin(), radius_m.end());
+}
+
 namespace {
 
 template <class T>
