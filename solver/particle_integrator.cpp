@@ -88,10 +88,11 @@ PredictResult predict_rows(const DemConfig& cfg, DemState& s, std::size_t lo, st
     double* __restrict tq = p.torque_Nm.data();
     double moved2 = 0, speed2 = 0;
     for (std::size_t i = lo; i < hi; ++i) {
-        // a sleeper is neither kicked nor moved, and its forces are not read
-        // until it wakes (kWaking is predicted like the awake): skipped. In a
-        // stepped block, sleepers come in runs (rows before the awake ones that
-        // list them), so this branch is seldom mispredicted.
+        // a sleeper is neither kicked nor moved, and nothing reads its forces:
+        // skipped. A waking one (kWaking) is not: its forces are reset here,
+        // before the force pass that first counts them. In a stepped block
+        // sleepers come in runs (rows before the awake ones that list them),
+        // so this branch is seldom mispredicted.
         if constexpr (kSleepers)
             if (awake[i] == kAsleep) continue;
         const bool mobile = flag[i] == kMobile;
