@@ -73,13 +73,6 @@ CellGrid make_grid(const Particles& p, double cell_m) {
     return g;
 }
 
-double max_radius(const Particles& p) {
-    double r = 0;
-    for (std::size_t i = 0; i < p.size(); ++i)
-        if (p.flag[i] != kLost) r = std::max(r, p.radius_m[i]);
-    return r;
-}
-
 struct Row {
     std::size_t begin = 0, end = 0;         // the thread's block of particles
     std::vector<std::uint32_t> neighbor;    // the searched rows' neighbours, in order
@@ -168,7 +161,7 @@ void rebuild_neighbor_list(const Particles& p, double skin_m, NeighborList& list
         old = std::move(list);
     else
         old = touching_part(list, n);
-    const double cell_m = 2.0 * max_radius(p) + skin_m;
+    const double cell_m = 2.0 * p.largest_radius_m() + skin_m;
     auto grid = std::make_unique<CellGrid>(make_grid(p, cell_m > 0 ? cell_m : 1.0));
     const std::vector<std::uint8_t> search = partial ? rows_to_search(p, old, *grid) : std::vector<std::uint8_t>();
 

@@ -40,7 +40,10 @@ std::size_t Particles::count(ParticleFlag f) const {
 }
 
 double Particles::largest_radius_m() const {
-    return radius_m.empty() ? 0.0 : *std::max_element(radius_m.begin(), radius_m.end());
+    double r = 0;
+    for (std::size_t i = 0; i < size(); ++i)
+        if (flag[i] != kLost) r = std::max(r, radius_m[i]);
+    return r;
 }
 
 namespace {

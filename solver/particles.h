@@ -36,7 +36,7 @@ struct Particles {
     /// Appends one particle at rest.
     void add(double x, double y, double z, double radius, double mass, ParticleFlag f);
     std::size_t count(ParticleFlag f) const;
-    /// Largest radius of any particle, lost ones included (m); 0 for none.
+    /// Largest radius of the particles not lost (m); 0 for none.
     double largest_radius_m() const;
     /// Reorders every array by `order` (new index k takes old index order[k]);
     /// indices left out of `order` are dropped.
