@@ -20,7 +20,11 @@ trap 'rm -rf "$work"' EXIT
 cache="${SNOWDEM_BED_CACHE:-$root/bed-cache}"
 
 rate_snowdem() {  # threads
-  "$snowdem" bench --particles "$particles" --steps "$steps" --threads "$1" --bed-cache "$cache" \
+  # libgomp's default wait policy whatever the caller exported (the study's
+  # OMP_WAIT_POLICY=passive costs a 2-thread bench about 3 %: a sleeping
+  # thread takes tens of microseconds to wake, twice a step): its threads
+  # spin a while at a barrier, as LAMMPS's MPI ranks poll
+  env -u OMP_WAIT_POLICY "$snowdem" bench --particles "$particles" --steps "$steps" --threads "$1" --bed-cache "$cache" \
     --lammps-data "$work/bed.data" > "$work/snowdem-$1.txt"
   grep '^particle_steps_per_s=' "$work/snowdem-$1.txt" | cut -d= -f2
 }
