@@ -14,6 +14,9 @@
 //                  DIR/<board>-bins.csv: each 0.1 s bin's members' means of
 //                  both modes (F_Y, Y, attack and edge angle) and the standard
 //                  error of their difference, to see when the modes part
+//                  (with --active-only the full columns are nan: compare
+//                  with a full run's bins at hand). Each member's wall time
+//                  goes to stderr as it ends.
 //   --noise-threads N  also runs full stepping on N threads: the same physics
 //                  with the forces summed in another order, so its difference
 //                  from the first full run is the round-off (chaos) floor that
@@ -192,20 +195,21 @@ void write_csv(const std::string& path, const RunRecord& full, const RunRecord& 
 // The averaging bins of every member of both modes: per bin, each mode's
 // mean of F_Y, Y, attack and edge angle, and the difference's standard error.
 void write_bins_csv(const std::string& path, const std::vector<std::vector<snowdem::solver::AverageBin>> (&bins)[2]) {
-    if (bins[0].empty() || bins[1].empty()) return;  // (--active-only: nothing to compare)
+    if (bins[1].empty()) return;  // (--active-only leaves bins[0] empty: its columns are written as nan)
     std::ofstream out(path);
     out << "t_start_s,t_end_s,F_Y_full_N,F_Y_active_N,F_Y_diff_se_N,y_full_m,y_active_m,y_diff_se_m,"
            "attack_full_deg,attack_active_deg,attack_diff_se_deg,edge_full_deg,edge_active_deg,edge_diff_se_deg\n";
     std::size_t n = SIZE_MAX;
     for (const auto& mode : bins)
         for (const auto& member : mode) n = std::min(n, member.size());
+    const auto& times = bins[1][0];  // every member has the same bins
     using Get = double (*)(const snowdem::solver::AverageBin&);
     const Get fields[4] = {[](const snowdem::solver::AverageBin& b) { return b.snow_force_N.y(); },
                            [](const snowdem::solver::AverageBin& b) { return b.y_m; },
                            [](const snowdem::solver::AverageBin& b) { return b.attack_angle_rad * kDeg; },
                            [](const snowdem::solver::AverageBin& b) { return b.edge_angle_rad * kDeg; }};
     for (std::size_t k = 0; k < n; ++k) {
-        out << bins[0][0][k].t_start_s << ',' << bins[0][0][k].t_end_s;
+        out << times[k].t_start_s << ',' << times[k].t_end_s;
         for (const Get get : fields) {
             double mean[2], var_of_mean[2];
             for (int mode = 0; mode < 2; ++mode) {
@@ -300,6 +304,10 @@ int main(int argc, char** argv) {
                 study.run.active_region = mode == 1;
                 study.run.start_from_uphill_m = start_m + 1e-6 * (first_member + k);
                 RunRecord r = snowdem::solver::run_board(study, board, bed, 0, awake[mode].observer());
+                // progress on stderr: a board's ten full members take most of an hour on 2 cores
+                std::fprintf(stderr, "%s, %s, member %d (%d of %d): %.1f s\n", board.name.c_str(),
+                             mode ? "active region" : "full stepping", first_member + k, k + 1, members,
+                             r.summary.wall_s);
                 const std::vector<double> m = metrics_of(r);
                 for (int q = 0; q < kMetricCount; ++q) values[mode][q].push_back(m[q]);
                 wall[mode] += r.summary.wall_s;
