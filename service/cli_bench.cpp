@@ -24,7 +24,8 @@ namespace snowdem::service {
 namespace {
 
 constexpr const char* kBenchUsage =
-    "usage: snowdem bench [--particles N] [--steps S] [--threads T] [--bed-cache DIR] [--lammps-data FILE]\n";
+    "usage: snowdem bench [--particles N] [--steps S] [--threads T] [--skin M] [--bed-cache DIR] [--lammps-data FILE]\n"
+    "  --skin M  Verlet skin (m; default 0.1 x the particle diameter), written to the LAMMPS input too\n";
 
 double cpu_seconds() {
     timespec ts{};
@@ -55,13 +56,17 @@ std::uint64_t state_checksum(const solver::Particles& p) {
 int cmd_bench(const Args& argv) {
     std::unique_ptr<CliArgs> args;
     long particles = 0, steps = 0, threads = 0;
+    double skin_m = 0;
+    const solver::SnowParams snow;  // the default snow
     try {
-        args = std::make_unique<CliArgs>(argv, std::set<std::string>{"particles", "steps", "threads", "bed-cache", "lammps-data"},
+        args = std::make_unique<CliArgs>(argv, std::set<std::string>{"particles", "steps", "threads", "skin", "bed-cache", "lammps-data"},
                                          std::set<std::string>{});
         if (!args->positionals().empty()) throw UsageError("unexpected argument " + args->positionals()[0]);
         particles = args->get_long("particles", 100000, 1000, 50000000);
         steps = args->get_long("steps", 2000, 1, 100000000);
         threads = args->get_long("threads", omp_get_max_threads(), 1, 256);
+        // a skin under 1 um would rebuild the list nearly every step; over a diameter lists far too many pairs
+        skin_m = args->get_double("skin", 0.1 * snow.particle_diameter_m, 1e-6, snow.particle_diameter_m);
     } catch (const UsageError& e) {
         std::fprintf(stderr, "snowdem bench: %s\n%s", e.what(), kBenchUsage);
         return 2;
@@ -69,7 +74,6 @@ int cmd_bench(const Args& argv) {
     omp_set_num_threads(static_cast<int>(threads));
     const char* env_cache = std::getenv("SNOWDEM_BED_CACHE");
     const solver::BedCache cache(args->get("bed-cache", env_cache ? env_cache : "bed-cache"));
-    const solver::SnowParams snow;  // the default snow
     ProgressPrinter printer;
     solver::Observer observer;
     observer.on_progress = [&](const solver::Progress& p) { return printer(p); };
@@ -82,7 +86,7 @@ int cmd_bench(const Args& argv) {
     const double theta = bed.bed.slope_angle_rad;
     cfg.gravity_m_s2 = 9.81 * Eigen::Vector3d(std::sin(theta), 0, -std::cos(theta));
     cfg.dt_s = solver::shortest_contact_time(snow) / 20;
-    cfg.skin_m = 0.1 * snow.particle_diameter_m;
+    cfg.skin_m = skin_m;
     const long mobile = static_cast<long>(bed.particles.count(solver::kMobile));
     const long total = static_cast<long>(bed.particles.size());
     if (args->has("lammps-data")) {

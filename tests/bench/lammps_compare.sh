@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # snowdem vs Debian's LAMMPS (pair gran/hooke/history) on the same settled bed,
 # same physics, dt, skin and step count, at 1 and 2 threads / MPI ranks.
-# usage: [REPEAT=R] tests/bench/lammps_compare.sh [PARTICLES=100000] [STEPS=2000] [BUILD_DIR=build]
+# usage: [REPEAT=R] [SKIN=M] tests/bench/lammps_compare.sh [PARTICLES=100000] [STEPS=2000] [BUILD_DIR=build]
 # REPEAT=R (default 1) runs R rounds, each code in turn, and ends with the
 # median of each column: on a machine shared with other work one round's ratio
 # carries the noise of both codes' runs (±25 % each on the development VM).
+# SKIN=M (metres) sets the Verlet skin of both codes (default 0.1 x the
+# particle diameter, 2 mm): a performance setting, not physics.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
@@ -24,7 +26,7 @@ rate_snowdem() {  # threads
   # OMP_WAIT_POLICY=passive costs a 2-thread bench about 3 %: a sleeping
   # thread takes tens of microseconds to wake, twice a step): its threads
   # spin a while at a barrier, as LAMMPS's MPI ranks poll
-  env -u OMP_WAIT_POLICY "$snowdem" bench --particles "$particles" --steps "$steps" --threads "$1" --bed-cache "$cache" \
+  env -u OMP_WAIT_POLICY "$snowdem" bench --particles "$particles" --steps "$steps" --threads "$1" ${SKIN:+--skin "$SKIN"} --bed-cache "$cache" \
     --lammps-data "$work/bed.data" > "$work/snowdem-$1.txt"
   grep '^particle_steps_per_s=' "$work/snowdem-$1.txt" | cut -d= -f2
 }
