@@ -214,7 +214,7 @@ void collect_forces(DemState& s, int t, std::uint32_t lo, std::uint32_t hi) {
 // Forces at t + dt, then (with `kick`) the second half kick. Each thread owns a block of
 // rows (and their particles): it writes its pairs' forces straight into the
 // particle arrays, except those on particles of a later block, which it
-// leaves in s.boundary; thread 0 also does the board. After one barrier each
+// leaves in s.boundary; the first thread done also does the board. After one barrier each
 // thread adds what was left for its block and kicks it. No full-size
 // per-thread buffers (memory, and a pass over them, saved).
 // Returns the largest squared speed of an integrated particle (for the check).
@@ -233,7 +233,10 @@ double forces_and_kick(const DemConfig& cfg, DemState& s, bool kick) {
                             s.particles.torque_Nm.data(), s.boundary[t]);
             });
         }
-        if (first == 0 && s.board) board_forces(cfg, s);
+        // the board's contacts (their loads are added after the barrier, so
+        // which thread computes them changes no bit): whichever is done first
+#pragma omp single nowait
+        if (s.board) board_forces(cfg, s);
 #pragma omp barrier
         for (int t = first; t < threads; t += stride) {
             collect_forces(s, t, s.row_split[t], s.row_split[t + 1]);

@@ -90,7 +90,8 @@ struct DemState {
     /// one a thread, or DemConfig::force_blocks; a block's thread owns its rows' particles
     std::vector<std::uint32_t> row_split;
     /// (threads + 1) the per-particle passes' blocks (predict, kick): equal
-    /// counts of stepped rows. Their work is per particle, not per pair, and a
+    /// counts of stepped rows, or of awake particles in them while some snow
+    /// sleeps (sleepers are skipped). Their work is per particle, not per pair, and a
     /// bed's pairs are not spread like its particles (a falling bed's top has
     /// none), so one split cannot balance both. A particle's predict and kick
     /// do not depend on the thread that does them: the bits are the same.

@@ -165,15 +165,27 @@ void rebuild_neighbor_list(const Particles& p, double skin_m, NeighborList& list
     auto grid = std::make_unique<CellGrid>(make_grid(p, cell_m > 0 ? cell_m : 1.0));
     const std::vector<std::uint8_t> search = partial ? rows_to_search(p, old, *grid) : std::vector<std::uint8_t>();
 
-    // Each thread finds the rows of a contiguous block of particles; blocks
-    // are concatenated in thread order, so the list does not depend on timing.
+    // Each thread finds the rows of contiguous blocks of particles; blocks
+    // are concatenated in order, so the list does not depend on timing or on
+    // where the blocks end. A partial rebuild's blocks hold equal counts of
+    // searched rows: those crowd where the snow moves, around the board.
     const int threads = n >= 4096 ? omp_get_max_threads() : 1;  // small systems: one thread
+    std::vector<std::size_t> bounds(threads + 1, n);
+    bounds[0] = 0;
+    if (partial) {
+        std::size_t total = 0, seen = 0, i = 0;
+        for (std::uint8_t searched : search) total += searched;
+        for (int t = 1; t < threads; ++t) {
+            while (i < n && seen < total * t / threads) seen += search[i++];
+            bounds[t] = i;
+        }
+    } else {
+        for (int t = 1; t < threads; ++t) bounds[t] = n * t / threads;
+    }
     std::vector<Row> rows(threads);
 #pragma omp parallel num_threads(threads)
-    {
-        const int t = omp_get_thread_num();
-        const int nt = omp_get_num_threads();
-        const std::size_t begin = n * t / nt, end = n * (t + 1) / nt;
+    for (int t = omp_get_thread_num(); t < threads; t += omp_get_num_threads()) {
+        const std::size_t begin = bounds[t], end = bounds[t + 1];
         Row& row = rows[t];
         row.begin = begin, row.end = end;
         row.row_length.assign(end - begin, 0);

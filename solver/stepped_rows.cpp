@@ -59,7 +59,17 @@ void set_active_rows(const DemConfig& cfg, DemState& s, bool same_list) {
     const auto& rs = s.neighbors.row_start;
     s.row_split = split_stepped_rows(s, !parallel ? 1 : cfg.force_blocks > 0 ? cfg.force_blocks : omp_get_max_threads(),
                                      [&](std::uint32_t i) { return rs[i]; });
-    s.particle_split = split_stepped_rows(s, parallel ? omp_get_max_threads() : 1, [](std::uint32_t i) { return i; });
+    // the per-particle passes by the particles they integrate: they skip
+    // sleepers, and the awake snow is not spread evenly over the stepped rows
+    // (the rows before awake ones that list them sleep)
+    const int threads = parallel ? omp_get_max_threads() : 1;
+    if (s.awake.empty() || threads == 1) {
+        s.particle_split = split_stepped_rows(s, threads, [](std::uint32_t i) { return i; });
+        return;
+    }
+    std::vector<std::uint32_t> awake_before(n + 1, 0);
+    for (std::uint32_t i = 0; i < n; ++i) awake_before[i + 1] = awake_before[i] + (s.awake[i] != kAsleep);
+    s.particle_split = split_stepped_rows(s, threads, [&](std::uint32_t i) { return awake_before[i]; });
 }
 
 }  // namespace snowdem::solver

@@ -4,7 +4,8 @@
 // while some sleeps. In the force pass a thread owns a contiguous block of
 // rows and their particles, balanced by the pairs they step
 // (DemState::row_split); the per-particle passes split the same rows into
-// blocks of equal row counts (DemState::particle_split).
+// blocks of equal row counts, or of equal awake counts while some snow
+// sleeps (DemState::particle_split).
 #include "dem_world.h"
 
 #include <algorithm>
