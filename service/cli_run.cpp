@@ -96,9 +96,12 @@ solver::RunRecord run_with_extras(const solver::Study& study, const solver::Boar
 
 // Runs the study's (board, bed) pairs `jobs` at a time, each on threads_each
 // OpenMP threads: on few cores, two runs of one thread each waste less than
-// one run's threads waiting for each other. Results go to `outputs` in study
-// order, each as soon as those before it are in. The first failure stops the
-// other runs and is rethrown.
+// one run's threads waiting for each other. When nothing is left to start, a
+// worker that ends gives its threads to the runs still going (a run's bits do
+// not depend on its threads: kRunForceBlocks), so the study's last run does
+// not finish on one core while the other idles. Results go to `outputs` in
+// study order, each as soon as those before it are in. The first failure
+// stops the other runs and is rethrown.
 void run_concurrently(const solver::Study& study, const std::vector<solver::SnowBed>& beds, int jobs,
                       int threads_each, const RunExtras& extras, ProgressPrinter& printer, StudyOutputs& outputs) {
     struct Task {
@@ -112,8 +115,17 @@ void run_concurrently(const solver::Study& study, const std::vector<solver::Snow
     std::vector<std::optional<solver::RunRecord>> finished(tasks.size());
     std::vector<std::optional<solver::Progress>> running(tasks.size());
     std::size_t next = 0, added = 0;
+    int spare_threads = 0;  // of the workers that found nothing left to start
     std::exception_ptr failure;
     const auto start = std::chrono::steady_clock::now();
+    // run i's threads: its own and its share of the spare ones, split evenly
+    // over the running runs in study order (caller holds the mutex)
+    const auto threads_of = [&](std::size_t i) {
+        int count = 0, rank = 0;
+        for (std::size_t k = 0; k < tasks.size(); ++k)
+            if (running[k]) rank += k < i, ++count;
+        return threads_each + spare_threads / count + (rank < spare_threads % count ? 1 : 0);
+    };
     // one progress line for all running runs (caller holds the mutex); the
     // ETA is the whole study's, queued runs included, from the pace so far
     const auto report = [&] {
@@ -125,6 +137,7 @@ void run_concurrently(const solver::Study& study, const std::vector<solver::Snow
             char part[96];
             std::snprintf(part, sizeof part, " %s %.0f%%", tasks[i].board->name.c_str(), 100 * running[i]->fraction);
             all.phase += part;
+            if (const int t = threads_of(i); t > threads_each) all.phase += " on " + std::to_string(t) + " threads";
             fraction += running[i]->fraction;  // a running run is not among the `added`
             all.particle_steps_per_s += running[i]->particle_steps_per_s;
         }
@@ -140,7 +153,10 @@ void run_concurrently(const solver::Study& study, const std::vector<solver::Snow
             std::string board_dir;
             {
                 const std::lock_guard<std::mutex> hold(mutex);
-                if (failure || next == tasks.size()) return;
+                if (failure || next == tasks.size()) {
+                    spare_threads += threads_each;
+                    return;
+                }
                 i = next++;
                 running[i] = solver::Progress{};
                 board_dir = outputs.run_directory(tasks[i].board->name, tasks[i].bed);
@@ -152,6 +168,10 @@ void run_concurrently(const solver::Study& study, const std::vector<solver::Snow
                     running[i] = p;
                     report();
                     return !failure;
+                };
+                observer.threads = [&, i] {
+                    const std::lock_guard<std::mutex> hold(mutex);
+                    return threads_of(i);
                 };
                 const Task& task = tasks[i];
                 solver::RunRecord r =
@@ -238,11 +258,15 @@ int cmd_run(const Args& argv) {
     try {
         std::vector<solver::SnowBed> beds;
         for (int k = 0; k < study.bed_count; ++k) {
+            const auto bed_start = std::chrono::steady_clock::now();
             beds.push_back(cache.get(study.snow, study.bed, study.bed.seed + k, observer));
             printer.finish();
-            std::fprintf(stderr, "bed %d: %zu mobile + %zu fixed particles, surface %.1f mm, key %s\n", k + 1,
-                         beds.back().particles.count(solver::kMobile), beds.back().particles.count(solver::kFixed),
-                         1e3 * beds.back().surface_height_m, beds.back().key.c_str());
+            // built, or loaded from the cache: how long the runs waited for it
+            const double bed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - bed_start).count();
+            std::fprintf(stderr, "bed %d: %zu mobile + %zu fixed particles, surface %.1f mm, key %s, ready in %.0f s\n",
+                         k + 1, beds.back().particles.count(solver::kMobile),
+                         beds.back().particles.count(solver::kFixed), 1e3 * beds.back().surface_height_m,
+                         beds.back().key.c_str(), bed_s);
         }
         const int threads_each = std::max(1, static_cast<int>(threads / jobs));
         RunExtras extras;

@@ -8,6 +8,8 @@
 #include "time_step.h"
 #include "version.h"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -67,6 +69,7 @@ RunRecord run_board(const Study& study, const BoardDesign& board, const SnowBed&
     cfg.active_region.enabled = run.active_region;
     cfg.active_region.board_margin_m = run.active_region_margin_m;
     cfg.active_region.wake_speed_m_s = run.active_region_wake_speed_m_s;
+    cfg.force_blocks = kRunForceBlocks;
 
     DemState s;
     s.particles = bed.particles;
@@ -111,12 +114,18 @@ RunRecord run_board(const Study& study, const BoardDesign& board, const SnowBed&
     if (frame_every && observer.on_frame) frame();
     const std::string phase = "run " + board.name + " bed " + std::to_string(bed_index + 1);
     const auto off_bed = [&](const DemState& st) { return !on_bed(st.board->state.position_m, bed.bed); };
+    const bool watched = observer.on_progress || observer.threads;
+    // the caller's thread count again when the run ends, however it ends
+    struct RestoreThreads {
+        int threads = omp_get_max_threads();
+        ~RestoreThreads() { omp_set_num_threads(threads); }
+    } restore_threads;
     for (long step = 0; step < total_steps;) {
         // step up to the next step something looks at (dem_steps fuses the steps between)
         const auto next_multiple = [&](long every) { return (step / every + 1) * every; };
         long next = std::min(total_steps, next_multiple(output_every));
         if (frame_every && observer.on_frame) next = std::min(next, next_multiple(frame_every));
-        if (observer.on_progress) next = std::min(next, next_multiple(progress_every));
+        if (watched) next = std::min(next, next_multiple(progress_every));
         step += dem_steps(cfg, s, next - step, off_bed);
         if (step % output_every == 0 || step == total_steps) rec.samples.push_back(make_sample(*s.board, s.t_s, theta));
         if (frame_every && observer.on_frame && step % frame_every == 0) frame();
@@ -125,6 +134,11 @@ RunRecord run_board(const Study& study, const BoardDesign& board, const SnowBed&
             rec.summary.left_slope = true;
             rec.summary.left_slope_t_s = s.t_s;
             break;
+        }
+        if (observer.threads && step % progress_every == 0) {
+            // this thread's later parallel regions; the force pass keeps its blocks
+            const int threads = observer.threads();
+            if (threads > 0 && threads != omp_get_max_threads()) omp_set_num_threads(threads);
         }
         if (observer.on_progress && step % progress_every == 0) {
             const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();

@@ -7,6 +7,13 @@
 
 namespace snowdem::solver {
 
+/// Blocks of a run's force pass (DemConfig::force_blocks), whatever the thread
+/// count: a run gives the same bits on one thread or two, in a study of one
+/// run at a time or of several, and when it gets more threads part way
+/// (Observer::threads). Two, as the bed's settling: the runs validated before
+/// it was fixed ran on two threads.
+inline constexpr int kRunForceBlocks = kBedForceBlocks;
+
 /// Time step actually used: run.dt_s, or t_c / 20 of the stiffest contact.
 /// Throws InvalidScenario when run.dt_s exceeds t_c / 10.
 double choose_time_step(const SnowParams& snow, const BoardDesign& board, const RunParams& run);

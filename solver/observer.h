@@ -39,6 +39,11 @@ struct Observer {
     double frame_interval_s = 0;
     /// Called at t = 0, frame_interval_s, 2 frame_interval_s, ... (frame n at n * interval).
     std::function<void(const FrameView&)> on_frame;
+    /// Asked now and then, in the run's own thread: the OpenMP threads the run
+    /// may use from there on (0: as it is). A study gives a run the threads of
+    /// runs that have ended when none is left to start. Results do not depend
+    /// on it (a run's force pass has a fixed count of blocks, kRunForceBlocks).
+    std::function<int()> threads;
 };
 
 }  // namespace snowdem::solver

@@ -4,7 +4,7 @@
 // differences; exit 0 when every metric agrees within tolerance.
 //
 // usage: active_region_validation STUDY.json [BED_CACHE_DIR] [DURATION_S]
-//                                 [--boards NAME,NAME,...] [--csv DIR] [--noise-threads N]
+//                                 [--boards NAME,NAME,...] [--csv DIR]
 //                                 [--ensemble K] [--first-member F] [--active-only] [--margin M] [--wake-speed V]
 //   BED_CACHE_DIR  settled beds (default ./bed-cache); built there the first time
 //   DURATION_S     overrides run.duration_s
@@ -17,11 +17,6 @@
 //                  (with --active-only the full columns are nan: compare
 //                  with a full run's bins at hand). Each member's wall time
 //                  goes to stderr as it ends.
-//   --noise-threads N  also runs full stepping on N threads: the same physics
-//                  with the forces summed in another order, so its difference
-//                  from the first full run is the round-off (chaos) floor that
-//                  no approximation can beat. Printed, not judged (and its
-//                  series in DIR/<board>-noise.csv with --csv).
 //   --active-only  skips full stepping (to try a setting against full figures
 //                  at hand: the table's full column is then empty)
 //   --margin M     run.active_region_margin_m for the active runs (m)
@@ -67,7 +62,7 @@ constexpr double kDeg = 180.0 / 3.14159265358979323846;
 // Lateral displacement Y(t) - Y(0) at the sample nearest t (m).
 double lateral_at(const RunRecord& r, double t_s) {
     const auto& s = r.samples;
-    if (s.empty()) return NAN;  // a run not made (no --noise-threads)
+    if (s.empty()) return NAN;  // a run not made (--active-only)
     std::size_t best = 0;
     for (std::size_t k = 0; k < s.size(); ++k)
         if (std::abs(s[k].t_s - t_s) < std::abs(s[best].t_s - t_s)) best = k;
@@ -156,7 +151,7 @@ double sd_of(const std::vector<double>& v) {
 
 // One metric: the means of the full and active members side by side.
 void print_row(const MetricInfo& info, const std::vector<double>& full, const std::vector<double>& active,
-               double noise, bool& all_ok) {
+               bool& all_ok) {
     const double f = mean_of(full), a = mean_of(active);
     const double diff = a - f;
     const double rel = f != 0 ? diff / std::abs(f) : 0;
@@ -169,14 +164,13 @@ void print_row(const MetricInfo& info, const std::vector<double>& full, const st
         const double se = std::sqrt((sf * sf + sa * sa) / full.size());
         std::printf(" %10.5f %10.5f %10.5f (%5.2f%%)", sf, sa, se, f != 0 ? 100 * se / std::abs(f) : 0.0);
     }
-    if (!std::isnan(noise)) std::printf(" %+11.5f", noise - f);
     std::printf("\n");
 }
 
-// The two runs' series side by side; `other` names the second ("active" or "noise").
-void write_csv(const std::string& path, const RunRecord& full, const RunRecord& active, const std::string& other) {
+// The two runs' series side by side.
+void write_csv(const std::string& path, const RunRecord& full, const RunRecord& active) {
     std::ofstream out(path);
-    const std::string o = other;
+    const std::string o = "active";
     out << "t_s,y_full_m,y_" + o + "_m,F_Y_full_N,F_Y_" + o + "_N,attack_full_deg,attack_" + o +
                "_deg,edge_full_deg,edge_" + o + "_deg,contacts_full,contacts_" + o + "\n";
     const std::size_t n = std::min(full.samples.size(), active.samples.size());
@@ -239,14 +233,12 @@ int main(int argc, char** argv) {
     std::vector<std::string> positional;
     std::set<std::string> only;
     std::string csv_dir;
-    int noise_threads = 0;
     int members = 1, first_member = 0;
     bool active_only = false;  // a trial setting against full-stepping figures already at hand
     double margin_m = NAN, wake_m_s = NAN;
     for (int k = 1; k < argc; ++k) {
         if (!std::strcmp(argv[k], "--boards") && k + 1 < argc) only = split_names(argv[++k]);
         else if (!std::strcmp(argv[k], "--csv") && k + 1 < argc) csv_dir = argv[++k];
-        else if (!std::strcmp(argv[k], "--noise-threads") && k + 1 < argc) noise_threads = std::stoi(argv[++k]);
         else if (!std::strcmp(argv[k], "--ensemble") && k + 1 < argc) members = std::stoi(argv[++k]);
         else if (!std::strcmp(argv[k], "--first-member") && k + 1 < argc) first_member = std::stoi(argv[++k]);
         else if (!std::strcmp(argv[k], "--active-only")) active_only = true;
@@ -254,10 +246,10 @@ int main(int argc, char** argv) {
         else if (!std::strcmp(argv[k], "--wake-speed") && k + 1 < argc) wake_m_s = std::stod(argv[++k]);
         else positional.emplace_back(argv[k]);
     }
-    if (positional.empty() || positional.size() > 3 || members < 1 || first_member < 0 || noise_threads < 0) {
+    if (positional.empty() || positional.size() > 3 || members < 1 || first_member < 0) {
         std::fprintf(stderr,
                      "usage: %s STUDY.json [BED_CACHE_DIR] [DURATION_S] [--boards NAME,...] [--csv DIR] "
-                     "[--noise-threads N] [--ensemble K] [--first-member F] [--active-only] [--margin M] [--wake-speed V]\n",
+                     "[--ensemble K] [--first-member F] [--active-only] [--margin M] [--wake-speed V]\n",
                      argv[0]);
         return 2;
     }
@@ -290,14 +282,13 @@ int main(int argc, char** argv) {
     for (const auto& board : study.boards) {
         if (!only.empty() && !only.count(board.name)) continue;
         ++ran;
-        // the first member of each mode, and the noise run, are kept whole (CSV, path gap)
-        RunRecord runs[3];  // full, active, full on noise_threads
+        // the first member of each mode is kept whole (CSV, path gap)
+        RunRecord runs[2];  // full, active
         AwakeMeter awake[2];
         std::vector<double> values[2][kMetricCount];
         std::vector<std::vector<snowdem::solver::AverageBin>> bins[2];  // every member's, for the bins CSV
         double wall[2] = {0, 0};
         bool left[2] = {false, false};
-        const int threads = omp_get_max_threads();
         const double start_m = study.run.start_from_uphill_m;
         for (int mode = 0; mode < 2; ++mode)
             for (int k = 0; k < (mode == 0 && active_only ? 0 : members); ++k) {
@@ -316,14 +307,6 @@ int main(int argc, char** argv) {
                 if (k == 0) runs[mode] = std::move(r);
             }
         study.run.start_from_uphill_m = start_m;
-        const bool noise = noise_threads > 0;
-        if (noise) {
-            study.run.active_region = false;
-            omp_set_num_threads(noise_threads);
-            runs[2] = snowdem::solver::run_board(study, board, bed, 0);
-            omp_set_num_threads(threads);
-        }
-        const std::vector<double> noise_values = noise ? metrics_of(runs[2]) : std::vector<double>(kMetricCount, NAN);
         wall_full += wall[0];
         wall_active += wall[1];
         std::printf("\n%s: wall full %.1f s, active region %.1f s (%.2fx); mobile particles moving: %.0f %% (full), "
@@ -332,9 +315,8 @@ int main(int argc, char** argv) {
                     100 * awake[1].mean());
         std::printf("  %-26s %12s %12s %11s %9s  %-7s", "metric", "full", "active", "diff", "rel", "");
         if (members > 1) std::printf(" %10s %10s %10s %8s", "sd full", "sd active", "se diff", "(of full)");
-        if (noise) std::printf(" noise (full on %d thread%s - full)", noise_threads, noise_threads > 1 ? "s" : "");
         std::printf("\n");
-        for (int q = 0; q < kMetricCount; ++q) print_row(kMetrics[q], values[0][q], values[1][q], noise_values[q], all_ok);
+        for (int q = 0; q < kMetricCount; ++q) print_row(kMetrics[q], values[0][q], values[1][q], all_ok);
         if (members > 1)
             for (int q = 0; q < kMetricCount; ++q) {
                 std::printf("  (members) %-24s", kMetrics[q].name);
@@ -346,13 +328,11 @@ int main(int argc, char** argv) {
             }
         std::printf("  left slope: full %s, active %s\n", left[0] ? "yes" : "no", left[1] ? "yes" : "no");
         std::printf("  (not judged) largest |Y_active(t) - Y_full(t)| over the run: %.5f m", max_path_gap(runs[0], runs[1]));
-        if (noise) std::printf("; full on %d vs full: %.5f m", noise_threads, max_path_gap(runs[0], runs[2]));
         if (members > 1) std::printf(" (member %d of each)", first_member);
         std::printf("\n");
         all_ok = all_ok && left[0] == left[1];
         if (!csv_dir.empty()) {
-            write_csv(csv_dir + "/" + board.name + ".csv", runs[0], runs[1], "active");
-            if (noise) write_csv(csv_dir + "/" + board.name + "-noise.csv", runs[0], runs[2], "noise");
+            write_csv(csv_dir + "/" + board.name + ".csv", runs[0], runs[1]);
             if (members > 1) write_bins_csv(csv_dir + "/" + board.name + "-bins.csv", bins);
         }
         std::fflush(stdout);

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <cmath>
 #include <numbers>
 
@@ -76,6 +78,58 @@ TEST(BoardRun, RerunIsBitIdentical) {
     for (std::size_t k = 0; k < a.samples.size(); ++k) {
         EXPECT_EQ(a.samples[k].position_m, b.samples[k].position_m);
         EXPECT_EQ(a.samples[k].snow_force_N, b.samples[k].snow_force_N);
+    }
+}
+
+// The floor with a layer of loose spheres in its hollows, each touching the
+// four fixed ones under it: over 4096 particles, so the step runs in blocks.
+solver::SnowBed loose_layer_bed(double length_m, double width_m) {
+    solver::SnowBed bed = floor_bed(length_m, width_m);
+    const double d = bed.snow.particle_diameter_m;
+    const double z = d / 2 + d * std::sqrt(0.5);  // resting on four spheres of a square lattice
+    for (double x = d; x + d / 2 < length_m; x += d)
+        for (double y = -width_m / 2 + d; y + d / 2 < width_m / 2; y += d)
+            bed.particles.add(x, y, z, d / 2, solver::sphere_mass(bed.snow, d), solver::kMobile);
+    bed.surface_height_m = z + d / 2;
+    bed.key = "loose-layer";
+    return bed;
+}
+
+// A run's bits do not depend on its threads (kRunForceBlocks): on one thread,
+// on two, and on one that gets a second part way (as the last run of a study
+// does when the other workers end) it gives the same record.
+TEST(BoardRun, ThreadCountChangesNoBit) {
+    solver::Study study = sliding_study(0.03);
+    study.bed.width_m = 0.6;
+    study.run.start_from_uphill_m = 1.0;
+    const solver::SnowBed bed = loose_layer_bed(2.0, 0.6);
+    ASSERT_GT(bed.particles.count(solver::kMobile), 2000u);
+    ASSERT_GE(bed.particles.size(), 4096u);  // stepped in blocks
+    const int before = omp_get_max_threads();
+    const auto run_on = [&](int threads, const solver::Observer& observer = {}) {
+        omp_set_num_threads(threads);
+        return solver::run_board(study, study.boards[0], bed, 0, observer);
+    };
+    const solver::RunRecord one = run_on(1), two = run_on(2);
+    int asked = 0, threads_at_end = 0;
+    solver::Observer more;
+    more.threads = [&] {
+        threads_at_end = omp_get_max_threads();
+        return ++asked > 60 ? 2 : 0;
+    };
+    const solver::RunRecord switched = run_on(1, more);
+    const int after = omp_get_max_threads();
+    omp_set_num_threads(before);
+    EXPECT_EQ(after, 1);  // the caller's count again
+    EXPECT_GT(asked, 100);
+    EXPECT_EQ(threads_at_end, 2);
+    EXPECT_GT(one.samples.back().contacts, 100);  // the board is on the loose layer
+    for (const solver::RunRecord* r : {&two, &switched}) {
+        ASSERT_EQ(r->samples.size(), one.samples.size());
+        for (std::size_t k = 0; k < one.samples.size(); ++k) {
+            ASSERT_EQ(r->samples[k].position_m, one.samples[k].position_m) << "sample " << k;
+            ASSERT_EQ(r->samples[k].snow_force_N, one.samples[k].snow_force_N) << "sample " << k;
+        }
     }
 }
 
