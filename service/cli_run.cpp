@@ -94,8 +94,9 @@ solver::RunRecord run_with_extras(const solver::Study& study, const solver::Boar
     return r;
 }
 
-// Runs the study's (board, bed) pairs `jobs` at a time, each on threads_each
-// OpenMP threads: on few cores, two runs of one thread each waste less than
+// Runs the study's (board, bed) pairs `jobs` at a time, each starting on
+// threads_each OpenMP threads (`spare` more are shared among the runs from
+// the start: the threads that do not divide evenly): on few cores, two runs of one thread each waste less than
 // one run's threads waiting for each other. When nothing is left to start, a
 // worker that ends gives its threads to the runs still going (a run's bits do
 // not depend on its threads: kRunForceBlocks), so the study's last run does
@@ -103,7 +104,8 @@ solver::RunRecord run_with_extras(const solver::Study& study, const solver::Boar
 // study order, each as soon as those before it are in. The first failure
 // stops the other runs and is rethrown.
 void run_concurrently(const solver::Study& study, const std::vector<solver::SnowBed>& beds, int jobs,
-                      int threads_each, const RunExtras& extras, ProgressPrinter& printer, StudyOutputs& outputs) {
+                      int threads_each, int spare, const RunExtras& extras, ProgressPrinter& printer,
+                      StudyOutputs& outputs) {
     struct Task {
         const solver::BoardDesign* board;
         int bed;
@@ -115,7 +117,7 @@ void run_concurrently(const solver::Study& study, const std::vector<solver::Snow
     std::vector<std::optional<solver::RunRecord>> finished(tasks.size());
     std::vector<std::optional<solver::Progress>> running(tasks.size());
     std::size_t next = 0, added = 0;
-    int spare_threads = 0;  // of the workers that found nothing left to start
+    int spare_threads = spare;  // and those of the workers that found nothing left to start
     std::exception_ptr failure;
     const auto start = std::chrono::steady_clock::now();
     // run i's threads: its own and its share of the spare ones, split evenly
@@ -123,7 +125,11 @@ void run_concurrently(const solver::Study& study, const std::vector<solver::Snow
     const auto threads_of = [&](std::size_t i) {
         int count = 0, rank = 0;
         for (std::size_t k = 0; k < tasks.size(); ++k)
-            if (running[k]) rank += k < i, ++count;
+            if (running[k]) {
+                rank += k < i;
+                ++count;
+            }
+        if (count == 0) return threads_each;  // (not running: not asked)
         return threads_each + spare_threads / count + (rank < spare_threads % count ? 1 : 0);
     };
     // one progress line for all running runs (caller holds the mutex); the
@@ -275,7 +281,9 @@ int cmd_run(const Args& argv) {
         extras.frame_interval_s = frame_interval_s;
         extras.vtk_every_s = vtk_every_s;
         if (jobs > 1)
-            run_concurrently(study, beds, static_cast<int>(jobs), threads_each, extras, printer, outputs);
+            run_concurrently(study, beds, static_cast<int>(jobs), threads_each,
+                             std::max(0, static_cast<int>(threads) - static_cast<int>(jobs) * threads_each), extras,
+                             printer, outputs);
         else
             for (const auto& board : study.boards)
                 for (int k = 0; k < study.bed_count; ++k) {

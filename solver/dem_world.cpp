@@ -185,9 +185,9 @@ void board_forces(const DemConfig& cfg, DemState& s) {
     }
 }
 
-// Adds to the particles [lo, hi) (one thread's block) the forces other
-// threads left for them, in thread order, then the board's (DESIGN.md §4:
-// a fixed summation order, so a rerun is bit-identical for a thread count).
+// Adds to the particles [lo, hi) (block t) the forces the earlier blocks
+// left for them, in block order, then the board's (DESIGN.md §4: a fixed
+// summation order, so a rerun is bit-identical for a count of blocks).
 void collect_forces(DemState& s, int t, std::uint32_t lo, std::uint32_t hi) {
     double* f = s.particles.force_N.data();
     double* tq = s.particles.torque_Nm.data();
@@ -211,11 +211,12 @@ void collect_forces(DemState& s, int t, std::uint32_t lo, std::uint32_t hi) {
     }
 }
 
-// Forces at t + dt, then (with `kick`) the second half kick. Each thread owns a block of
-// rows (and their particles): it writes its pairs' forces straight into the
-// particle arrays, except those on particles of a later block, which it
-// leaves in s.boundary; the first thread done also does the board. After one barrier each
-// thread adds what was left for its block and kicks it. No full-size
+// Forces at t + dt, then (with `kick`) the second half kick. Each block of
+// rows (and its particles) belongs to one thread, which may hold several:
+// it writes the block's pair forces straight into the particle arrays,
+// except those on particles of a later block, which it leaves in
+// s.boundary; the first thread done also does the board. After one barrier
+// each thread adds what was left for its blocks and kicks them. No full-size
 // per-thread buffers (memory, and a pass over them, saved).
 // Returns the largest squared speed of an integrated particle (for the check).
 double forces_and_kick(const DemConfig& cfg, DemState& s, bool kick) {
@@ -224,7 +225,7 @@ double forces_and_kick(const DemConfig& cfg, DemState& s, bool kick) {
     double worst2 = 0;
 #pragma omp parallel num_threads(std::min(threads, omp_get_max_threads())) reduction(max : worst2)
     {
-        // one block a thread; a team smaller than asked for takes several
+        // one block a thread, or several when there are more blocks than threads
         const int first = omp_get_thread_num(), stride = omp_get_num_threads();
         for (int t = first; t < threads; t += stride) {
             s.boundary[t].clear();

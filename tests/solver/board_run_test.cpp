@@ -96,8 +96,10 @@ solver::SnowBed loose_layer_bed(double length_m, double width_m) {
 }
 
 // A run's bits do not depend on its threads (kRunForceBlocks): on one thread,
-// on two, and on one that gets a second part way (as the last run of a study
-// does when the other workers end) it gives the same record.
+// on two, on three, and on one that gets a second part way (as the last run
+// of a study does when the other workers end) it gives the same record, with
+// full stepping and with the active region (whose splits of the predict and
+// of a partial rebuild's search follow the awake snow).
 TEST(BoardRun, ThreadCountChangesNoBit) {
     solver::Study study = sliding_study(0.03);
     study.bed.width_m = 0.6;
@@ -110,25 +112,28 @@ TEST(BoardRun, ThreadCountChangesNoBit) {
         omp_set_num_threads(threads);
         return solver::run_board(study, study.boards[0], bed, 0, observer);
     };
-    const solver::RunRecord one = run_on(1), two = run_on(2);
-    int asked = 0, threads_at_end = 0;
-    solver::Observer more;
-    more.threads = [&] {
-        threads_at_end = omp_get_max_threads();
-        return ++asked > 60 ? 2 : 0;
-    };
-    const solver::RunRecord switched = run_on(1, more);
-    const int after = omp_get_max_threads();
-    omp_set_num_threads(before);
-    EXPECT_EQ(after, 1);  // the caller's count again
-    EXPECT_GT(asked, 100);
-    EXPECT_EQ(threads_at_end, 2);
-    EXPECT_GT(one.samples.back().contacts, 100);  // the board is on the loose layer
-    for (const solver::RunRecord* r : {&two, &switched}) {
-        ASSERT_EQ(r->samples.size(), one.samples.size());
-        for (std::size_t k = 0; k < one.samples.size(); ++k) {
-            ASSERT_EQ(r->samples[k].position_m, one.samples[k].position_m) << "sample " << k;
-            ASSERT_EQ(r->samples[k].snow_force_N, one.samples[k].snow_force_N) << "sample " << k;
+    for (const bool active : {false, true}) {
+        study.run.active_region = active;
+        const solver::RunRecord one = run_on(1), two = run_on(2), three = run_on(3);
+        int asked = 0, threads_at_end = 0;
+        solver::Observer more;
+        more.threads = [&] {
+            threads_at_end = omp_get_max_threads();
+            return ++asked > 60 ? 2 : 0;
+        };
+        const solver::RunRecord switched = run_on(1, more);
+        const int after = omp_get_max_threads();
+        omp_set_num_threads(before);
+        EXPECT_EQ(after, 1) << "active " << active;  // the caller's count again
+        EXPECT_GT(asked, 100);
+        EXPECT_EQ(threads_at_end, 2);
+        EXPECT_GT(one.samples.back().contacts, 100);  // the board is on the loose layer
+        for (const solver::RunRecord* r : {&two, &three, &switched}) {
+            ASSERT_EQ(r->samples.size(), one.samples.size());
+            for (std::size_t k = 0; k < one.samples.size(); ++k) {
+                ASSERT_EQ(r->samples[k].position_m, one.samples[k].position_m) << "active " << active << ", sample " << k;
+                ASSERT_EQ(r->samples[k].snow_force_N, one.samples[k].snow_force_N) << "active " << active << ", sample " << k;
+            }
         }
     }
 }
