@@ -95,9 +95,10 @@ solver::RunRecord run_with_extras(const solver::Study& study, const solver::Boar
 }
 
 // Runs the study's (board, bed) pairs `jobs` at a time, each starting on
-// threads_each OpenMP threads (`spare` more are shared among the runs from
-// the start: the threads that do not divide evenly): on few cores, two runs of one thread each waste less than
-// one run's threads waiting for each other. When nothing is left to start, a
+// threads_each OpenMP threads (the `spare` ones that do not divide evenly
+// are shared among the runs from the start): on few cores, two runs of one
+// thread each waste less than one run's threads waiting for each other.
+// When nothing is left to start, a
 // worker that ends gives its threads to the runs still going (a run's bits do
 // not depend on its threads: kRunForceBlocks), so the study's last run does
 // not finish on one core while the other idles. Results go to `outputs` in
