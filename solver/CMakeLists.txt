@@ -10,6 +10,7 @@ add_library(snowdem_solver STATIC
   pair_forces.cpp
   dem_world.cpp
   particle_integrator.cpp
+  predict_vector.cpp
   active_region.cpp
   stepped_rows.cpp
   snow_bed.cpp
@@ -35,3 +36,8 @@ target_compile_options(snowdem_solver PRIVATE -funroll-loops)
 # clones give the SSE2 build's results; tests/solver/pair_forces_test.cpp
 # checks bit equality with the reference
 set_source_files_properties(pair_forces.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")
+# the vector predict must give the scalar loop's bits: no FMA contraction of
+# its intrinsics' multiplies and adds (AVX-512 implies FMA); GCC 12's
+# _mm512_permutexvar_pd passes an undefined vector as its unused merge
+# source, which -Wmaybe-uninitialized reports in every caller
+set_source_files_properties(predict_vector.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-Wno-maybe-uninitialized")

@@ -45,6 +45,10 @@ struct DemConfig {
     /// are summed, so a fixed count gives the same bits on any thread count
     /// (the bed build: kBedForceBlocks); threads beyond it idle in that pass.
     int force_blocks = 0;
+    /// The predict in blocks of eight particles with AVX-512 where the CPU has
+    /// it (predict_vector.h): the same bits as the scalar loop, which runs every
+    /// row with false (the reference the tests compare with).
+    bool vector_predict = true;
     ActiveRegionParams active_region;     ///< sleeping of resting snow far from the board
 };
 

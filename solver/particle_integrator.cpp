@@ -1,6 +1,7 @@
 #include "particle_integrator.h"
 
 #include "active_region.h"
+#include "predict_vector.h"
 #include "stepped_rows.h"
 
 #include <omp.h>
@@ -169,6 +170,7 @@ PredictResult predict_particles(const DemConfig& cfg, DemState& s, bool pending_
     const bool have_ref = s.neighbors.reference_position_m.size() == 3 * n;
     const bool sleepers = !s.awake.empty();
     const int threads = static_cast<int>(s.particle_split.size()) - 1;
+    const bool vector = cfg.vector_predict && vector_predict_available();
     double moved2 = 0, speed2 = 0;
     // each thread predicts its block of stepped rows (DemState::particle_split)
 #pragma omp parallel num_threads(threads) reduction(max : moved2, speed2)
@@ -176,6 +178,13 @@ PredictResult predict_particles(const DemConfig& cfg, DemState& s, bool pending_
         const int first = omp_get_thread_num(), stride = omp_get_num_threads();
         for (int t = first; t < threads; t += stride)
             for_active_rows(s, s.particle_split[t], s.particle_split[t + 1], [&](std::size_t lo, std::size_t hi) {
+                if (vector) {  // blocks of eight, then the rest one at a time
+                    const VectorPredictResult v =
+                        predict_rows_vector(cfg, s, lo, hi, sleepers, have_ref, pending_kick);
+                    moved2 = std::max(moved2, v.moved2_m2);
+                    speed2 = std::max(speed2, v.speed2_m2_s2);
+                    lo = v.end;
+                }
                 PredictResult r;
                 if (sleepers)
                     r = have_ref ? predict_rows<true, true>(cfg, s, lo, hi, pending_kick)
