@@ -41,3 +41,8 @@ set_source_files_properties(pair_forces.cpp PROPERTIES COMPILE_OPTIONS "-fno-tra
 # _mm512_permutexvar_pd passes an undefined vector as its unused merge
 # source, which -Wmaybe-uninitialized reports in every caller
 set_source_files_properties(predict_vector.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-Wno-maybe-uninitialized")
+# and the scalar predict it must equal, which runs the rows left over: with
+# -DSNOWDEM_NATIVE=ON on an FMA machine GCC would contract it, and a
+# particle's bits would depend on whether its row fell in a block of eight
+# (the default x86-64 build has no FMA: no bit changes there)
+set_source_files_properties(particle_integrator.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

@@ -178,7 +178,7 @@ PredictResult predict_particles(const DemConfig& cfg, DemState& s, bool pending_
         const int first = omp_get_thread_num(), stride = omp_get_num_threads();
         for (int t = first; t < threads; t += stride)
             for_active_rows(s, s.particle_split[t], s.particle_split[t + 1], [&](std::size_t lo, std::size_t hi) {
-                if (vector) {  // blocks of eight, then the rest one at a time
+                if (vector && hi - lo >= 8) {  // blocks of eight, then the rest one at a time
                     const VectorPredictResult v =
                         predict_rows_vector(cfg, s, lo, hi, sleepers, have_ref, pending_kick);
                     moved2 = std::max(moved2, v.moved2_m2);

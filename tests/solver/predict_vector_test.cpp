@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <random>
@@ -60,55 +61,129 @@ TEST(PredictVector, GivesTheScalarBitsWithBackgroundDamping) {
     check_board_run(cfg);
 }
 
-// One predict with the pending kick of a state that mixes mobile, fixed and
-// lost particles, asleep, awake and waking ones, random forces of both
-// steps, and one NaN velocity (its squared speed counts as infinite).
-TEST(PredictVector, GivesTheScalarBitsOnEveryKindOfParticle) {
-    if (!solver::vector_predict_available()) GTEST_SKIP() << "this CPU has no AVX-512: the scalar predict runs";
-    solver::DemConfig cfg = test::board_scene_config();
-    cfg.active_region.enabled = true;
+// A state that mixes mobile, fixed and lost particles, asleep, awake and
+// waking ones (with `sleepers`), random forces of both steps, and reference
+// positions off by up to 1 mm. Particles the kick or the drift must leave
+// alone are given what would stand out if they were counted: a fast
+// velocity (10 m/s) on every fixed or waking one, a reference 1 m off on
+// every fixed one and every sleeper. With `nan`, one awake mobile particle
+// in a block of eight has a NaN velocity.
+solver::DemState mixed_state(const solver::DemConfig& cfg, bool sleepers, bool nan) {
     solver::DemState s = test::board_on_bed(cfg);
     const std::size_t n = s.particles.size();
-    ASSERT_EQ(s.awake.size(), n);
     std::mt19937_64 rng(5);
-    std::uniform_real_distribution<double> force(-2.0, 2.0);
+    std::uniform_real_distribution<double> force(-2.0, 2.0), offset_m(-1e-3, 1e-3);
     std::uniform_int_distribution<int> kind(0, 9);
+    auto& ref = s.neighbors.reference_position_m;
     for (std::size_t i = 0; i < n; ++i) {
         const int k = kind(rng);
-        s.awake[i] = k < 3 ? solver::kAsleep : k < 5 ? solver::kWaking : solver::kAwake;
+        if (sleepers) s.awake[i] = k < 3 ? solver::kAsleep : k < 5 ? solver::kWaking : solver::kAwake;
         if (k == 9 && s.particles.flag[i] == solver::kMobile) s.particles.flag[i] = solver::kLost;
+        const bool fixed = s.particles.flag[i] == solver::kFixed;
+        const bool asleep = sleepers && s.awake[i] == solver::kAsleep;
         for (int c = 0; c < 3; ++c) {
             s.particles.force_N[3 * i + c] = force(rng), s.force_old_N[3 * i + c] = force(rng);
             s.particles.torque_Nm[3 * i + c] = 1e-3 * force(rng), s.torque_old_Nm[3 * i + c] = 1e-3 * force(rng);
+            ref[3 * i + c] += (fixed || asleep) ? 1.0 : offset_m(rng);
         }
+        if (fixed || (sleepers && s.awake[i] == solver::kWaking)) s.particles.velocity_m_s[3 * i] = 10.0;
     }
-    // nearly every row is stepped (few sleepers lack an awake neighbour)
-    solver::set_active_rows(cfg, s, true);
-    std::size_t stepped = 0;
-    for (std::size_t k = 0; k + 1 < s.active_rows.size(); k += 2) stepped += s.active_rows[k + 1] - s.active_rows[k];
-    ASSERT_GT(stepped, n * 9 / 10);
-    std::size_t nan_at = s.active_rows[0] + 100;  // an awake mobile particle in a stepped row
-    while (s.awake[nan_at] != solver::kAwake || s.particles.flag[nan_at] != solver::kMobile) ++nan_at;
-    ASSERT_LT(nan_at, s.active_rows[1]);
-    s.particles.velocity_m_s[3 * nan_at + 1] = std::numeric_limits<double>::quiet_NaN();
+    if (sleepers) solver::set_active_rows(cfg, s, true);
+    if (nan) {
+        std::size_t at = s.active_rows[0] + 100;
+        while (at < n && ((sleepers && s.awake[at] != solver::kAwake) || s.particles.flag[at] != solver::kMobile)) ++at;
+        EXPECT_LT(at, s.active_rows[1] / 8 * 8);  // in a stepped row of a block of eight
+        s.particles.velocity_m_s[3 * at + 1] = std::numeric_limits<double>::quiet_NaN();
+    }
+    return s;
+}
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {  // a NaN equals itself
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+// One predict of the mixed state with the vector code and with the scalar,
+// for every path: with and without the pending kick, the list's reference
+// positions, sleeping snow, the settling's damping and a NaN velocity.
+TEST(PredictVector, GivesTheScalarBitsOnEveryKindOfParticle) {
+    if (!solver::vector_predict_available()) GTEST_SKIP() << "this CPU has no AVX-512: the scalar predict runs";
+    for (const bool sleepers : {true, false})
+        for (const bool kick : {true, false})
+            for (const bool ref : {true, false})
+                for (const double damping_per_s : {0.0, 30.0})
+                    for (const bool nan : {false, true}) {
+                        SCOPED_TRACE(testing::Message() << "sleepers " << sleepers << ", kick " << kick << ", ref "
+                                                        << ref << ", damping " << damping_per_s << ", nan " << nan);
+                        solver::DemConfig cfg = test::board_scene_config();
+                        cfg.active_region.enabled = sleepers;
+                        cfg.background_damping_per_s = damping_per_s;
+                        solver::DemState s = mixed_state(cfg, sleepers, nan);
+                        const std::size_t n = s.particles.size();
+                        ASSERT_EQ(s.awake.size(), sleepers ? n : 0u);
+                        // nearly every row is stepped (few sleepers lack an awake neighbour)
+                        std::size_t stepped = 0;
+                        for (std::size_t k = 0; k + 1 < s.active_rows.size(); k += 2)
+                            stepped += s.active_rows[k + 1] - s.active_rows[k];
+                        ASSERT_GT(stepped, n * 9 / 10);
+                        if (!ref) s.neighbors.reference_position_m.clear();
+                        solver::DemState reference = s;
+                        const solver::PredictResult v = solver::predict_particles(cfg, s, kick);
+                        const solver::PredictResult r = solver::predict_particles(scalar(cfg), reference, kick);
+                        // the kicked speeds: none without the kick, the NaN as infinite, else below the
+                        // 10 m/s of the particles the kick leaves alone
+                        if (!kick)
+                            EXPECT_EQ(r.kick_speed2, 0.0);
+                        else if (nan)
+                            EXPECT_EQ(r.kick_speed2, std::numeric_limits<double>::infinity());
+                        else
+                            EXPECT_TRUE(r.kick_speed2 > 0 && r.kick_speed2 < 1.0) << r.kick_speed2;
+                        EXPECT_EQ(v.kick_speed2, r.kick_speed2);
+                        // the moved distance: below the 1 m of the particles the drift leaves alone
+                        if (ref)
+                            EXPECT_TRUE(r.moved_m > 0 && r.moved_m < 0.01) << r.moved_m;
+                        else
+                            EXPECT_EQ(r.moved_m, std::numeric_limits<double>::infinity());
+                        EXPECT_EQ(v.moved_m, r.moved_m);
+                        EXPECT_TRUE(same_bits(s.particles.position_m, reference.particles.position_m));
+                        EXPECT_TRUE(same_bits(s.particles.velocity_m_s, reference.particles.velocity_m_s));
+                        EXPECT_TRUE(
+                            same_bits(s.particles.angular_velocity_rad_s, reference.particles.angular_velocity_rad_s));
+                        EXPECT_TRUE(same_bits(s.particles.force_N, reference.particles.force_N));
+                        EXPECT_TRUE(same_bits(s.particles.torque_Nm, reference.particles.torque_Nm));
+                        EXPECT_EQ(s.awake, reference.awake);
+                        // the kick makes waking particles awake; without it they wait
+                        if (sleepers) {
+                            EXPECT_EQ(std::count(s.awake.begin(), s.awake.end(), solver::kWaking) == 0, kick);
+                        }
+                    }
+}
+
+// The vector kernel itself does the blocks of eight (not the scalar loop
+// behind it): called alone on every row, it stops at the last whole block,
+// and those rows equal the scalar predict's.
+TEST(PredictVector, DoesTheBlocksOfEightItself) {
+    if (!solver::vector_predict_available()) GTEST_SKIP() << "this CPU has no AVX-512: the scalar predict runs";
+    const solver::DemConfig cfg = test::board_scene_config();
+    solver::DemState s = mixed_state(cfg, false, false);
+    const std::size_t n = s.particles.size();
     solver::DemState reference = s;
-    const solver::PredictResult v = solver::predict_particles(cfg, s, true);
+    const solver::VectorPredictResult v = solver::predict_rows_vector(cfg, s, 0, n, false, true, true);
     const solver::PredictResult r = solver::predict_particles(scalar(cfg), reference, true);
-    EXPECT_EQ(r.kick_speed2, std::numeric_limits<double>::infinity());
-    EXPECT_EQ(v.kick_speed2, r.kick_speed2);
-    EXPECT_EQ(v.moved_m, r.moved_m);
-    // positions, velocities and forces compared as bits (a NaN equals itself)
-    const auto same_bits = [](const std::vector<double>& a, const std::vector<double>& b) {
-        return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+    ASSERT_EQ(v.end, n / 8 * 8);
+    ASSERT_GT(v.end, 0u);
+    const auto rows = [&](const std::vector<double>& a) {
+        return std::vector<double>(a.begin(), a.begin() + 3 * static_cast<std::ptrdiff_t>(v.end));
     };
-    EXPECT_TRUE(same_bits(s.particles.position_m, reference.particles.position_m));
-    EXPECT_TRUE(same_bits(s.particles.velocity_m_s, reference.particles.velocity_m_s));
-    EXPECT_TRUE(same_bits(s.particles.angular_velocity_rad_s, reference.particles.angular_velocity_rad_s));
-    EXPECT_TRUE(same_bits(s.particles.force_N, reference.particles.force_N));
-    EXPECT_TRUE(same_bits(s.particles.torque_Nm, reference.particles.torque_Nm));
-    EXPECT_EQ(s.awake, reference.awake);
-    // and the predict did something: waking particles became awake, a moved one moved
-    EXPECT_EQ(std::count(s.awake.begin(), s.awake.end(), solver::kWaking), 0);
+    EXPECT_EQ(rows(s.particles.position_m), rows(reference.particles.position_m));
+    EXPECT_EQ(rows(s.particles.velocity_m_s), rows(reference.particles.velocity_m_s));
+    EXPECT_EQ(rows(s.particles.angular_velocity_rad_s), rows(reference.particles.angular_velocity_rad_s));
+    EXPECT_EQ(rows(s.particles.force_N), rows(reference.particles.force_N));
+    EXPECT_EQ(rows(s.particles.torque_Nm), rows(reference.particles.torque_Nm));
+    EXPECT_NE(rows(s.particles.position_m), rows(mixed_state(cfg, false, false).particles.position_m));  // it moved them
+    EXPECT_LE(v.speed2_m2_s2, r.kick_speed2);  // the largest of its rows' speeds, of all rows' at most
+    EXPECT_GT(v.speed2_m2_s2, 0.0);
+    EXPECT_LE(v.moved2_m2, r.moved_m * r.moved_m);
+    EXPECT_GT(v.moved2_m2, 0.0);
 }
 
 }  // namespace
