@@ -70,4 +70,20 @@ inline solver::DemConfig board_scene_config() {
     return cfg;
 }
 
+// The scene with its snow sleeping far from the board (a small margin: most
+// of this small bed sleeps).
+inline solver::DemConfig board_scene_sleeping_config() {
+    solver::DemConfig cfg = board_scene_config();
+    cfg.active_region.enabled = true;
+    cfg.active_region.board_margin_m = 0.05;
+    return cfg;
+}
+
+// The scene with the settling's background damping on.
+inline solver::DemConfig board_scene_damped_config() {
+    solver::DemConfig cfg = board_scene_config();
+    cfg.background_damping_per_s = 30.0;
+    return cfg;
+}
+
 }  // namespace snowdem::test

@@ -41,16 +41,11 @@ void check_chunks_equal_single_steps(const solver::DemConfig& cfg) {
 TEST(DemSteps, FusedKicksGiveTheSingleStepsBitForBit) { check_chunks_equal_single_steps(test::board_scene_config()); }
 
 TEST(DemSteps, FusedKicksGiveTheSingleStepsWithSleepingSnow) {
-    solver::DemConfig cfg = test::board_scene_config();
-    cfg.active_region.enabled = true;
-    cfg.active_region.board_margin_m = 0.05;
-    check_chunks_equal_single_steps(cfg);
+    check_chunks_equal_single_steps(test::board_scene_sleeping_config());
 }
 
 TEST(DemSteps, FusedKicksGiveTheSingleStepsWithBackgroundDamping) {
-    solver::DemConfig cfg = test::board_scene_config();
-    cfg.background_damping_per_s = 30.0;
-    check_chunks_equal_single_steps(cfg);
+    check_chunks_equal_single_steps(test::board_scene_damped_config());
 }
 
 TEST(DemSteps, AStopConditionEndsThemAtTheStepItHoldsWithTheKickDone) {

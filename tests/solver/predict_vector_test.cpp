@@ -49,16 +49,11 @@ void check_board_run(const solver::DemConfig& cfg) {
 TEST(PredictVector, GivesTheScalarBitsOnABoardRun) { check_board_run(test::board_scene_config()); }
 
 TEST(PredictVector, GivesTheScalarBitsWithSleepingSnow) {
-    solver::DemConfig cfg = test::board_scene_config();
-    cfg.active_region.enabled = true;
-    cfg.active_region.board_margin_m = 0.05;
-    check_board_run(cfg);
+    check_board_run(test::board_scene_sleeping_config());
 }
 
 TEST(PredictVector, GivesTheScalarBitsWithBackgroundDamping) {
-    solver::DemConfig cfg = test::board_scene_config();
-    cfg.background_damping_per_s = 30.0;
-    check_board_run(cfg);
+    check_board_run(test::board_scene_damped_config());
 }
 
 // A state that mixes mobile, fixed and lost particles, asleep, awake and
