@@ -1,6 +1,7 @@
 #include "particle_integrator.h"
 
 #include "active_region.h"
+#include "kick_coefficients.h"
 #include "predict_vector.h"
 #include "stepped_rows.h"
 
@@ -13,18 +14,6 @@
 namespace snowdem::solver {
 
 namespace {
-
-// Coefficients of the kick.
-struct KickCoefficients {
-    double half_dt_s;
-    bool damp;
-    double decay;  // exp(-c dt) of the settling's background damping, 1 without
-};
-
-KickCoefficients kick_coefficients(const DemConfig& cfg) {
-    const bool damp = cfg.background_damping_per_s > 0;
-    return {0.5 * cfg.dt_s, damp, damp ? std::exp(-cfg.background_damping_per_s * cfg.dt_s) : 1.0};
-}
 
 // The kick of particle i (three components); returns its squared speed if
 // integrated, else 0 (NaN as infinite). A waking particle becomes awake.

@@ -1,6 +1,7 @@
 #include "predict_vector.h"
 
 #include "active_region.h"
+#include "kick_coefficients.h"
 
 #include <cmath>
 #include <cstdint>
@@ -88,11 +89,11 @@ template <bool kSleepers, bool kRef, bool kKick>
 [[gnu::target("avx512f,avx512dq,bmi2")]] VectorPredictResult predict_blocks(const DemConfig& cfg, DemState& s,
                                                                               std::size_t lo, std::size_t hi) {
     Particles& p = s.particles;
-    const double dt = cfg.dt_s;
-    const bool damp = cfg.background_damping_per_s > 0;
-    const double decay = damp ? std::exp(-cfg.background_damping_per_s * cfg.dt_s) : 1.0;
-    const __m512d v_dt = _mm512_set1_pd(dt), v_half_dt = _mm512_set1_pd(0.5 * dt), v_half = _mm512_set1_pd(0.5);
-    const __m512d v_decay = _mm512_set1_pd(decay), v_04 = _mm512_set1_pd(0.4), zero = _mm512_setzero_pd();
+    const KickCoefficients kick = kick_coefficients(cfg);
+    const bool damp = kick.damp;
+    const __m512d v_dt = _mm512_set1_pd(cfg.dt_s), v_half_dt = _mm512_set1_pd(kick.half_dt_s);
+    const __m512d v_half = _mm512_set1_pd(0.5), v_decay = _mm512_set1_pd(kick.decay);
+    const __m512d v_04 = _mm512_set1_pd(0.4), zero = _mm512_setzero_pd();
     const __m512d v_inf = _mm512_set1_pd(std::numeric_limits<double>::infinity());
     // gravity per component vector: lane l of vector q is component (8q + l) % 3
     const double g0 = cfg.gravity_m_s2.x(), g1 = cfg.gravity_m_s2.y(), g2 = cfg.gravity_m_s2.z();
