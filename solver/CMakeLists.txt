@@ -13,6 +13,7 @@ add_library(snowdem_solver STATIC
   predict_vector.cpp
   active_region.cpp
   stepped_rows.cpp
+  block_claims.cpp
   snow_bed.cpp
   bed_checkpoint.cpp
   board_run.cpp

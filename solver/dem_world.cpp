@@ -1,6 +1,7 @@
 #include "dem_world.h"
 
 #include "active_region.h"
+#include "block_claims.h"
 #include "board_box.h"
 #include "errors.h"
 #include "pair_forces.h"
@@ -191,7 +192,9 @@ void board_forces(const DemConfig& cfg, DemState& s) {
 void collect_forces(DemState& s, int t, std::uint32_t lo, std::uint32_t hi) {
     double* f = s.particles.force_N.data();
     double* tq = s.particles.torque_Nm.data();
-    for (int u = 0; u < t; ++u)
+    const std::uint64_t reach = s.neighbors.reach;  // a block's partners lie within reach of its last row
+    for (int u = 0; u < t; ++u) {
+        if (s.row_split[u + 1] + reach <= lo) continue;  // block u ends too far before this one
         for (const BoundaryForce& r : s.boundary[u]) {
             if (r.j < lo || r.j >= hi) continue;
             for (int d = 0; d < 3; ++d) {
@@ -199,6 +202,7 @@ void collect_forces(DemState& s, int t, std::uint32_t lo, std::uint32_t hi) {
                 tq[3 * r.j + d] += r.torque_Nm[d];
             }
         }
+    }
     if (!s.board) return;
     const BoardBody& b = *s.board;
     const auto first = std::lower_bound(b.candidates.begin(), b.candidates.end(), lo);
@@ -212,40 +216,39 @@ void collect_forces(DemState& s, int t, std::uint32_t lo, std::uint32_t hi) {
 }
 
 // Forces at t + dt, then (with `kick`) the second half kick. Each block of
-// rows (and its particles) belongs to one thread, which may hold several:
-// it writes the block's pair forces straight into the particle arrays,
-// except those on particles of a later block, which it leaves in
-// s.boundary; the first thread done also does the board. After one barrier
-// each thread adds what was left for its blocks and kicks them. No full-size
-// per-thread buffers (memory, and a pass over them, saved).
+// rows (and its particles) is taken by one thread (block_claims.h), which
+// writes the block's pair forces straight into the particle arrays, except
+// those on particles of a later block, which it leaves in s.boundary; the
+// first thread done also does the board. After one barrier the blocks are
+// taken again: what was left for each is added, in block order, and it is
+// kicked. No full-size per-thread buffers (memory, and a pass over them, saved).
 // Returns the largest squared speed of an integrated particle (for the check).
 double forces_and_kick(const DemConfig& cfg, DemState& s, bool kick) {
-    const int threads = static_cast<int>(s.row_split.size()) - 1;  // blocks
-    s.boundary.resize(threads);
+    const int blocks = static_cast<int>(s.row_split.size()) - 1;
+    s.boundary.resize(blocks);
     double worst2 = 0;
-#pragma omp parallel num_threads(std::min(threads, omp_get_max_threads())) reduction(max : worst2)
+    BlockClaims claims(blocks), collect_claims(blocks);
+#pragma omp parallel num_threads(std::min(blocks, omp_get_max_threads())) reduction(max : worst2)
     {
-        // one block a thread, or several when there are more blocks than threads
-        const int first = omp_get_thread_num(), stride = omp_get_num_threads();
-        for (int t = first; t < threads; t += stride) {
+        for_claimed_blocks(claims, [&](int t) {
             s.boundary[t].clear();
             for_active_rows(s, s.row_split[t], s.row_split[t + 1], [&](std::uint32_t lo, std::uint32_t hi) {
                 pair_forces(cfg, s, lo, hi, s.row_split[t + 1], s.particles.force_N.data(),
                             s.particles.torque_Nm.data(), s.boundary[t]);
             });
-        }
+        });
         // the board's contacts (their loads are added after the barrier, so
         // which thread computes them changes no bit): whichever is done first
 #pragma omp single nowait
         if (s.board) board_forces(cfg, s);
 #pragma omp barrier
-        for (int t = first; t < threads; t += stride) {
+        for_claimed_blocks(collect_claims, [&](int t) {
             collect_forces(s, t, s.row_split[t], s.row_split[t + 1]);
             if (kick)
                 for_active_rows(s, s.row_split[t], s.row_split[t + 1], [&](std::uint32_t lo, std::uint32_t hi) {
                     worst2 = std::max(worst2, kick_particles(cfg, s, lo, hi));
                 });
-        }
+        });
     }
     return worst2;
 }

@@ -41,9 +41,11 @@ struct DemConfig {
     double lost_below_z_m = -0.3;     ///< particles below this have left the slope (m)
     double background_damping_per_s = 0;  ///< v, omega decay as exp(-c t); settling only (1/s)
     /// Blocks of rows the force pass is split into (DemState::row_split); 0:
-    /// one a thread. The split fixes the order in which a particle's forces
-    /// are summed, so a fixed count gives the same bits on any thread count
-    /// (the bed build: kBedForceBlocks); threads beyond it idle in that pass.
+    /// blocks for the threads (one a thread, or with two threads the twelve
+    /// of two_ended_block_ends(), block_claims.h). The split fixes the order
+    /// in which a particle's forces are summed, so a fixed count gives the
+    /// same bits on any thread count (the bed build: kBedForceBlocks; board
+    /// runs: kRunForceBlocks); threads beyond it idle in that pass.
     int force_blocks = 0;
     /// The predict in blocks of eight particles with AVX-512 where the CPU has
     /// it (predict_vector.h): the same bits as the scalar loop, which runs every
@@ -90,11 +92,13 @@ struct DemState {
     std::optional<BoardBody> board;
     double t_s = 0;
     long step = 0;
-    /// (blocks + 1) the force pass's blocks of rows, balanced by stepped pairs:
-    /// one a thread, or DemConfig::force_blocks; a block's thread owns its rows' particles
+    /// (blocks + 1) the force pass's blocks of rows, by stepped pairs
+    /// (DemConfig::force_blocks); the thread that takes a block
+    /// (block_claims.h) writes its rows' particles
     std::vector<std::uint32_t> row_split;
-    /// (threads + 1) the per-particle passes' blocks (predict, kick): equal
-    /// counts of stepped rows, or of awake particles in them while some snow
+    /// (blocks + 1) the per-particle passes' blocks (predict, kick): one a
+    /// thread, or two_ended_block_ends() with two, as shares of the stepped
+    /// rows, or of the awake particles in them while some snow
     /// sleeps (sleepers are skipped). Their work is per particle, not per pair, and a
     /// bed's pairs are not spread like its particles (a falling bed's top has
     /// none), so one split cannot balance both. A particle's predict and kick
@@ -108,7 +112,7 @@ struct DemState {
     /// partner still add to them): they are set again in the predict after it
     /// wakes, before its forces are first used.
     std::vector<std::uint32_t> active_rows;
-    std::vector<std::vector<BoundaryForce>> boundary;  ///< (threads) per thread: its forces on particles of later threads
+    std::vector<std::vector<BoundaryForce>> boundary;  ///< (blocks) per block: its forces on later blocks' particles
     std::vector<double> force_old_N, torque_old_Nm;  ///< (n x 3) forces of the previous step
     std::vector<double> inverse_mass_per_kg;     ///< (n) 1/m, 0 for fixed: m* = 1 / (w_i + w_j) without branches
     std::vector<std::uint8_t> awake;             ///< (n) 1 = integrated; empty when the active region is off

@@ -1,6 +1,7 @@
 #include "particle_integrator.h"
 
 #include "active_region.h"
+#include "block_claims.h"
 #include "kick_coefficients.h"
 #include "predict_vector.h"
 #include "stepped_rows.h"
@@ -158,33 +159,32 @@ PredictResult predict_particles(const DemConfig& cfg, DemState& s, bool pending_
     const std::size_t n = s.particles.size();
     const bool have_ref = s.neighbors.reference_position_m.size() == 3 * n;
     const bool sleepers = !s.awake.empty();
-    const int threads = static_cast<int>(s.particle_split.size()) - 1;
+    const int blocks = static_cast<int>(s.particle_split.size()) - 1;
     const bool vector = cfg.vector_predict && vector_predict_available();
     double moved2 = 0, speed2 = 0;
-    // each thread predicts its block of stepped rows (DemState::particle_split)
-#pragma omp parallel num_threads(threads) reduction(max : moved2, speed2)
-    {
-        const int first = omp_get_thread_num(), stride = omp_get_num_threads();
-        for (int t = first; t < threads; t += stride)
-            for_active_rows(s, s.particle_split[t], s.particle_split[t + 1], [&](std::size_t lo, std::size_t hi) {
-                if (vector && hi - lo >= 8) {  // blocks of eight, then the rest one at a time
-                    const VectorPredictResult v =
-                        predict_rows_vector(cfg, s, lo, hi, sleepers, have_ref, pending_kick);
-                    moved2 = std::max(moved2, v.moved2_m2);
-                    speed2 = std::max(speed2, v.speed2_m2_s2);
-                    lo = v.end;
-                }
-                PredictResult r;
-                if (sleepers)
-                    r = have_ref ? predict_rows<true, true>(cfg, s, lo, hi, pending_kick)
-                                 : predict_rows<true, false>(cfg, s, lo, hi, pending_kick);
-                else
-                    r = have_ref ? predict_rows<false, true>(cfg, s, lo, hi, pending_kick)
-                                 : predict_rows<false, false>(cfg, s, lo, hi, pending_kick);
-                moved2 = std::max(moved2, r.moved_m);
-                speed2 = std::max(speed2, r.kick_speed2);
-            });
-    }
+    BlockClaims claims(blocks);
+    // the blocks of stepped rows (DemState::particle_split), taken as
+    // block_claims.h says: a particle's predict does not depend on its block
+#pragma omp parallel num_threads(std::min(blocks, omp_get_max_threads())) reduction(max : moved2, speed2)
+    for_claimed_blocks(claims, [&](int t) {
+        for_active_rows(s, s.particle_split[t], s.particle_split[t + 1], [&](std::size_t lo, std::size_t hi) {
+            if (vector && hi - lo >= 8) {  // blocks of eight, then the rest one at a time
+                const VectorPredictResult v = predict_rows_vector(cfg, s, lo, hi, sleepers, have_ref, pending_kick);
+                moved2 = std::max(moved2, v.moved2_m2);
+                speed2 = std::max(speed2, v.speed2_m2_s2);
+                lo = v.end;
+            }
+            PredictResult r;
+            if (sleepers)
+                r = have_ref ? predict_rows<true, true>(cfg, s, lo, hi, pending_kick)
+                             : predict_rows<true, false>(cfg, s, lo, hi, pending_kick);
+            else
+                r = have_ref ? predict_rows<false, true>(cfg, s, lo, hi, pending_kick)
+                             : predict_rows<false, false>(cfg, s, lo, hi, pending_kick);
+            moved2 = std::max(moved2, r.moved_m);
+            speed2 = std::max(speed2, r.kick_speed2);
+        });
+    });
     return {have_ref ? std::sqrt(moved2) : std::numeric_limits<double>::infinity(), speed2};
 }
 
@@ -193,16 +193,15 @@ double kick_particles(const DemConfig& cfg, DemState& s, std::uint32_t lo, std::
 }
 
 double kick_all_particles(const DemConfig& cfg, DemState& s) {
-    const int threads = static_cast<int>(s.particle_split.size()) - 1;
+    const int blocks = static_cast<int>(s.particle_split.size()) - 1;
     double worst2 = 0;
-#pragma omp parallel num_threads(threads) reduction(max : worst2)
-    {
-        const int first = omp_get_thread_num(), stride = omp_get_num_threads();
-        for (int t = first; t < threads; t += stride)
-            for_active_rows(s, s.particle_split[t], s.particle_split[t + 1], [&](std::uint32_t lo, std::uint32_t hi) {
-                worst2 = std::max(worst2, kick_particles(cfg, s, lo, hi));
-            });
-    }
+    BlockClaims claims(blocks);
+#pragma omp parallel num_threads(std::min(blocks, omp_get_max_threads())) reduction(max : worst2)
+    for_claimed_blocks(claims, [&](int t) {
+        for_active_rows(s, s.particle_split[t], s.particle_split[t + 1], [&](std::uint32_t lo, std::uint32_t hi) {
+            worst2 = std::max(worst2, kick_particles(cfg, s, lo, hi));
+        });
+    });
     return worst2;
 }
 

@@ -1,6 +1,7 @@
 #include "stepped_rows.h"
 
 #include "active_region.h"
+#include "block_claims.h"
 
 #include <omp.h>
 
@@ -10,11 +11,14 @@ namespace snowdem::solver {
 
 namespace {
 
-// Splits the stepped rows (DemState::active_rows) into `blocks` contiguous
-// blocks of about equal weight; weight_before(i) is the weight of rows [0, i),
+// Splits the stepped rows (DemState::active_rows) into contiguous blocks,
+// block t ending where the weight before it reaches ends[t] of the total
+// (ascending, the last 1); weight_before(i) is the weight of rows [0, i),
 // non-decreasing. Returns (blocks + 1) bounds.
 template <class WeightBefore>
-std::vector<std::uint32_t> split_stepped_rows(const DemState& s, int blocks, WeightBefore weight_before) {
+std::vector<std::uint32_t> split_stepped_rows(const DemState& s, const std::vector<double>& ends,
+                                              WeightBefore weight_before) {
+    const int blocks = static_cast<int>(ends.size());
     const auto& runs = s.active_rows;
     std::vector<std::uint32_t> split(blocks + 1, static_cast<std::uint32_t>(s.particles.size()));
     split[0] = 0;
@@ -24,7 +28,7 @@ std::vector<std::uint32_t> split_stepped_rows(const DemState& s, int blocks, Wei
     double done = 0;  // weight of the intervals before r
     std::size_t r = 0;
     for (int t = 1; t < blocks; ++t) {
-        const double target = total * t / blocks;
+        const double target = total * ends[t - 1];
         while (r < runs.size() && done + weight(r) < target) {
             done += weight(r);
             r += 2;
@@ -55,21 +59,28 @@ void set_active_rows(const DemConfig& cfg, DemState& s, bool same_list) {
     else
         s.active_rows = {0, n};
     const bool parallel = n >= kParallelMin;
-    // the force pass by stepped pairs, the per-particle passes by rows
+    const int threads = parallel ? omp_get_max_threads() : 1;
+    // the force pass by stepped pairs: a fixed count of equal blocks
+    // (DemConfig::force_blocks), or blocks for the threads, which then fix
+    // the bits for a thread count
     const auto& rs = s.neighbors.row_start;
-    s.row_split = split_stepped_rows(s, !parallel ? 1 : cfg.force_blocks > 0 ? cfg.force_blocks : omp_get_max_threads(),
-                                     [&](std::uint32_t i) { return rs[i]; });
+    const std::vector<double> force_ends = !parallel ? equal_block_ends(1)
+                                           : cfg.force_blocks > 0 ? equal_block_ends(cfg.force_blocks)
+                                           : threads == 2 ? two_ended_block_ends()
+                                                          : equal_block_ends(threads);
+    s.row_split = split_stepped_rows(s, force_ends, [&](std::uint32_t i) { return rs[i]; });
     // the per-particle passes by the particles they integrate: they skip
     // sleepers, and the awake snow is not spread evenly over the stepped rows
-    // (the rows before awake ones that list them sleep)
-    const int threads = parallel ? omp_get_max_threads() : 1;
+    // (the rows before awake ones that list them sleep). Any blocks will do:
+    // a particle's predict and kick do not depend on the block that does them.
+    const std::vector<double> particle_ends = threads == 2 ? two_ended_block_ends() : equal_block_ends(threads);
     if (s.awake.empty() || threads == 1) {
-        s.particle_split = split_stepped_rows(s, threads, [](std::uint32_t i) { return i; });
+        s.particle_split = split_stepped_rows(s, particle_ends, [](std::uint32_t i) { return i; });
         return;
     }
     std::vector<std::uint32_t> awake_before(n + 1, 0);
     for (std::uint32_t i = 0; i < n; ++i) awake_before[i + 1] = awake_before[i] + (s.awake[i] != kAsleep);
-    s.particle_split = split_stepped_rows(s, threads, [&](std::uint32_t i) { return awake_before[i]; });
+    s.particle_split = split_stepped_rows(s, particle_ends, [&](std::uint32_t i) { return awake_before[i]; });
 }
 
 }  // namespace snowdem::solver

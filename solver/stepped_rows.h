@@ -3,9 +3,10 @@
 // between threads: every row with full stepping, only the rows of awake snow
 // while some sleeps. In the force pass a thread owns a contiguous block of
 // rows and their particles, balanced by the pairs they step
-// (DemState::row_split); the per-particle passes split the same rows into
-// blocks of equal row counts, or of equal awake counts while some snow
-// sleeps (DemState::particle_split).
+// (DemState::row_split); the per-particle passes split the same rows by
+// row counts, or by awake counts while some snow sleeps
+// (DemState::particle_split). With two threads both splits are made of the
+// blocks of two_ended_block_ends(), shared as block_claims.h says.
 #include "dem_world.h"
 
 #include <algorithm>

@@ -15,6 +15,7 @@ add_executable(solver_tests
   active_region_test.cpp
   dem_steps_test.cpp
   stepped_rows_test.cpp
+  block_claims_test.cpp
   predict_vector_test.cpp
 )
 target_link_libraries(solver_tests PRIVATE snowdem_solver GTest::gtest_main)

@@ -1,6 +1,7 @@
-// Force summation runs in a fixed order (rows split by thread, per-thread
-// buffers summed in thread order): a rerun is bit-identical for a given
-// thread count, and 1 vs 2 threads differ only by round-off.
+// Force summation runs in a fixed order (rows split into blocks, forces on a
+// later block's particles added in block order): a rerun is bit-identical
+// for a given thread count, whichever thread takes which block, and 1 vs 2
+// threads differ only by round-off.
 #include "solver/dem_world.h"
 #include "solver/snow_bed.h"
 #include "solver/time_step.h"
@@ -58,6 +59,39 @@ TEST(Determinism, RerunWithTwoThreadsIsBitIdentical) {
     const auto a = positions_after(2, 200);
     const auto b = positions_after(2, 200);
     EXPECT_EQ(a, b);
+}
+
+// The blocks made for two threads, stepped by one thread (which takes them
+// in order) and by two (which take them from the two ends, as their speeds
+// fall): the same bits. No rebuild in between, which would split again.
+TEST(Determinism, WhoTakesWhichBlockChangesNoBit) {
+    const auto& b = bed();
+    solver::DemConfig cfg;
+    cfg.particle = solver::particle_contact_params(b.snow);
+    cfg.board = solver::board_contact_params(b.snow);
+    cfg.dt_s = solver::shortest_contact_time(b.snow) / 20;
+    cfg.skin_m = 0.004;
+    const int before = omp_get_max_threads();
+    std::vector<std::vector<double>> out;
+    for (int threads : {1, 2, 2}) {
+        solver::DemState s;
+        s.particles = b.particles;
+        s.neighbors = solver::neighbor_list_from_contacts(s.particles.size(), b.contacts);
+        omp_set_num_threads(2);
+        solver::dem_initialize(cfg, s);  // the split for two threads
+        ASSERT_GT(s.row_split.size(), 3u);
+        const long builds = s.neighbors.builds;
+        omp_set_num_threads(threads);
+        for (int k = 0; k < 40; ++k) solver::dem_step(cfg, s);
+        EXPECT_EQ(s.neighbors.builds, builds);
+        out.push_back(s.particles.position_m);
+        out.push_back(s.particles.velocity_m_s);
+    }
+    omp_set_num_threads(before);
+    EXPECT_EQ(out[0], out[2]);
+    EXPECT_EQ(out[1], out[3]);
+    EXPECT_EQ(out[0], out[4]);
+    EXPECT_EQ(out[1], out[5]);
 }
 
 TEST(Determinism, OneAndTwoThreadsAgreeToRoundOff) {

@@ -1,5 +1,6 @@
 // How the stepped rows are shared between threads (solver/stepped_rows.h):
 // the force pass by pairs, the per-particle passes by rows.
+#include "solver/block_claims.h"
 #include "solver/stepped_rows.h"
 #include "test_scenes.h"
 
@@ -37,21 +38,25 @@ TEST(SteppedRows, ForcePassSplitByPairsParticlePassesByRows) {
     solver::dem_initialize(cfg, s);
     omp_set_num_threads(before);
 
-    ASSERT_EQ(s.row_split.size(), 3u);
-    ASSERT_EQ(s.particle_split.size(), 3u);
+    // two threads: the blocks of two_ended_block_ends(), by pairs and by rows
+    const std::vector<double> ends = solver::two_ended_block_ends();
+    ASSERT_EQ(s.row_split.size(), ends.size() + 1);
+    ASSERT_EQ(s.particle_split.size(), ends.size() + 1);
     EXPECT_EQ(s.row_split.front(), 0u);
     EXPECT_EQ(s.row_split.back(), n);
     EXPECT_EQ(s.particle_split.front(), 0u);
     EXPECT_EQ(s.particle_split.back(), n);
-    // the pairs are all in the first 2048 rows: the force pass splits them in half
+    // the pairs are all in the first 2048 rows: the force pass's blocks share them
     const auto& rs = s.neighbors.row_start;
     ASSERT_GT(rs[2048], 1000u);
     EXPECT_EQ(rs[n], rs[2048]);
-    const std::uint32_t mid = s.row_split[1];
-    EXPECT_LT(mid, 2048u);
-    EXPECT_NEAR(static_cast<double>(rs[mid]), rs[n] / 2.0, 10.0);
-    // the per-particle passes take half the rows each
-    EXPECT_EQ(s.particle_split[1], n / 2);
+    for (std::size_t t = 0; t + 1 < ends.size(); ++t) {
+        const std::uint32_t end = s.row_split[t + 1];
+        EXPECT_LT(end, 2048u) << t;
+        EXPECT_NEAR(static_cast<double>(rs[end]), rs[n] * ends[t], 10.0) << t;
+        // the per-particle passes share the rows
+        EXPECT_NEAR(static_cast<double>(s.particle_split[t + 1]), n * ends[t], 1.0) << t;
+    }
 }
 
 }  // namespace
