@@ -1,26 +1,25 @@
 #include "block_claims.h"
 
+#include <iterator>
+
 namespace snowdem::solver {
 
-std::vector<double> equal_block_ends(int blocks) {
-    std::vector<double> ends;
-    for (int t = 1; t <= blocks; ++t) ends.push_back(double(t) / blocks);
+std::vector<BlockEnd> equal_block_ends(int blocks) {
+    std::vector<BlockEnd> ends;
+    for (int t = 1; t <= blocks; ++t) ends.push_back({t, blocks});
     return ends;
 }
 
-std::vector<double> two_ended_block_ends() {
-    // one half: 25 %, 12.5 %, ... five halvings, then the last again
-    constexpr int kHalvings = 5;
-    std::vector<double> half;
-    double left = 0.5;
-    for (int k = 0; k < kHalvings; ++k) half.push_back(left /= 2);
-    half.push_back(left);
-    std::vector<double> ends;
-    double done = 0;
-    for (double size : half) ends.push_back(done += size);
-    for (auto it = half.rbegin(); it != half.rend(); ++it) ends.push_back(done += *it);
-    ends.back() = 1.0;
-    return ends;
+std::vector<BlockEnd> two_ended_block_ends() {
+    // in 64ths: one half 16, 8, 4, 2, 1, 1 (five halvings, then the last
+    // again), the other half its mirror image
+    constexpr long kDen = 64;
+    const long half[] = {16, 8, 4, 2, 1, 1};
+    std::vector<BlockEnd> ends;
+    long done = 0;
+    for (long size : half) ends.push_back({done += size, kDen});
+    for (auto it = std::rbegin(half); it != std::rend(half); ++it) ends.push_back({done += *it, kDen});
+    return ends;  // the last ends at 64 / 64
 }
 
 }  // namespace snowdem::solver

@@ -13,35 +13,52 @@
 // first thread waited at the barrier for 8-9 % of the samples (perf).
 #include <omp.h>
 
+#include <atomic>
+#include <cstdint>
 #include <vector>
 
 namespace snowdem::solver {
 
-/// Where each of `blocks` equal blocks ends, as shares of the work (ascending,
-/// the last 1).
-std::vector<double> equal_block_ends(int blocks);
+/// Where a block ends: the share num / den of the work before its end. A
+/// fraction, so that a split computes total * num / den, as it always did
+/// for equal blocks (the same bounds to the bit).
+struct BlockEnd {
+    long num = 1, den = 1;
+};
+
+/// Where each of `blocks` equal blocks ends (ascending, the last 1).
+std::vector<BlockEnd> equal_block_ends(int blocks);
 
 /// Where the blocks for two threads taking them from the two ends end:
 /// halving from either end towards the middle (25 %, 12.5 %, 6.25 %, 3.1 %,
 /// 1.6 %, 1.6 % | 1.6 %, 1.6 %, 3.1 %, ... 25 %), so the last blocks taken,
 /// where the threads meet, are small.
-std::vector<double> two_ended_block_ends();
+std::vector<BlockEnd> two_ended_block_ends();
 
-/// The blocks of one pass not yet taken.
+/// The blocks of one pass not yet taken: [front, end) in one atomic word
+/// (front in its low half), so taking one is a compare-and-swap, with no
+/// lock shared between passes or runs. The claims order nothing but
+/// themselves: what a block reads was written before the pass's barrier.
 class BlockClaims {
 public:
-    explicit BlockClaims(int blocks) : blocks_(blocks), back_(blocks - 1) {}
+    explicit BlockClaims(int blocks) : blocks_(blocks), state_(std::uint64_t(std::uint32_t(blocks)) << 32) {}
     int blocks() const { return blocks_; }
     /// The next block from the front or from the back, or -1 when none is left.
     int next(bool from_front) {
-        int t;
-#pragma omp critical(snowdem_block_claims)
-        t = front_ > back_ ? -1 : from_front ? front_++ : back_--;
-        return t;
+        std::uint64_t now = state_.load(std::memory_order_relaxed);
+        for (;;) {
+            const std::uint32_t front = std::uint32_t(now), end = std::uint32_t(now >> 32);
+            if (front >= end) return -1;
+            const std::uint64_t after = from_front ? (std::uint64_t(end) << 32) | (front + 1)
+                                                   : (std::uint64_t(end - 1) << 32) | front;
+            if (state_.compare_exchange_weak(now, after, std::memory_order_relaxed))
+                return static_cast<int>(from_front ? front : end - 1);
+        }
     }
 
 private:
-    int blocks_, front_ = 0, back_;
+    int blocks_;
+    std::atomic<std::uint64_t> state_;
 };
 
 /// Inside a parallel region: visit(t) for the blocks this thread takes. Two

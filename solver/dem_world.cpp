@@ -134,7 +134,7 @@ void update_neighbors(const DemConfig& cfg, DemState& s, bool force, double move
 // ---- phase: forces ----------------------------------------------------------
 
 // The board's contacts: its total force and torque, and each candidate's
-// share in b.particle_load (added by the particle's owner thread).
+// share in b.particle_load (added with the particle's block after the barrier).
 void board_forces(const DemConfig& cfg, DemState& s) {
     BoardBody& b = *s.board;
     Particles& p = s.particles;
@@ -188,7 +188,7 @@ void board_forces(const DemConfig& cfg, DemState& s) {
 
 // Adds to the particles [lo, hi) (block t) the forces the earlier blocks
 // left for them, in block order, then the board's (DESIGN.md §4: a fixed
-// summation order, so a rerun is bit-identical for a count of blocks).
+// summation order, so a rerun is bit-identical for a split of the rows).
 void collect_forces(DemState& s, int t, std::uint32_t lo, std::uint32_t hi) {
     double* f = s.particles.force_N.data();
     double* tq = s.particles.torque_Nm.data();

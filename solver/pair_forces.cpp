@@ -6,7 +6,7 @@ namespace snowdem::solver {
 
 namespace {
 
-// A force on a particle another thread owns: left for its owner.
+// A force on a particle of a later block: left for that block.
 [[gnu::noinline]] void leave_for_owner(std::vector<BoundaryForce>& out, std::uint32_t j, double f0, double f1,
                                        double f2, double t0, double t1, double t2) {
     out.push_back({j, {f0, f1, f2}, {t0, t1, t2}});

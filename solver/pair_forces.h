@@ -1,5 +1,5 @@
 #pragma once
-// Particle-particle forces of one thread's block of half-list rows
+// Particle-particle forces of one block of half-list rows
 // (DESIGN.md §3): the step's hot loop.
 #include "dem_world.h"
 
@@ -8,10 +8,10 @@
 
 namespace snowdem::solver {
 
-/// Pair forces of the rows [begin, end), which the calling thread owns, added
+/// Pair forces of the rows [begin, end), a block whose particles the caller writes, added
 /// into f (n x 3, N) and tq (n x 3, N m); each touching pair's spring is
 /// advanced, a pair out of contact has its spring cleared. A partner j >= end
-/// belongs to a later thread: its share is appended to `out` instead. Pairs of
+/// belongs to a later block: its share is appended to `out` instead. Pairs of
 /// two sleeping particles are skipped and keep their springs.
 /// Batched: the rows' pairs are filtered without branches, the contact law runs
 /// on the touching pairs as one vectorisable loop, and the sums are made in list
@@ -19,7 +19,7 @@ namespace snowdem::solver {
 void pair_forces(const DemConfig& cfg, DemState& s, std::uint32_t begin, std::uint32_t end, double* f,
                  double* tq, std::vector<BoundaryForce>& out);
 
-/// The same for rows [begin, end) of a thread that owns the particles up to
+/// The same for rows [begin, end) of a block whose particles run up to
 /// own_end >= end (a stepped interval inside its block): partners at or beyond
 /// own_end go to `out`.
 void pair_forces(const DemConfig& cfg, DemState& s, std::uint32_t begin, std::uint32_t end, std::uint32_t own_end,

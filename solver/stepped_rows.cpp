@@ -16,7 +16,7 @@ namespace {
 // (ascending, the last 1); weight_before(i) is the weight of rows [0, i),
 // non-decreasing. Returns (blocks + 1) bounds.
 template <class WeightBefore>
-std::vector<std::uint32_t> split_stepped_rows(const DemState& s, const std::vector<double>& ends,
+std::vector<std::uint32_t> split_stepped_rows(const DemState& s, const std::vector<BlockEnd>& ends,
                                               WeightBefore weight_before) {
     const int blocks = static_cast<int>(ends.size());
     const auto& runs = s.active_rows;
@@ -28,7 +28,7 @@ std::vector<std::uint32_t> split_stepped_rows(const DemState& s, const std::vect
     double done = 0;  // weight of the intervals before r
     std::size_t r = 0;
     for (int t = 1; t < blocks; ++t) {
-        const double target = total * ends[t - 1];
+        const double target = total * ends[t - 1].num / ends[t - 1].den;
         while (r < runs.size() && done + weight(r) < target) {
             done += weight(r);
             r += 2;
@@ -64,7 +64,7 @@ void set_active_rows(const DemConfig& cfg, DemState& s, bool same_list) {
     // (DemConfig::force_blocks), or blocks for the threads, which then fix
     // the bits for a thread count
     const auto& rs = s.neighbors.row_start;
-    const std::vector<double> force_ends = !parallel ? equal_block_ends(1)
+    const std::vector<BlockEnd> force_ends = !parallel ? equal_block_ends(1)
                                            : cfg.force_blocks > 0 ? equal_block_ends(cfg.force_blocks)
                                            : threads == 2 ? two_ended_block_ends()
                                                           : equal_block_ends(threads);
@@ -73,7 +73,7 @@ void set_active_rows(const DemConfig& cfg, DemState& s, bool same_list) {
     // sleepers, and the awake snow is not spread evenly over the stepped rows
     // (the rows before awake ones that list them sleep). Any blocks will do:
     // a particle's predict and kick do not depend on the block that does them.
-    const std::vector<double> particle_ends = threads == 2 ? two_ended_block_ends() : equal_block_ends(threads);
+    const std::vector<BlockEnd> particle_ends = threads == 2 ? two_ended_block_ends() : equal_block_ends(threads);
     if (s.awake.empty() || threads == 1) {
         s.particle_split = split_stepped_rows(s, particle_ends, [](std::uint32_t i) { return i; });
         return;

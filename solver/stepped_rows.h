@@ -1,12 +1,13 @@
 #pragma once
 // The rows a step visits (DemState::active_rows) and how they are shared
 // between threads: every row with full stepping, only the rows of awake snow
-// while some sleeps. In the force pass a thread owns a contiguous block of
-// rows and their particles, balanced by the pairs they step
+// while some sleeps. In the force pass a block of rows writes its rows'
+// particles, the blocks cut by the pairs they step
 // (DemState::row_split); the per-particle passes split the same rows by
 // row counts, or by awake counts while some snow sleeps
-// (DemState::particle_split). With two threads both splits are made of the
-// blocks of two_ended_block_ends(), shared as block_claims.h says.
+// (DemState::particle_split). With two threads the per-particle split, and
+// the force split unless DemConfig::force_blocks fixes its count, are made of
+// the blocks of two_ended_block_ends(), shared as block_claims.h says.
 #include "dem_world.h"
 
 #include <algorithm>
@@ -19,7 +20,7 @@ namespace snowdem::solver {
 inline constexpr std::size_t kParallelMin = 4096;
 
 /// Calls visit(lo, hi) for each stepped interval of rows inside [begin, end)
-/// (one thread's block; DemState::active_rows).
+/// (a block of a split; DemState::active_rows).
 template <class Visit>
 void for_active_rows(const DemState& s, std::uint32_t begin, std::uint32_t end, Visit&& visit) {
     const auto& runs = s.active_rows;
@@ -37,7 +38,7 @@ void for_active_rows(const DemState& s, std::uint32_t begin, std::uint32_t end, 
 }
 
 /// Recomputes the stepped rows (from the awake states and the list) and the
-/// threads' blocks; after every rebuild (`same_list` false) and every update
+/// blocks of both splits; after every rebuild (`same_list` false) and every update
 /// of who sleeps (true: the list is the one the stepped rows were found with).
 void set_active_rows(const DemConfig& cfg, DemState& s, bool same_list);
 

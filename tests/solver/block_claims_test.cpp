@@ -13,14 +13,24 @@
 namespace snowdem {
 namespace {
 
+std::vector<double> shares(const std::vector<solver::BlockEnd>& ends) {
+    std::vector<double> out;
+    for (const solver::BlockEnd& e : ends) out.push_back(double(e.num) / double(e.den));
+    return out;
+}
+
 TEST(BlockClaims, EqualBlocksEndAtEqualShares) {
-    const std::vector<double> ends = solver::equal_block_ends(4);
-    EXPECT_EQ(ends, (std::vector<double>{0.25, 0.5, 0.75, 1.0}));
-    EXPECT_EQ(solver::equal_block_ends(1), std::vector<double>{1.0});
+    EXPECT_EQ(shares(solver::equal_block_ends(4)), (std::vector<double>{0.25, 0.5, 0.75, 1.0}));
+    EXPECT_EQ(shares(solver::equal_block_ends(1)), std::vector<double>{1.0});
+    // a fraction t / blocks, so a split's target is total * t / blocks as before
+    const std::vector<solver::BlockEnd> three = solver::equal_block_ends(3);
+    ASSERT_EQ(three.size(), 3u);
+    EXPECT_EQ(three[1].num, 2);
+    EXPECT_EQ(three[1].den, 3);
 }
 
 TEST(BlockClaims, TwoEndedBlocksHalveTowardsTheMiddle) {
-    const std::vector<double> ends = solver::two_ended_block_ends();
+    const std::vector<double> ends = shares(solver::two_ended_block_ends());
     ASSERT_EQ(ends.size(), 12u);
     EXPECT_EQ(ends.back(), 1.0);
     std::vector<double> size;
@@ -90,6 +100,7 @@ TEST(BlockClaims, OtherThreadCountsTakeBlocksInTurn) {
         threads = omp_get_num_threads();
         solver::for_claimed_blocks(claims, [&](int t) { owner[t] = omp_get_thread_num(); });
     }
+    if (threads == 2) GTEST_SKIP() << "the runtime gave two threads: the two-ended path (tested above)";
     for (int t = 0; t < kBlocks; ++t) EXPECT_EQ(owner[t], t % threads) << t;
 }
 

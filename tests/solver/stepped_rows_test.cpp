@@ -39,7 +39,8 @@ TEST(SteppedRows, ForcePassSplitByPairsParticlePassesByRows) {
     omp_set_num_threads(before);
 
     // two threads: the blocks of two_ended_block_ends(), by pairs and by rows
-    const std::vector<double> ends = solver::two_ended_block_ends();
+    std::vector<double> ends;
+    for (const solver::BlockEnd& e : solver::two_ended_block_ends()) ends.push_back(double(e.num) / double(e.den));
     ASSERT_EQ(s.row_split.size(), ends.size() + 1);
     ASSERT_EQ(s.particle_split.size(), ends.size() + 1);
     EXPECT_EQ(s.row_split.front(), 0u);
