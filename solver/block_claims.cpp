@@ -22,4 +22,8 @@ std::vector<BlockEnd> two_ended_block_ends() {
     return ends;  // the last ends at 64 / 64
 }
 
+std::vector<BlockEnd> thread_block_ends(int threads) {
+    return threads == 2 ? two_ended_block_ends() : equal_block_ends(threads);
+}
+
 }  // namespace snowdem::solver

@@ -6,8 +6,8 @@
 //
 // With two threads the blocks are handed out from the two ends of the rows:
 // the first thread takes them from the front, the second from the back, until
-// they meet. Each thread works on a contiguous run of rows, pass after pass
-// (the particles stay in its caches), and a thread on a slower core (a busy
+// they meet. Each thread keeps to its end of the rows, pass after pass (the
+// particles stay in its caches), and a thread on a slower core (a busy
 // neighbour on a shared host) simply takes fewer blocks. With one block a
 // thread, as before, the slower thread set the pace: on the 100 k bench the
 // first thread waited at the barrier for 8-9 % of the samples (perf).
@@ -34,6 +34,11 @@ std::vector<BlockEnd> equal_block_ends(int blocks);
 /// 1.6 %, 1.6 % | 1.6 %, 1.6 %, 3.1 %, ... 25 %), so the last blocks taken,
 /// where the threads meet, are small.
 std::vector<BlockEnd> two_ended_block_ends();
+
+/// The blocks of a split made for `threads` threads, to match how
+/// for_claimed_blocks() hands them out: two_ended_block_ends() for two,
+/// otherwise one block a thread.
+std::vector<BlockEnd> thread_block_ends(int threads);
 
 /// The blocks of one pass not yet taken: [front, end) in one atomic word
 /// (front in its low half), so taking one is a compare-and-swap, with no

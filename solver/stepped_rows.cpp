@@ -64,16 +64,14 @@ void set_active_rows(const DemConfig& cfg, DemState& s, bool same_list) {
     // (DemConfig::force_blocks), or blocks for the threads, which then fix
     // the bits for a thread count
     const auto& rs = s.neighbors.row_start;
-    const std::vector<BlockEnd> force_ends = !parallel ? equal_block_ends(1)
-                                           : cfg.force_blocks > 0 ? equal_block_ends(cfg.force_blocks)
-                                           : threads == 2 ? two_ended_block_ends()
-                                                          : equal_block_ends(threads);
+    const std::vector<BlockEnd> force_ends = cfg.force_blocks > 0 && parallel ? equal_block_ends(cfg.force_blocks)
+                                                                              : thread_block_ends(threads);
     s.row_split = split_stepped_rows(s, force_ends, [&](std::uint32_t i) { return rs[i]; });
     // the per-particle passes by the particles they integrate: they skip
     // sleepers, and the awake snow is not spread evenly over the stepped rows
     // (the rows before awake ones that list them sleep). Any blocks will do:
     // a particle's predict and kick do not depend on the block that does them.
-    const std::vector<BlockEnd> particle_ends = threads == 2 ? two_ended_block_ends() : equal_block_ends(threads);
+    const std::vector<BlockEnd> particle_ends = thread_block_ends(threads);
     if (s.awake.empty() || threads == 1) {
         s.particle_split = split_stepped_rows(s, particle_ends, [](std::uint32_t i) { return i; });
         return;
