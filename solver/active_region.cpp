@@ -107,16 +107,19 @@ void update_active_region(const DemConfig& cfg, DemState& s) {
     const std::uint8_t* flag = p.flag.data();
     std::uint8_t* awake = s.awake.data();
     std::uint8_t* marked = active.data();
-#pragma omp parallel for schedule(static) if (n >= 4096)
-    for (std::size_t i = 0; i < n; ++i) {
-        if (flag[i] != kMobile || awake[i] == kAsleep) continue;
-        const double* v = vel + 3 * i;
-        const double* w = spin + 3 * i;
-        const double r2 = radius[i] * radius[i];
-        const double v2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-        const double w2 = (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]) * r2;
-        if (v2 > wake2 || w2 > wake2) marked[i] = 1;
-    }
+    // the awake are all in the stepped rows (every row before the first update)
+    const std::vector<std::uint32_t> all_rows = {0, static_cast<std::uint32_t>(n)};
+    const std::vector<std::uint32_t>& rows = first || s.active_rows.empty() ? all_rows : s.active_rows;
+    for (std::size_t r = 0; r < rows.size(); r += 2)
+        for (std::size_t i = rows[r]; i < rows[r + 1]; ++i) {
+            if (flag[i] != kMobile || awake[i] == kAsleep) continue;
+            const double* v = vel + 3 * i;
+            const double* w = spin + 3 * i;
+            const double r2 = radius[i] * radius[i];
+            const double v2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+            const double w2 = (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]) * r2;
+            if (v2 > wake2 || w2 > wake2) marked[i] = 1;
+        }
     // awake: the seeds and two neighbour hops around them, so a push reaches
     // awake snow before the next update
     dilate(s, active);

@@ -123,7 +123,9 @@ void update_neighbors(const DemConfig& cfg, DemState& s, bool force, double move
         const bool keep_still = !force && !s.awake.empty() && cfg.active_region.compact;
         rebuild_neighbor_list(s.particles, cfg.skin_m, s.neighbors, keep_still);
         set_active_rows(cfg, s, /*same_list=*/false);
-        set_inverse_masses(s);
+        // 1/m changes with the masses and fixed flags only: set at a forced
+        // rebuild (the first) or when particles were added
+        if (force || s.inverse_mass_per_kg.size() != s.particles.size()) set_inverse_masses(s);
     }
     if (!s.board) return;
     const BoardBody& b = *s.board;

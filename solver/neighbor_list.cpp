@@ -278,18 +278,29 @@ void rebuild_neighbor_list(const Particles& p, double skin_m, NeighborList& list
 
     // Hand the springs over: old and new rows are both sorted by neighbour.
     const bool have_old = old.row_start.size() == n + 1;
-#pragma omp parallel for schedule(static) num_threads(threads) if (have_old)
-    for (std::size_t i = 0; i < (have_old ? n : 0); ++i) {
-        std::uint32_t a = old.row_start[i], a_end = old.row_start[i + 1];
-        if (partial && !search[i] && p.flag[i] != kLost) {  // a copied row: its springs as they are
-            std::copy(old.spring_m.begin() + 3 * std::size_t{a}, old.spring_m.begin() + 3 * std::size_t{a_end},
-                      next.spring_m.begin() + 3 * std::size_t{next.row_start[i]});
-            continue;
-        }
-        for (std::uint32_t b = next.row_start[i]; b < next.row_start[i + 1] && a < a_end; ++b) {
-            while (a < a_end && old.neighbor[a] < next.neighbor[b]) ++a;
-            if (a < a_end && old.neighbor[a] == next.neighbor[b])
-                for (int d = 0; d < 3; ++d) next.spring_m[3 * b + d] = old.spring_m[3 * a + d];
+    const auto copied = [&](std::size_t i) { return partial && !search[i] && p.flag[i] != kLost; };
+#pragma omp parallel num_threads(threads) if (have_old)
+    {
+        const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+        const std::size_t count = static_cast<std::size_t>(omp_get_num_threads());
+        const std::size_t lo = have_old ? n * t / count : 0, hi = have_old ? n * (t + 1) / count : 0;
+        for (std::size_t i = lo; i < hi;) {
+            if (copied(i)) {  // a run of copied rows: their springs as they are, in one copy
+                std::size_t j = i + 1;
+                while (j < hi && copied(j)) ++j;
+                std::copy(old.spring_m.begin() + 3 * std::size_t{old.row_start[i]},
+                          old.spring_m.begin() + 3 * std::size_t{old.row_start[j]},
+                          next.spring_m.begin() + 3 * std::size_t{next.row_start[i]});
+                i = j;
+                continue;
+            }
+            std::uint32_t a = old.row_start[i], a_end = old.row_start[i + 1];
+            for (std::uint32_t b = next.row_start[i]; b < next.row_start[i + 1] && a < a_end; ++b) {
+                while (a < a_end && old.neighbor[a] < next.neighbor[b]) ++a;
+                if (a < a_end && old.neighbor[a] == next.neighbor[b])
+                    for (int d = 0; d < 3; ++d) next.spring_m[3 * b + d] = old.spring_m[3 * a + d];
+            }
+            ++i;
         }
     }
     next.reach = 0;
