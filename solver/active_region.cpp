@@ -157,7 +157,8 @@ std::vector<std::uint32_t> awake_rows(const DemState& s, bool same_list) {
     for (std::size_t r = 0; r < candidates.size(); r += 2)
         for (std::uint32_t i = candidates[r]; i < candidates[r + 1]; ++i) {
             std::uint8_t awake = s.awake[i];
-            for (std::uint32_t k = nl.row_start[i]; k < nl.row_start[i + 1]; ++k) awake |= s.awake[nl.neighbor[k]];
+            if (awake == kAsleep)  // (an awake row is stepped whatever its partners)
+                for (std::uint32_t k = nl.row_start[i]; k < nl.row_start[i + 1]; ++k) awake |= s.awake[nl.neighbor[k]];
             if (awake != kAsleep) add_interval(runs, i, i + 1, kGap);
         }
     return runs;

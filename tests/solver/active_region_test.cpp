@@ -5,6 +5,7 @@
 // the rows a search from scratch finds.
 #include "tests/solver/board_scene.h"
 #include "solver/active_region.h"
+#include "solver/board_box.h"
 #include "solver/dem_world.h"
 #include "solver/snow_bed.h"
 #include "solver/time_step.h"
@@ -104,6 +105,59 @@ TEST(ActiveRegion, RowsFoundAtAnUpdateEqualThoseFoundFromScratch) {
     }
     EXPECT_EQ(updates, 60);
     EXPECT_GT(woken, 100);  // the board wakes snow as it goes
+}
+
+// Who is awake after an update: the seeds (mobile snow within the margin of
+// the board's box, or awake and moving faster than the wake speed) and all
+// mobile snow up to two listed pairs from one. Found here over every row of
+// the list; the update visits only the rows that can hold a seed's pairs.
+TEST(ActiveRegion, AwakeAreTheSeedsAndTwoHopsAroundThem) {
+    const solver::DemConfig cfg = config(true);
+    const solver::ActiveRegionParams& ar = cfg.active_region;
+    solver::DemState s = board_on_bed(cfg);
+    long checked = 0, awake_seen = 0, hopped = 0;
+    for (int k = 0; k < 400; ++k) {
+        solver::dem_step(cfg, s);
+        if (s.step % 50 != 45) continue;  // between the run's own updates
+        const solver::DemState before = s;
+        solver::update_active_region(cfg, s);
+        const solver::Particles& p = before.particles;
+        const std::size_t n = p.size();
+        const solver::BoardBox box(before.board->shape, before.board->state, p.largest_radius_m() + ar.board_margin_m);
+        std::vector<std::uint8_t> marked(n, 0);
+        for (std::size_t i = 0; i < n; ++i) {
+            if (p.flag[i] != solver::kMobile) continue;
+            const double* v = &p.velocity_m_s[3 * i];
+            const double* w = &p.angular_velocity_rad_s[3 * i];
+            const double r = p.radius_m[i];
+            const double v2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+            const double w2 = (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]) * r * r;
+            const double wake2 = ar.wake_speed_m_s * ar.wake_speed_m_s;
+            const bool moving = before.awake[i] != solver::kAsleep && (v2 > wake2 || w2 > wake2);
+            marked[i] = box.contains(&p.position_m[3 * i], r + ar.board_margin_m) || moving;
+        }
+        const long seeds = std::count(marked.begin(), marked.end(), 1);
+        for (int hop = 0; hop < 2; ++hop) {
+            std::vector<std::uint8_t> grown = marked;
+            const solver::NeighborList& nl = before.neighbors;
+            for (std::uint32_t i = 0; i < n; ++i)
+                for (std::uint32_t e = nl.row_start[i]; e < nl.row_start[i + 1]; ++e) {
+                    const std::uint32_t j = nl.neighbor[e];
+                    if (marked[i]) grown[j] = 1;
+                    if (marked[j]) grown[i] = 1;
+                }
+            for (std::size_t i = 0; i < n; ++i) marked[i] = grown[i] && p.flag[i] == solver::kMobile;
+        }
+        for (std::size_t i = 0; i < n; ++i)
+            ASSERT_EQ(marked[i] != 0, s.awake[i] != solver::kAsleep) << "step " << s.step << ", particle " << i;
+        const long awake = std::count(marked.begin(), marked.end(), 1);
+        awake_seen += awake;
+        hopped += awake - seeds;
+        ++checked;
+    }
+    EXPECT_EQ(checked, 8);
+    EXPECT_GT(awake_seen, 8 * 50);
+    EXPECT_GT(hopped, 8 * 10);  // the hops add snow to the seeds
 }
 
 }  // namespace
