@@ -89,6 +89,8 @@ std::span<const Field<RunParams>> run_fields() {
         field("active_region", FieldType::boolean, &RunParams::active_region, closed(0, 0)),
         field("active_region_margin_m", kNum, &RunParams::active_region_margin_m, closed(0, 2)),
         field("active_region_wake_speed_m_s", kNum, &RunParams::active_region_wake_speed_m_s, above(0, 10)),
+        field("active_region_start_margin_m", kNum, &RunParams::active_region_start_margin_m, closed(0, 2)),
+        field("active_region_start_s", kNum, &RunParams::active_region_start_s, closed(0, 10)),
     };
     return fields;
 }

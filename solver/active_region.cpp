@@ -98,7 +98,7 @@ void update_active_region(const DemConfig& cfg, DemState& s) {
     if (first) s.awake.assign(n, kAwake);
     // seeds: near the board, or awake and moving (translation or surface speed)
     std::vector<std::uint8_t> active(n, 0);
-    if (s.board) mark_near_board(*s.board, p, ar.board_margin_m, active);
+    if (s.board) mark_near_board(*s.board, p, s.t_s < ar.start_s ? ar.start_margin_m : ar.board_margin_m, active);
     const double wake2 = ar.wake_speed_m_s * ar.wake_speed_m_s;
     // (plain pointers, as in mark_near_board)
     double* vel = p.velocity_m_s.data();

@@ -68,6 +68,8 @@ RunRecord run_board(const Study& study, const BoardDesign& board, const SnowBed&
     cfg.speed_limit_m_s = run.speed_limit_m_s;
     cfg.active_region.enabled = run.active_region;
     cfg.active_region.board_margin_m = run.active_region_margin_m;
+    cfg.active_region.start_margin_m = run.active_region_start_margin_m;
+    cfg.active_region.start_s = run.active_region_start_s;
     cfg.active_region.wake_speed_m_s = run.active_region_wake_speed_m_s;
     cfg.force_blocks = kRunForceBlocks;
 

@@ -23,6 +23,11 @@ namespace snowdem::solver {
 struct ActiveRegionParams {
     bool enabled = false;
     double board_margin_m = 0.15;   ///< particles within this of the board's box stay awake (m)
+    /// While the run's time is below start_s, start_margin_m replaces
+    /// board_margin_m: the snow that takes the board's load as the turn starts
+    /// lies further out than the snow that matters later (README, Performance).
+    double start_margin_m = 0.15;  ///< (m)
+    double start_s = 0.0;          ///< (s) 0: board_margin_m throughout
     double wake_speed_m_s = 0.02;   ///< an awake particle moving faster keeps itself and its neighbours awake (m/s)
     int update_every = 10;          ///< steps between updates of who sleeps
     /// Step only the rows that hold an awake particle or pair (DemState::active_rows)

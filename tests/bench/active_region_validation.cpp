@@ -6,6 +6,7 @@
 // usage: active_region_validation STUDY.json [BED_CACHE_DIR] [DURATION_S]
 //                                 [--boards NAME,NAME,...] [--csv DIR]
 //                                 [--ensemble K] [--first-member F] [--active-only] [--margin M] [--wake-speed V]
+//                                 [--start-margin M S]
 //   BED_CACHE_DIR  settled beds (default ./bed-cache); built there the first time
 //   DURATION_S     overrides run.duration_s
 //   --boards       only these boards of the study
@@ -21,6 +22,8 @@
 //                  at hand: the table's full column is then empty)
 //   --margin M     run.active_region_margin_m for the active runs (m)
 //   --wake-speed V run.active_region_wake_speed_m_s for the active runs (m/s)
+//   --start-margin M S  run.active_region_start_margin_m = M (m) for the first
+//                  S seconds (run.active_region_start_s) of the active runs
 //   --ensemble K   runs each board K times in each mode, member k starting
 //                  k micrometres further down the slope (physically nothing,
 //                  but the bed is chaotic: a round-off's difference grows to
@@ -235,7 +238,7 @@ int main(int argc, char** argv) {
     std::string csv_dir;
     int members = 1, first_member = 0;
     bool active_only = false;  // a trial setting against full-stepping figures already at hand
-    double margin_m = NAN, wake_m_s = NAN;
+    double margin_m = NAN, wake_m_s = NAN, start_margin_m = NAN, start_s = 0;
     for (int k = 1; k < argc; ++k) {
         if (!std::strcmp(argv[k], "--boards") && k + 1 < argc) only = split_names(argv[++k]);
         else if (!std::strcmp(argv[k], "--csv") && k + 1 < argc) csv_dir = argv[++k];
@@ -244,12 +247,16 @@ int main(int argc, char** argv) {
         else if (!std::strcmp(argv[k], "--active-only")) active_only = true;
         else if (!std::strcmp(argv[k], "--margin") && k + 1 < argc) margin_m = std::stod(argv[++k]);
         else if (!std::strcmp(argv[k], "--wake-speed") && k + 1 < argc) wake_m_s = std::stod(argv[++k]);
+        else if (!std::strcmp(argv[k], "--start-margin") && k + 2 < argc) {
+            start_margin_m = std::stod(argv[++k]);
+            start_s = std::stod(argv[++k]);
+        }
         else positional.emplace_back(argv[k]);
     }
     if (positional.empty() || positional.size() > 3 || members < 1 || first_member < 0) {
         std::fprintf(stderr,
                      "usage: %s STUDY.json [BED_CACHE_DIR] [DURATION_S] [--boards NAME,...] [--csv DIR] "
-                     "[--ensemble K] [--first-member F] [--active-only] [--margin M] [--wake-speed V]\n",
+                     "[--ensemble K] [--first-member F] [--active-only] [--margin M] [--wake-speed V] [--start-margin M S]\n",
                      argv[0]);
         return 2;
     }
@@ -265,6 +272,10 @@ int main(int argc, char** argv) {
     if (positional.size() > 2) study.run.duration_s = std::stod(positional[2]);
     if (!std::isnan(margin_m)) study.run.active_region_margin_m = margin_m;
     if (!std::isnan(wake_m_s)) study.run.active_region_wake_speed_m_s = wake_m_s;
+    if (!std::isnan(start_margin_m)) {
+        study.run.active_region_start_margin_m = start_margin_m;
+        study.run.active_region_start_s = start_s;
+    }
     if (!csv_dir.empty()) std::filesystem::create_directories(csv_dir);
     const snowdem::solver::BedCache cache(positional.size() > 1 ? positional[1] : "bed-cache");
     const snowdem::solver::SnowBed bed = cache.get(study.snow, study.bed, study.bed.seed);

@@ -58,6 +58,18 @@ TEST(ScenarioCodec, FastPaperExampleIsThePaperStudyWithTheActiveRegion) {
     EXPECT_TRUE(diff.empty()) << joined(diff);
 }
 
+TEST(ScenarioCodec, FastStartExampleWidensTheMarginWhileTheTurnStarts) {
+    const auto d = decode_study_text(test::schema_file("examples/paper_study_fast_start.json"));
+    ASSERT_TRUE(d.ok()) << listed(d.errors);
+    solver::Study expected = solver::paper_study();
+    expected.name = "paper_study_fast_start";
+    expected.run.active_region = true;
+    expected.run.active_region_start_margin_m = 0.30;
+    expected.run.active_region_start_s = 0.4;
+    const auto diff = differences(*d.value, expected);
+    EXPECT_TRUE(diff.empty()) << joined(diff);
+}
+
 TEST(ScenarioCodec, QuickExampleDecodesToCoarserBedWithSameBoards) {
     const auto d = decode_study_text(test::schema_file("examples/quick_study.json"));
     ASSERT_TRUE(d.ok()) << listed(d.errors);
@@ -139,6 +151,8 @@ TEST(ScenarioCodec, RoundTripKeepsEveryFieldChangedFromItsDefault) {
     s.run.active_region = true;
     s.run.active_region_margin_m = 0.08;
     s.run.active_region_wake_speed_m_s = 0.004;
+    s.run.active_region_start_margin_m = 0.25;
+    s.run.active_region_start_s = 0.3;
     s.run.torques = {{0.1, 0.7, {-20, 1, 2}}, {0.05, kInf, {0, 0, 3}}, {0.5, 0.6, {1, -1, 0}}};
     solver::BoardDesign b;
     b.name = "custom";
@@ -154,7 +168,7 @@ TEST(ScenarioCodec, RoundTripKeepsEveryFieldChangedFromItsDefault) {
     s.boards = {b, solver::BoardDesign{}};
 
     // every field really differs from its default, so a dropped field would show
-    EXPECT_EQ(differences(s, kDefaults).size(), 49u) << joined(differences(s, kDefaults));
+    EXPECT_EQ(differences(s, kDefaults).size(), 51u) << joined(differences(s, kDefaults));
 
     const auto d = decode_study(encode_study(s));
     ASSERT_TRUE(d.ok()) << listed(d.errors);

@@ -185,6 +185,44 @@ TEST(BoardRun, LowerWakeSpeedKeepsMoreSnowAwake) {
     EXPECT_GT(slow, fast + fast / 10);
 }
 
+// run.active_region_start_margin_m holds while t < run.active_region_start_s
+// and only then: a start that outlasts the run is that margin throughout, a
+// start of 0 s is no start margin, and the margin matters on this bed.
+TEST(BoardRun, StartMarginHoldsForItsTimeOnly) {
+    const solver::SnowBed& bed = test::board_scene_bed();
+    solver::Study study;
+    study.snow = bed.snow;
+    study.bed = bed.bed;
+    study.run.duration_s = 0.02;
+    study.run.start_from_uphill_m = 0.3;
+    study.run.active_region = true;
+    study.run.active_region_margin_m = 0.02;  // a small bed: keep most of it asleep
+    solver::BoardDesign& d = study.boards[0];
+    d.length_m = 0.4, d.width_m = 0.15, d.effective_edge_m = 0.3;
+    d.board_mass_kg = 1.0, d.rider_mass_kg = 10.0, d.inertia_kg_m2 = {0.01, 0.1, 0.1};
+    const auto run = [&](double margin_m, double start_margin_m, double start_s) {
+        study.run.active_region_margin_m = margin_m;
+        study.run.active_region_start_margin_m = start_margin_m;
+        study.run.active_region_start_s = start_s;
+        return solver::run_board(study, study.boards[0], bed, 0);
+    };
+    const auto same = [](const solver::RunRecord& a, const solver::RunRecord& b) {
+        if (a.samples.size() != b.samples.size()) return false;
+        for (std::size_t k = 0; k < a.samples.size(); ++k)
+            if (a.samples[k].position_m != b.samples[k].position_m ||
+                a.samples[k].snow_force_N != b.samples[k].snow_force_N)
+                return false;
+        return true;
+    };
+    const solver::RunRecord narrow = run(0.02, 0.02, 0.0), wide = run(0.08, 0.08, 0.0);
+    ASSERT_FALSE(same(narrow, wide));  // the margin matters here
+    EXPECT_TRUE(same(run(0.02, 0.08, 0.0), narrow));  // no start: the start margin is not used
+    EXPECT_TRUE(same(run(0.02, 0.08, 1.0), wide));    // a start longer than the run
+    const solver::RunRecord started = run(0.02, 0.08, 0.01);  // half the run
+    EXPECT_FALSE(same(started, narrow));
+    EXPECT_FALSE(same(started, wide));
+}
+
 TEST(BoardRun, TimeStepAboveATenthOfTheContactTimeIsRefused) {
     solver::Study study = sliding_study(0.01);
     const double t_c = solver::shortest_contact_time(study.snow);
