@@ -38,6 +38,14 @@ std::vector<FieldError> errors_of(const json& doc) {
     return d.errors;
 }
 
+// An example file decodes to `expected`, field by field.
+void expect_example(const std::string& file, const solver::Study& expected) {
+    const auto d = decode_study_text(test::schema_file(file));
+    ASSERT_TRUE(d.ok()) << listed(d.errors);
+    const auto diff = differences(*d.value, expected);
+    EXPECT_TRUE(diff.empty()) << joined(diff);
+}
+
 TEST(ScenarioCodec, PaperExampleDecodesToPaperStudy) {
     const auto d = decode_study_text(test::schema_file("examples/paper_study.json"));
     ASSERT_TRUE(d.ok()) << listed(d.errors);
@@ -49,30 +57,22 @@ TEST(ScenarioCodec, PaperExampleDecodesToPaperStudy) {
 }
 
 TEST(ScenarioCodec, FastPaperExampleIsThePaperStudyWithTheActiveRegion) {
-    const auto d = decode_study_text(test::schema_file("examples/paper_study_fast.json"));
-    ASSERT_TRUE(d.ok()) << listed(d.errors);
     solver::Study expected = solver::paper_study();
     expected.name = "paper_study_fast";
     expected.run.active_region = true;
-    const auto diff = differences(*d.value, expected);
-    EXPECT_TRUE(diff.empty()) << joined(diff);
+    expect_example("examples/paper_study_fast.json", expected);
 }
 
 TEST(ScenarioCodec, FastStartExampleWidensTheMarginWhileTheTurnStarts) {
-    const auto d = decode_study_text(test::schema_file("examples/paper_study_fast_start.json"));
-    ASSERT_TRUE(d.ok()) << listed(d.errors);
     solver::Study expected = solver::paper_study();
     expected.name = "paper_study_fast_start";
     expected.run.active_region = true;
     expected.run.active_region_start_margin_m = 0.30;
     expected.run.active_region_start_s = 0.4;
-    const auto diff = differences(*d.value, expected);
-    EXPECT_TRUE(diff.empty()) << joined(diff);
+    expect_example("examples/paper_study_fast_start.json", expected);
 }
 
 TEST(ScenarioCodec, QuickExampleDecodesToCoarserBedWithSameBoards) {
-    const auto d = decode_study_text(test::schema_file("examples/quick_study.json"));
-    ASSERT_TRUE(d.ok()) << listed(d.errors);
     solver::Study expected = solver::paper_study();
     expected.name = "quick_study";
     expected.snow.particle_diameter_m = 0.03;
@@ -81,8 +81,7 @@ TEST(ScenarioCodec, QuickExampleDecodesToCoarserBedWithSameBoards) {
     expected.bed.length_m = 3.0;
     expected.bed.width_m = 1.5;
     expected.run.duration_s = 1.0;
-    const auto diff = differences(*d.value, expected);
-    EXPECT_TRUE(diff.empty()) << joined(diff);
+    expect_example("examples/quick_study.json", expected);
 }
 
 TEST(ScenarioCodec, OmittedKeysTakeTheSolverDefaults) {
