@@ -8,6 +8,7 @@ add_library(snowdem_solver STATIC
   board_shape.cpp
   rigid_body.cpp
   pair_forces.cpp
+  pair_filter_vector.cpp
   dem_world.cpp
   particle_integrator.cpp
   predict_vector.cpp
@@ -41,7 +42,7 @@ set_source_files_properties(pair_forces.cpp PROPERTIES COMPILE_OPTIONS "-fno-tra
 # its intrinsics' multiplies and adds (AVX-512 implies FMA); GCC 12's
 # _mm512_permutexvar_pd passes an undefined vector as its unused merge
 # source, which -Wmaybe-uninitialized reports in every caller
-set_source_files_properties(predict_vector.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-Wno-maybe-uninitialized")
+set_source_files_properties(predict_vector.cpp pair_filter_vector.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-Wno-maybe-uninitialized")
 # and the scalar predict it must equal, which runs the rows left over: with
 # -DSNOWDEM_NATIVE=ON on an FMA machine GCC would contract it, and a
 # particle's bits would depend on whether its row fell in a block of eight

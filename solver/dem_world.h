@@ -56,6 +56,10 @@ struct DemConfig {
     /// it (predict_vector.h): the same bits as the scalar loop, which runs every
     /// row with false (the reference the tests compare with).
     bool vector_predict = true;
+    /// The pair pass's filter in blocks of eight pairs with AVX-512 where the
+    /// CPU has it (pair_filter_vector.h): the same batch as the scalar filter,
+    /// which runs with false.
+    bool vector_pair_filter = true;
     ActiveRegionParams active_region;     ///< sleeping of resting snow far from the board
 };
 

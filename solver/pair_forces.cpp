@@ -1,5 +1,8 @@
 #include "pair_forces.h"
 
+#include "pair_batch.h"
+#include "pair_filter_vector.h"
+
 #include <cmath>
 
 namespace snowdem::solver {
@@ -92,32 +95,16 @@ void reference_rows(const DemConfig& cfg, DemState& s, std::uint32_t begin, std:
     }
 }
 
-// Pairs of one batch of rows, structure of arrays. Filled for every listed
-// pair, but only the touching ones are kept (the write index advances by 0 or 1).
-// Everything the law reads is copied in here by the (scalar) filter, so the
-// law's loop reads only unit-stride arrays: gathered per lane, the particles'
-// velocities cost more than the law's arithmetic (perf, AVX-512 clone).
-constexpr std::uint32_t kBatch = 128;  // pairs, and rows, per batch: ~32 kB, stays in L1
-
-struct PairBatch {
-    std::uint32_t row_of[kBatch + 1];  // (listed pairs) the row of each listed pair; first a count of row starts
-    std::uint32_t i[kBatch], j[kBatch], k[kBatch];
-    double dx0[kBatch], dx1[kBatch], dx2[kBatch], dist2[kBatch], rsum[kBatch], ri[kBatch], rj[kBatch];
-    double dv0[kBatch], dv1[kBatch], dv2[kBatch];  // v_i - v_j (m/s)
-    double q0[kBatch], q1[kBatch], q2[kBatch];     // r_i w_i + r_j w_j (m/s)
-    double dw0[kBatch], dw1[kBatch], dw2[kBatch];  // w_i - w_j (rad/s), rolling friction only
-    double inv_m_sum[kBatch];                      // 1/m_i + 1/m_j (1/kg)
-    double s0[kBatch], s1[kBatch], s2[kBatch];  // spring in, then out (m)
-    double f0[kBatch], f1[kBatch], f2[kBatch];  // force on i (N)
-    double ti0[kBatch], ti1[kBatch], ti2[kBatch], tj0[kBatch], tj1[kBatch], tj2[kBatch];  // torques (N m)
-};
-
-// Filter: every listed pair of rows [r0, r1) into the batch, its spring
-// copied in and cleared in the list (a touching pair's is written back after
-// the law; one out of contact stays cleared; a pair of two sleepers is left
-// as it is). One flat loop over the pairs, no loop per row: rows hold about
-// three pairs, and a loop that short mispredicts its exit nearly every time.
-// Returns the touching count.
+// Filter: every listed pair of rows [r0, r1) into the batch (pair_batch.h),
+// its spring copied in and cleared in the list (a touching pair's is written
+// back after the law; one out of contact stays cleared; a pair of two
+// sleepers is left as it is). Filled for every listed pair, but only the
+// touching ones are kept (the write index advances by 0 or 1). Everything the
+// law reads is copied in here, so the law's loop reads only unit-stride
+// arrays: gathered per lane, the particles' velocities cost more than the
+// law's arithmetic (perf, AVX-512 clone). One flat loop over the pairs, no
+// loop per row (fill_row_of). Returns the touching count. With AVX-512,
+// filter_pairs_vector() does the same eight pairs at a time.
 template <bool kSleepers, bool kRolling>
 std::uint32_t gather_pairs(DemState& s, std::uint32_t r0, std::uint32_t r1, PairBatch& __restrict b) {
     const Particles& p = s.particles;
@@ -132,11 +119,8 @@ std::uint32_t gather_pairs(DemState& s, std::uint32_t r0, std::uint32_t r1, Pair
     const std::uint32_t base = row[r0], listed = row[r1] - base;
     const std::uint32_t* __restrict nb = s.neighbors.neighbor.data() + base;
     float* __restrict spring = s.neighbors.spring_m.data() + 3 * static_cast<std::size_t>(base);
-    // each pair's row: count the rows starting at each pair, then a running sum
-    std::uint32_t* __restrict row_of = b.row_of;
-    for (std::uint32_t e = 0; e <= listed; ++e) row_of[e] = 0;
-    for (std::uint32_t i = r0 + 1; i < r1; ++i) ++row_of[row[i] - base];
-    for (std::uint32_t e = 0, i = r0; e < listed; ++e) row_of[e] = i += row_of[e];
+    fill_row_of(row, r0, r1, b);
+    const std::uint32_t* __restrict row_of = b.row_of;
     std::uint32_t m = 0;
     for (std::size_t e = 0; e < listed; ++e) {
         const std::size_t i = row_of[e], j = nb[e];
@@ -171,6 +155,12 @@ std::uint32_t gather_pairs(DemState& s, std::uint32_t r0, std::uint32_t r1, Pair
         b.inv_m_sum[e] = inv_m[i] + inv_m[j];
     }
     return m;
+}
+
+std::uint32_t gather_pairs(DemState& s, std::uint32_t r0, std::uint32_t r1, PairBatch& b, bool sleepers,
+                           bool rolling) {
+    if (sleepers) return rolling ? gather_pairs<true, true>(s, r0, r1, b) : gather_pairs<true, false>(s, r0, r1, b);
+    return rolling ? gather_pairs<false, true>(s, r0, r1, b) : gather_pairs<false, false>(s, r0, r1, b);
 }
 
 // The contact law on the batch's touching pairs: the arithmetic of
@@ -316,6 +306,7 @@ void pair_forces(const DemConfig& cfg, DemState& s, std::uint32_t begin, std::ui
     const std::uint32_t* row = s.neighbors.row_start.data();
     const bool rolling = cfg.particle.rolling_friction > 0;
     const bool sleepers = !s.awake.empty();
+    const bool vector = cfg.vector_pair_filter && s.particles.size() >= 4 && vector_pair_filter_available();
     PairBatch b;
     for (std::uint32_t r0 = begin; r0 < end;) {
         // rows while their pairs fit the batch
@@ -326,10 +317,8 @@ void pair_forces(const DemConfig& cfg, DemState& s, std::uint32_t begin, std::ui
             r0 = r0 + 1;
             continue;
         }
-        const std::uint32_t m = rolling ? (sleepers ? gather_pairs<true, true>(s, r0, r1, b)
-                                                    : gather_pairs<false, true>(s, r0, r1, b))
-                                        : (sleepers ? gather_pairs<true, false>(s, r0, r1, b)
-                                                    : gather_pairs<false, false>(s, r0, r1, b));
+        const std::uint32_t m = vector ? filter_pairs_vector(s, r0, r1, b, sleepers, rolling)
+                                       : gather_pairs(s, r0, r1, b, sleepers, rolling);
         if (rolling)
             batch_law_rolling(cfg, m, b);
         else

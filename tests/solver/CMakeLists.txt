@@ -12,6 +12,7 @@ add_executable(solver_tests
   recorder_test.cpp
   determinism_test.cpp
   pair_forces_test.cpp
+  pair_filter_vector_test.cpp
   active_region_test.cpp
   dem_steps_test.cpp
   stepped_rows_test.cpp
