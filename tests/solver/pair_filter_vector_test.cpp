@@ -58,14 +58,13 @@ void expect_same_as_scalar(const solver::DemConfig& cfg, int layers, bool sleepe
     solver::DemState b = a;
     pass(cfg, a, true);
     pass(cfg, b, false);
+    // the scene has touching pairs, and pairs that are not
+    const long touching = test::pairs_with_spring(b.neighbors);
+    EXPECT_GT(touching, 0);
+    EXPECT_LT(touching, static_cast<long>(b.neighbors.pairs()));
+    EXPECT_EQ(a.neighbors.spring_m, b.neighbors.spring_m);
     EXPECT_EQ(a.particles.force_N, b.particles.force_N);
     EXPECT_EQ(a.particles.torque_Nm, b.particles.torque_Nm);
-    EXPECT_EQ(a.neighbors.spring_m, b.neighbors.spring_m);
-    // the scene has touching pairs, and pairs that are not
-    long touching = 0;
-    for (std::size_t k = 0; k < a.neighbors.pairs(); ++k) touching += a.neighbors.spring_m[3 * k] != 0;
-    EXPECT_GT(touching, 0);
-    EXPECT_LT(touching, static_cast<long>(a.neighbors.pairs()));
 }
 
 class PairFilterVector : public ::testing::Test {

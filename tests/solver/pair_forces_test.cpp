@@ -65,8 +65,7 @@ void expect_same_forces(solver::DemConfig cfg, bool sleepers) {
     EXPECT_EQ(a.particles.torque_Nm, b.particles.torque_Nm);
     EXPECT_EQ(a.neighbors.spring_m, b.neighbors.spring_m);
     // the scene exercises both branches of the law
-    long touching = 0;
-    for (std::size_t k = 0; k < a.neighbors.pairs(); ++k) touching += a.neighbors.spring_m[3 * k] != 0;
+    const long touching = test::pairs_with_spring(a.neighbors);
     EXPECT_GT(touching, 500);
     EXPECT_LT(touching, static_cast<long>(a.neighbors.pairs()));
 }

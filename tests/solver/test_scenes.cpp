@@ -23,6 +23,12 @@ solver::DemConfig config(const solver::SnowParams& s, double dt_fraction) {
     return cfg;
 }
 
+long pairs_with_spring(const solver::NeighborList& list) {
+    long count = 0;
+    for (std::size_t k = 0; k < list.pairs(); ++k) count += list.spring_m[3 * k] != 0;
+    return count;
+}
+
 void add_sphere(solver::Particles& p, const solver::SnowParams& s, Eigen::Vector3d x, Eigen::Vector3d v,
                 double radius_m, solver::ParticleFlag flag) {
     p.add(x.x(), x.y(), x.z(), radius_m, solver::sphere_mass(s, 2 * radius_m), flag);

@@ -15,6 +15,9 @@ solver::DemConfig config(const solver::SnowParams& snow, double dt_fraction = 20
 void add_sphere(solver::Particles& p, const solver::SnowParams& snow, Eigen::Vector3d x, Eigen::Vector3d v,
                 double radius_m, solver::ParticleFlag flag = solver::kMobile);
 
+/// Listed pairs with a spring (after a force pass: the touching ones).
+long pairs_with_spring(const solver::NeighborList& list);
+
 Eigen::Vector3d position(const solver::Particles& p, std::size_t i);
 Eigen::Vector3d velocity(const solver::Particles& p, std::size_t i);
 Eigen::Vector3d spin(const solver::Particles& p, std::size_t i);
