@@ -65,6 +65,24 @@ SNOWDEM_AVX512_INLINE Components transpose(const __m256d (&a)[8]) {
              _mm512_shuffle_f64x2(z03, z47, 0x44)}};
 }
 
+// Each lane's x_i - x_j as a triple, its radii, and the or of all sixteen
+// particles' flags (a lost one is rare: its lane is found apart). Lanes
+// outside `lanes` (kFull: none) repeat the first pair.
+template <bool kFull>
+SNOWDEM_AVX512_INLINE unsigned lane_geometry(const double* x, const double* rad, const std::uint8_t* flag,
+                                             const std::uint32_t* ie, const std::uint32_t* je, __mmask8 lanes,
+                                             __m256d (&d)[8], double (&ri)[8], double (&rj)[8]) {
+    unsigned flags = 0;
+    for (int l = 0; l < 8; ++l) {
+        const bool in = kFull || ((lanes >> l) & 1);
+        const std::size_t i = in ? ie[l] : ie[0], j = in ? je[l] : je[0];
+        d[l] = _mm256_sub_pd(load_triple(x, i), load_triple(x, j));
+        ri[l] = rad[i], rj[l] = rad[j];
+        flags |= flag[i] | flag[j];
+    }
+    return flags;
+}
+
 // The lanes in `keep`, in order, stored from dst[0] on (all eight lanes are
 // written: the batch's arrays have kBatchSlack lanes to spare).
 SNOWDEM_AVX512_INLINE void store_kept(double* dst, __mmask8 keep, __m512d v) {
@@ -107,13 +125,8 @@ SNOWDEM_AVX512 std::uint32_t keep_touching(DemState& s, std::uint32_t r0, std::u
         // x_i - x_j lane by lane (the same subtraction), then as three vectors
         __m256d d[8];
         double ri_l[8], rj_l[8];
-        unsigned flags = 0;  // of all sixteen particles: a lost one is rare, its lane is found apart
-        for (int l = 0; l < 8; ++l) {
-            const std::size_t i = (lanes >> l) & 1 ? ie[l] : ie[0], j = (lanes >> l) & 1 ? je[l] : je[0];
-            d[l] = _mm256_sub_pd(load_triple(x, i), load_triple(x, j));
-            ri_l[l] = rad[i], rj_l[l] = rad[j];
-            flags |= flag[i] | flag[j];
-        }
+        const unsigned flags = lanes == 0xff ? lane_geometry<true>(x, rad, flag, ie, je, lanes, d, ri_l, rj_l)
+                                             : lane_geometry<false>(x, rad, flag, ie, je, lanes, d, ri_l, rj_l);
         const Components dx = transpose(d);
         const __m512d dx0 = dx.c[0], dx1 = dx.c[1], dx2 = dx.c[2];
         const __m512d ri = _mm512_setr_pd(ri_l[0], ri_l[1], ri_l[2], ri_l[3], ri_l[4], ri_l[5], ri_l[6], ri_l[7]);
@@ -151,6 +164,9 @@ SNOWDEM_AVX512 std::uint32_t keep_touching(DemState& s, std::uint32_t r0, std::u
         store_kept(b.s0 + m, keep, s0), store_kept(b.s1 + m, keep, s1), store_kept(b.s2 + m, keep, s2);
         m += static_cast<std::uint32_t>(__builtin_popcount(keep));
     }
+    // the lanes past the last touching pair read particle 0 in load_motion()
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(b.i + m), _mm256_setzero_si256());
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(b.j + m), _mm256_setzero_si256());
     return m;
 }
 
@@ -161,11 +177,10 @@ SNOWDEM_AVX512 void load_motion(const DemState& s, std::uint32_t m, PairBatch& b
     const double* w = s.particles.angular_velocity_rad_s.data();
     const double* inv_m = s.inverse_mass_per_kg.data();
     for (std::uint32_t e = 0; e < m; e += 8) {
-        const __mmask8 lanes = first_lanes(m - e);
         __m256d dv[8], wi[8], wj[8];
         alignas(64) double inv_m_l[8];
         for (int l = 0; l < 8; ++l) {
-            const std::size_t i = (lanes >> l) & 1 ? b.i[e + l] : b.i[e], j = (lanes >> l) & 1 ? b.j[e + l] : b.j[e];
+            const std::size_t i = b.i[e + l], j = b.j[e + l];  // (0 past the last pair: keep_touching())
             dv[l] = _mm256_sub_pd(load_triple(v, i), load_triple(v, j));
             wi[l] = load_triple(w, i), wj[l] = load_triple(w, j);
             inv_m_l[l] = inv_m[i] + inv_m[j];
