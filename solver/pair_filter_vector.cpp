@@ -164,9 +164,11 @@ SNOWDEM_AVX512 std::uint32_t keep_touching(DemState& s, std::uint32_t r0, std::u
         store_kept(b.s0 + m, keep, s0), store_kept(b.s1 + m, keep, s1), store_kept(b.s2 + m, keep, s2);
         m += static_cast<std::uint32_t>(__builtin_popcount(keep));
     }
-    // the lanes past the last touching pair read particle 0 in load_motion()
+    // the lanes past the last touching pair read particle 0 (radii 0) in load_motion()
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(b.i + m), _mm256_setzero_si256());
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(b.j + m), _mm256_setzero_si256());
+    _mm512_storeu_pd(b.ri + m, _mm512_setzero_pd());
+    _mm512_storeu_pd(b.rj + m, _mm512_setzero_pd());
     return m;
 }
 

@@ -27,7 +27,7 @@ bool vector_pair_filter_available();
 /// pair_forces.cpp's scalar filter does: the touching pairs' geometry, springs
 /// and motion in list order, every listed spring cleared in the list but those
 /// of two sleepers (with `sleepers`). Returns the touching count. Only call
-/// where vector_pair_filter_available() and the state has at least 4 particles.
+/// where vector_pair_filter_available().
 std::uint32_t filter_pairs_vector(DemState& s, std::uint32_t r0, std::uint32_t r1, PairBatch& b, bool sleepers,
                                   bool rolling);
 

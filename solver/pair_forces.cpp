@@ -306,7 +306,7 @@ void pair_forces(const DemConfig& cfg, DemState& s, std::uint32_t begin, std::ui
     const std::uint32_t* row = s.neighbors.row_start.data();
     const bool rolling = cfg.particle.rolling_friction > 0;
     const bool sleepers = !s.awake.empty();
-    const bool vector = cfg.vector_pair_filter && s.particles.size() >= 4 && vector_pair_filter_available();
+    const bool vector = cfg.vector_pair_filter && vector_pair_filter_available();
     PairBatch b;
     for (std::uint32_t r0 = begin; r0 < end;) {
         // rows while their pairs fit the batch

@@ -10,7 +10,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
+#include <set>
 
 namespace snowdem {
 namespace {
@@ -76,11 +78,17 @@ protected:
 
 TEST_F(PairFilterVector, EqualsTheScalarFilterForEveryTailLength) {
     const solver::DemConfig cfg = test::config(test::snow());
-    for (int layers = 2; layers <= 9; ++layers)
+    std::set<std::size_t> tails;  // listed pairs % 8 of the scenes (one batch each: at most kBatch pairs)
+    for (int layers = 2; layers <= 16; ++layers) {
+        const solver::DemState s = column(cfg, test::snow(), layers, 5 + static_cast<unsigned>(layers));
+        if (s.neighbors.pairs() > solver::kBatch) break;
+        tails.insert(s.neighbors.pairs() % 8);
         for (std::size_t lost : {0, 1, 2, 3}) {
             SCOPED_TRACE(testing::Message() << layers << " layers, particle n-1-" << lost << " lost");
             expect_same_as_scalar(cfg, layers, false, lost);
         }
+    }
+    EXPECT_EQ(tails.size(), 8u) << "the scenes do not end their last block of eight at every lane";
 }
 
 TEST_F(PairFilterVector, EqualsTheScalarFilterWithSleepersAndRollingFriction) {
