@@ -38,10 +38,12 @@ target_compile_options(snowdem_solver PRIVATE -funroll-loops)
 # clones give the SSE2 build's results; tests/solver/pair_forces_test.cpp
 # checks bit equality with the reference
 set_source_files_properties(pair_forces.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")
-# the vector predict must give the scalar loop's bits: no FMA contraction of
-# its intrinsics' multiplies and adds (AVX-512 implies FMA); GCC 12's
-# _mm512_permutexvar_pd passes an undefined vector as its unused merge
-# source, which -Wmaybe-uninitialized reports in every caller
+# the vector predict and pair filter must give the scalar loops' bits: no FMA
+# contraction of their intrinsics' multiplies and adds (AVX-512 implies FMA);
+# GCC 12's _mm512_permutexvar_pd passes an undefined vector as its unused
+# merge source, and _mm512_insertf64x4 reads the undefined upper half that
+# _mm512_castpd256_pd512 leaves (the filter's transpose overwrites it), which
+# -Wmaybe-uninitialized reports in every caller
 set_source_files_properties(predict_vector.cpp pair_filter_vector.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-Wno-maybe-uninitialized")
 # and the scalar predict it must equal, which runs the rows left over: with
 # -DSNOWDEM_NATIVE=ON on an FMA machine GCC would contract it, and a
