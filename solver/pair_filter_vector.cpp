@@ -1,8 +1,7 @@
 #include "pair_filter_vector.h"
 
 #include "active_region.h"
-
-#include <algorithm>
+#include "pair_prefetch.h"
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
@@ -102,28 +101,6 @@ SNOWDEM_AVX512_INLINE __m512d spring_component(__m512 a, __m512 b, int c) {
     return _mm512_cvtps_pd(_mm512_castps512_ps256(_mm512_permutex2var_ps(a, idx, b)));
 }
 
-// Software prefetches (no bit changes: they only warm the caches). The
-// hardware prefetchers did not keep ahead of the filter's loads (masked
-// loads, which they may not learn from): the springs' load alone had 21 % of
-// the filter's samples. Fetched ahead by hand, the 100 k bench ran 1.2-1.4x
-// as fast on one thread (tests/bench/performance-log.md, session 20).
-constexpr std::uint32_t kListAheadPairs = 128;  ///< list and springs: this many listed pairs ahead
-
-// The particles that the next batch of rows (as many rows as [r0, r1)) is the
-// first to reach: a row lists partners j <= i + reach, so those past
-// r1 + reach. Their position, velocity and spin: the filter's and
-// load_motion()'s loads (prefetching the force and torque that the sums add
-// to as well gained nothing measurable).
-SNOWDEM_AVX512_INLINE void prefetch_leading_edge(const DemState& s, std::uint32_t r0, std::uint32_t r1) {
-    const Particles& p = s.particles;
-    const std::size_t n = p.size();
-    const std::size_t lo = std::min<std::size_t>(n, std::size_t{r1} + s.neighbors.reach);
-    const std::size_t hi = std::min<std::size_t>(n, lo + (r1 - r0));
-    const double* arrays[] = {p.position_m.data(), p.velocity_m_s.data(), p.angular_velocity_rad_s.data()};
-    for (std::size_t q = 3 * lo; q < 3 * hi; q += 8)  // eight doubles a cache line
-        for (const double* a : arrays) __builtin_prefetch(a + q, 0);
-}
-
 // The touching pairs of the listed ones: their particles, list index,
 // geometry and springs; every listed spring cleared but a sleeping pair's.
 template <bool kSleepers>
@@ -142,11 +119,7 @@ SNOWDEM_AVX512 std::uint32_t keep_touching(DemState& s, std::uint32_t r0, std::u
     prefetch_leading_edge(s, r0, r1);
     std::uint32_t m = 0;
     for (std::uint32_t e = 0; e < listed; e += 8) {
-        // a block's springs are 96 bytes: two lines cover them; its list indices 32
-        const float* spring_ahead = spring + 3 * std::size_t{e + kListAheadPairs};
-        __builtin_prefetch(spring_ahead, 1);
-        __builtin_prefetch(spring_ahead + 16, 1);
-        __builtin_prefetch(nb + e + kListAheadPairs, 0);
+        prefetch_list_ahead(spring, nb, e);
         const __mmask8 lanes = first_lanes(listed - e);
         const std::uint32_t* ie = b.row_of + e;
         const std::uint32_t* je = nb + e;
