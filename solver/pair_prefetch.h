@@ -3,9 +3,10 @@
 // They change no bit: they only bring lines into the caches early. The
 // hardware prefetchers did not keep ahead of that filter's loads, which are
 // masked (which they may not learn from): the springs' load alone had 21 % of
-// its samples. Fetched ahead by hand, the 100 k bench ran 1.2-1.4x as fast on
-// one thread. The scalar filter's plain loads need no help: the same
-// prefetches gained it nothing (tests/bench/performance-log.md, session 20).
+// its samples. Fetched ahead by hand, the 100 k bench ran about 1.4x as fast
+// on one thread and 1.2x on two. The scalar filter's plain loads need no
+// help: the same prefetches gained it nothing (tests/bench/performance-log.md,
+// session 20).
 #include "dem_world.h"
 
 #include <algorithm>
