@@ -1,7 +1,8 @@
 #include "pair_filter_vector.h"
 
 #include "active_region.h"
-#include "pair_prefetch.h"
+
+#include <algorithm>
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
@@ -99,6 +100,46 @@ SNOWDEM_AVX512_INLINE __m512d spring_component(__m512 a, __m512 b, int c) {
     const __m512i idx = _mm512_add_epi32(_mm512_setr_epi32(0, 3, 6, 9, 12, 15, 18, 21, 0, 0, 0, 0, 0, 0, 0, 0),
                                          _mm512_set1_epi32(c));
     return _mm512_cvtps_pd(_mm512_castps512_ps256(_mm512_permutex2var_ps(a, idx, b)));
+}
+
+// Software prefetches. They change no bit: they only bring lines into the
+// caches early. The hardware prefetchers did not keep ahead of this filter's
+// loads, which are masked (which they may not learn from): the springs' load
+// alone had 21 % of its samples. Fetched ahead by hand, the 100 k bench ran
+// about 1.4x as fast on one thread and 1.2x on two. The scalar filter's plain
+// loads need no help: the same prefetches gained it nothing
+// (tests/bench/performance-log.md, session 20). Both helpers stay here,
+// inlined with this file's AVX-512 target: moved to a header as plain inline
+// functions, the leading edge's loop vanished from the compiled filter
+// (objdump: 3 prefetches left of 51) and the bench lost ~10 %.
+constexpr std::uint32_t kListAheadPairs = 128;  ///< list and springs: this many listed pairs ahead
+
+// Listed pair e + kListAheadPairs of a batch's `spring` and `neighbor`
+// arrays: its springs (to be written) and its partner's index. Called every
+// eight pairs: two lines cover eight pairs' 96 bytes of springs, one their 32
+// bytes of indices. The addresses may lie past the arrays' ends, where a
+// prefetch does nothing: computed as integers, not as pointers past an array.
+SNOWDEM_AVX512_INLINE void prefetch_list_ahead(const float* spring, const std::uint32_t* neighbor, std::uint32_t e) {
+    const std::uintptr_t s = reinterpret_cast<std::uintptr_t>(spring) + 3 * sizeof(float) * (e + kListAheadPairs);
+    const std::uintptr_t j = reinterpret_cast<std::uintptr_t>(neighbor) + sizeof(std::uint32_t) * (e + kListAheadPairs);
+    __builtin_prefetch(reinterpret_cast<const void*>(s), 1);
+    __builtin_prefetch(reinterpret_cast<const void*>(s + 64), 1);
+    __builtin_prefetch(reinterpret_cast<const void*>(j), 0);
+}
+
+// The particles that the next batch of rows (as many rows as [r0, r1)) is the
+// first to reach: a row lists partners j <= i + reach, so those past
+// r1 + reach. Their position, velocity and spin: the filter's and
+// load_motion()'s loads (prefetching the force and torque that the sums add
+// to as well gained nothing measurable).
+SNOWDEM_AVX512_INLINE void prefetch_leading_edge(const DemState& s, std::uint32_t r0, std::uint32_t r1) {
+    const Particles& p = s.particles;
+    const std::size_t n = p.size();
+    const std::size_t lo = std::min<std::size_t>(n, std::size_t{r1} + s.neighbors.reach);
+    const std::size_t hi = std::min<std::size_t>(n, lo + (r1 - r0));
+    const double* arrays[] = {p.position_m.data(), p.velocity_m_s.data(), p.angular_velocity_rad_s.data()};
+    for (std::size_t q = 3 * lo; q < 3 * hi; q += 8)  // eight doubles a cache line
+        for (const double* a : arrays) __builtin_prefetch(a + q, 0);
 }
 
 // The touching pairs of the listed ones: their particles, list index,
