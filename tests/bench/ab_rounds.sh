@@ -7,7 +7,7 @@
 # usage: [N=100000] [S=300] [BED_CACHE=bed-cache] tests/bench/ab_rounds.sh ROUNDS THREADS BASE_BINARY OTHER_BINARY...
 #   e.g. tests/bench/ab_rounds.sh 6 1 /tmp/snowdem-old build/service/snowdem
 set -euo pipefail
-[ $# -ge 4 ] || { sed -n '2,9p' "$0"; exit 2; }
+[ $# -ge 4 ] || { sed -n '2,8p' "$0"; exit 2; }
 rounds=$1 threads=$2
 shift 2
 table=$(mktemp)
@@ -15,8 +15,10 @@ trap 'rm -f "$table"' EXIT
 for _ in $(seq "$rounds"); do
   line=""
   for bin in "$@"; do
-    rate=$("$bin" bench --particles "${N:-100000}" --steps "${S:-300}" --threads "$threads" \
-      --bed-cache "${BED_CACHE:-bed-cache}" | sed -n 's/^particle_steps_per_s=//p')
+    out=$("$bin" bench --particles "${N:-100000}" --steps "${S:-300}" --threads "$threads" \
+      --bed-cache "${BED_CACHE:-bed-cache}") || { echo "ab_rounds: $bin bench failed" >&2; exit 1; }
+    rate=$(sed -n 's/^particle_steps_per_s=//p' <<< "$out")
+    [ -n "$rate" ] || { echo "ab_rounds: $bin printed no particle_steps_per_s" >&2; exit 1; }
     line="$line $rate"
   done
   echo "$line" >> "$table"
