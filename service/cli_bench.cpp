@@ -24,8 +24,9 @@ namespace snowdem::service {
 namespace {
 
 constexpr const char* kBenchUsage =
-    "usage: snowdem bench [--particles N] [--steps S] [--threads T] [--skin M] [--bed-cache DIR] [--lammps-data FILE]\n"
-    "  --skin M  Verlet skin (m; default 0.1 x the particle diameter), written to the LAMMPS input too\n";
+    "usage: snowdem bench [--particles N] [--steps S] [--threads T] [--skin M] [--bed-cache DIR] [--lammps-data FILE] [--unstreamed]\n"
+    "  --skin M       Verlet skin (m; default 0.1 x the particle diameter), written to the LAMMPS input too\n"
+    "  --unstreamed   every step's predict and force pass apart (DemConfig::streamed_steps off; the same bits)\n";
 
 double cpu_seconds() {
     timespec ts{};
@@ -60,7 +61,7 @@ int cmd_bench(const Args& argv) {
     const solver::SnowParams snow;  // the default snow
     try {
         args = std::make_unique<CliArgs>(argv, std::set<std::string>{"particles", "steps", "threads", "skin", "bed-cache", "lammps-data"},
-                                         std::set<std::string>{});
+                                         std::set<std::string>{"unstreamed"});
         if (!args->positionals().empty()) throw UsageError("unexpected argument " + args->positionals()[0]);
         particles = args->get_long("particles", 100000, 1000, 50000000);
         steps = args->get_long("steps", 2000, 1, 100000000);
@@ -87,6 +88,7 @@ int cmd_bench(const Args& argv) {
     cfg.gravity_m_s2 = 9.81 * Eigen::Vector3d(std::sin(theta), 0, -std::cos(theta));
     cfg.dt_s = solver::shortest_contact_time(snow) / 20;
     cfg.skin_m = skin_m;
+    cfg.streamed_steps = !args->has("unstreamed");
     const long mobile = static_cast<long>(bed.particles.count(solver::kMobile));
     const long total = static_cast<long>(bed.particles.size());
     if (args->has("lammps-data")) {
@@ -100,7 +102,7 @@ int cmd_bench(const Args& argv) {
     std::vector<solver::ContactRecord>().swap(bed.contacts);  // the list holds them now
     solver::dem_initialize(cfg, s);
     solver::dem_steps(cfg, s, 50);  // warm-up
-    const long builds0 = s.neighbors.builds;
+    const long builds0 = s.neighbors.builds, streamed0 = s.streamed_steps;
     const auto start = std::chrono::steady_clock::now();
     const double cpu0 = cpu_seconds();
     solver::dem_steps(cfg, s, steps);
@@ -112,8 +114,8 @@ int cmd_bench(const Args& argv) {
     const double peak_bytes = usage.ru_maxrss * 1024.0;
     std::printf("bed: %ld mobile + %ld fixed particles (tiled %s), dt %.3g s, skin %.3g m\n", mobile, total - mobile,
                 bed.key.c_str(), cfg.dt_s, cfg.skin_m);
-    std::printf("threads %ld, steps %ld, wall %.3f s, cpu %.3f s, neighbour rebuilds %ld\n", threads, steps, wall_s,
-                cpu_s, s.neighbors.builds - builds0);
+    std::printf("threads %ld, steps %ld, wall %.3f s, cpu %.3f s, neighbour rebuilds %ld, streamed steps %ld\n", threads,
+                steps, wall_s, cpu_s, s.neighbors.builds - builds0, s.streamed_steps - streamed0);
     // on a shared machine the wall clock includes time others took: the rate
     // per cpu-second shows what the code itself costs
     std::printf("particle_steps_per_cpu_s=%.0f\n", mobile * static_cast<double>(steps) / cpu_s);

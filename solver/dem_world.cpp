@@ -107,7 +107,11 @@ double board_displacement(const BoardBody& b) {
 void set_inverse_masses(DemState& s) {
     const Particles& p = s.particles;
     s.inverse_mass_per_kg.resize(p.size());
-    for (std::size_t i = 0; i < p.size(); ++i) s.inverse_mass_per_kg[i] = p.flag[i] == kFixed ? 0.0 : 1.0 / p.mass_kg[i];
+    s.largest_inverse_mass_per_kg = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        s.inverse_mass_per_kg[i] = p.flag[i] == kFixed ? 0.0 : 1.0 / p.mass_kg[i];
+        s.largest_inverse_mass_per_kg = std::max(s.largest_inverse_mass_per_kg, s.inverse_mass_per_kg[i]);
+    }
 }
 
 // The particle list is rebuilt when a particle moved more than skin/2 since
@@ -255,6 +259,107 @@ double forces_and_kick(const DemConfig& cfg, DemState& s, bool kick) {
     return worst2;
 }
 
+// ---- phase: predict and forces in one sweep (streamed) -----------------------
+
+constexpr std::uint32_t kStreamChunkRows = 256;  ///< rows of forces between two predicts (about half a bed's reach)
+
+// Whether this step may run as one sweep with the same bits as its predict
+// and force pass apart: nothing but particle pairs (no board, nobody asleep),
+// and no list rebuild possible, as the last step bounded it (a rebuild needs
+// the predict of every particle before any force).
+bool streamable(const DemConfig& cfg, const DemState& s) {
+    constexpr double kSafety = 1.01;  // rounding of the bound's terms, far above
+    return cfg.streamed_steps && !s.board && s.awake.empty() && !cfg.active_region.enabled &&
+           s.moved_since_build_m + kSafety * s.next_move_bound_m < 0.5 * cfg.skin_m;
+}
+
+// Whether the steps after this one may be streamed, with the forces at t
+// complete: the bound of the next step's moves, from every stepped row.
+void bound_next_move(const DemConfig& cfg, DemState& s) {
+    s.next_move_bound_m = std::numeric_limits<double>::infinity();
+    if (!cfg.streamed_steps || s.board || !s.awake.empty() || cfg.active_region.enabled) return;
+    const int blocks = static_cast<int>(s.row_split.size()) - 1;
+    double v = 0, f = 0, f_old = 0, inv_m = 0;
+#pragma omp parallel for num_threads(std::min(blocks, omp_get_max_threads())) reduction(max : v, f, f_old, inv_m)
+    for (int t = 0; t < blocks; ++t) {
+        const MoveBoundTerms m = move_bound_terms(s, s.row_split[t], s.row_split[t + 1]);
+        v = std::max(v, m.speed_m_s), f = std::max(f, m.force_N);
+        f_old = std::max(f_old, m.old_force_N), inv_m = std::max(inv_m, m.inverse_mass_per_kg);
+    }
+    s.next_move_bound_m = next_move_bound_m(cfg, {v, f, f_old, inv_m});
+}
+
+struct StreamedStep {
+    RowPredict predicted;
+    double worst_speed2;  ///< the kick's, with `kick`
+    MoveBoundTerms next;  ///< the terms of the next step's bound
+};
+
+// The predict and the forces at t + dt in one sweep over each block's rows,
+// so that a particle's state comes into the caches once a step, not twice
+// (the predict's pass and the force pass's). A row's partners lie at most
+// `reach` rows after it: the predict runs that far ahead of the forces. First
+// every block's first reach + chunk rows are predicted, which also covers the
+// rows past each block's end that its last rows reach (the next blocks'
+// first ones); after a barrier, each block streams. Then as
+// forces_and_kick(), and the next step's bound: a row's forces are complete
+// once its chunk is done, but for the first `reach` rows of a block, which
+// the earlier blocks add to after the barrier.
+StreamedStep streamed_predict_forces(const DemConfig& cfg, DemState& s, bool pending_kick, bool kick) {
+    const int blocks = static_cast<int>(s.row_split.size()) - 1;
+    const std::uint64_t reach = s.neighbors.reach;
+    s.boundary.resize(blocks);
+    std::vector<std::uint32_t> predicted_to(blocks);
+    double moved2 = 0, speed2 = 0, worst2 = 0, v = 0, f = 0, f_old = 0;
+    const auto reached = [&](std::uint32_t row, std::uint32_t end) {  // min(end, row + reach)
+        return static_cast<std::uint32_t>(std::min<std::uint64_t>(end, row + reach));
+    };
+    BlockClaims lead_claims(blocks), claims(blocks), collect_claims(blocks);
+#pragma omp parallel num_threads(std::min(blocks, omp_get_max_threads())) \
+    reduction(max : moved2, speed2, worst2, v, f, f_old)
+    {
+        // (defined in the region: they add to its threads' copies of the maxima)
+        const auto bound = [&](std::uint32_t lo, std::uint32_t hi) {
+            f = std::max(f, largest_force_component_N(s, lo, hi));
+        };
+        const auto predict = [&](std::uint32_t lo, std::uint32_t hi) {
+            const RowPredict r = predict_row_range(cfg, s, lo, hi, pending_kick);
+            moved2 = std::max(moved2, r.moved2_m2);
+            speed2 = std::max(speed2, r.kick_speed2_m2_s2);
+            v = std::max(v, r.speed_m_s), f_old = std::max(f_old, r.old_force_N);
+        };
+        for_claimed_blocks(lead_claims, [&](int t) {
+            const std::uint32_t a = s.row_split[t], b = s.row_split[t + 1];
+            predicted_to[t] = std::min(b, reached(a, b) + kStreamChunkRows);
+            predict(a, predicted_to[t]);
+        });
+#pragma omp barrier
+        for_claimed_blocks(claims, [&](int t) {
+            const std::uint32_t a = s.row_split[t], b = s.row_split[t + 1];
+            s.boundary[t].clear();
+            std::uint32_t done = predicted_to[t];
+            for (std::uint32_t r = a; r < b; r += kStreamChunkRows) {
+                const std::uint32_t e = std::min(b, r + kStreamChunkRows);
+                if (const std::uint32_t want = reached(e, b); done < want) {
+                    predict(done, want);
+                    done = want;
+                }
+                pair_forces(cfg, s, r, e, b, s.particles.force_N.data(), s.particles.torque_Nm.data(),
+                            s.boundary[t]);
+                if (e > reached(a, b)) bound(std::max(r, reached(a, b)), e);
+            }
+        });
+#pragma omp barrier
+        for_claimed_blocks(collect_claims, [&](int t) {
+            const std::uint32_t a = s.row_split[t], b = s.row_split[t + 1];
+            collect_forces(s, t, a, b);
+            bound(a, reached(a, b));
+            if (kick) worst2 = std::max(worst2, kick_particles(cfg, s, a, b));
+        });
+    }
+    return {{moved2, speed2, 0, 0}, worst2, {v, f, f_old, s.largest_inverse_mass_per_kg}};
+}
+
 // ---- phase: checks ----------------------------------------------------------
 
 [[noreturn]] void fail(const DemState& s, const std::string& what) {
@@ -297,7 +402,26 @@ void check_board(const DemConfig& cfg, const DemState& s) {
 
 // One step. `kick_pending`: the last step left its particles' kick to this
 // step's predict; `leave_kick`: this step leaves its own to the next.
+// One step as one sweep (streamable() said so): the same bits as
+// step_once()'s phases, which would find no rebuild due.
+void step_once_streamed(const DemConfig& cfg, DemState& s, bool kick_pending, bool leave_kick) {
+    s.particles.force_N.swap(s.force_old_N);
+    s.particles.torque_Nm.swap(s.torque_old_Nm);
+    const StreamedStep r = streamed_predict_forces(cfg, s, kick_pending, !leave_kick);
+    if (kick_pending) check_particles(cfg, s, r.predicted.kick_speed2_m2_s2);  // (the last step's)
+    s.t_s += cfg.dt_s;
+    ++s.step;
+    ++s.streamed_steps;
+    s.moved_since_build_m = std::sqrt(r.predicted.moved2_m2);
+    if (s.moved_since_build_m >= 0.5 * cfg.skin_m)  // the bound failed: a bug, not a state to go on from (NaN: the speed check's)
+        fail(s, "a streamed step moved a particle " + std::to_string(s.moved_since_build_m) +
+                    " m since the list's build, past the bound of its step");
+    s.next_move_bound_m = next_move_bound_m(cfg, r.next);
+    if (!leave_kick) check_particles(cfg, s, r.worst_speed2);
+}
+
 void step_once(const DemConfig& cfg, DemState& s, bool kick_pending, bool leave_kick) {
+    if (streamable(cfg, s)) return step_once_streamed(cfg, s, kick_pending, leave_kick);
     const double h = 0.5 * cfg.dt_s;
     // the forces at t become the old ones; predict and drift with them
     s.particles.force_N.swap(s.force_old_N);
@@ -314,9 +438,12 @@ void step_once(const DemConfig& cfg, DemState& s, bool kick_pending, bool leave_
     }
     s.t_s += cfg.dt_s;
     ++s.step;
+    const long builds = s.neighbors.builds;
     update_neighbors(cfg, s, false, predicted.moved_m);
+    s.moved_since_build_m = s.neighbors.builds != builds ? 0.0 : predicted.moved_m;
     // forces at t + dt, then kick with them
     const double worst_speed2 = forces_and_kick(cfg, s, !leave_kick);
+    bound_next_move(cfg, s);
     if (s.board) {
         BoardBody& b = *s.board;
         kick(b.props, b.state, board_total_force(cfg, b), board_total_torque(b, s.t_s), h);
@@ -338,6 +465,8 @@ void dem_initialize(const DemConfig& cfg, DemState& s) {
     const std::size_t n = p.size();
     s.awake.clear();
     s.awake_count = static_cast<long>(p.count(kMobile));
+    // the state may have been set from outside: no step is streamed before one has bounded the next
+    s.moved_since_build_m = s.next_move_bound_m = std::numeric_limits<double>::infinity();
     update_neighbors(cfg, s, true, 0.0);
     for (std::size_t i = 0; i < n; ++i)
         for (int d = 0; d < 3; ++d) {

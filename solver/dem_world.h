@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 
 #include <functional>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -60,6 +61,10 @@ struct DemConfig {
     /// CPU has it (pair_filter_vector.h): the same batch as the scalar filter,
     /// which runs with false.
     bool vector_pair_filter = true;
+    /// A step's predict and force pass in one sweep over the rows where they
+    /// give the same bits as apart (dem_world.cpp, streamed_predict_forces):
+    /// no board, nobody asleep, and no list rebuild possible this step.
+    bool streamed_steps = true;
     ActiveRegionParams active_region;     ///< sleeping of resting snow far from the board
 };
 
@@ -124,8 +129,16 @@ struct DemState {
     std::vector<std::vector<BoundaryForce>> boundary;  ///< (blocks) per block: its forces on later blocks' particles
     std::vector<double> force_old_N, torque_old_Nm;  ///< (n x 3) forces of the previous step
     std::vector<double> inverse_mass_per_kg;     ///< (n) 1/m, 0 for fixed: m* = 1 / (w_i + w_j) without branches
+    double largest_inverse_mass_per_kg = 0;      ///< the largest of them (1/kg)
     std::vector<std::uint8_t> awake;             ///< (n) 1 = integrated; empty when the active region is off
     long awake_count = 0;                        ///< awake mobile particles (all mobile when off)
+    /// Largest displacement of an integrated particle since the list's build,
+    /// as of the last step (m; infinite: not known)
+    double moved_since_build_m = std::numeric_limits<double>::infinity();
+    /// The most the next step can move a particle (m; infinite: not known):
+    /// with moved_since_build_m, whether it may need a rebuild of the list
+    double next_move_bound_m = std::numeric_limits<double>::infinity();
+    long streamed_steps = 0;                     ///< steps done as one sweep (DemConfig::streamed_steps)
 };
 
 /// Board-frame load torque at time t: the sum of the active segments (N m).

@@ -59,7 +59,7 @@ template <bool kSleepers>
 // flag would mispredict often. Returns the largest squared displacement from
 // the list's reference (kRef) and the largest squared speed after the kick.
 template <bool kSleepers, bool kRef, bool kKick>
-PredictResult predict_rows(const DemConfig& cfg, DemState& s, std::size_t lo, std::size_t hi) {
+RowPredict predict_rows(const DemConfig& cfg, DemState& s, std::size_t lo, std::size_t hi) {
     Particles& p = s.particles;
     const double dt = cfg.dt_s;
     const KickCoefficients c = kick_coefficients(cfg);
@@ -77,7 +77,7 @@ PredictResult predict_rows(const DemConfig& cfg, DemState& s, std::size_t lo, st
     double* __restrict w = p.angular_velocity_rad_s.data();
     double* __restrict f = p.force_N.data();  // the kick's a_old on entry, then the new forces' start
     double* __restrict tq = p.torque_Nm.data();
-    double moved2 = 0, speed2 = 0;
+    double moved2 = 0, speed2 = 0, speed = 0, old_force = 0;
     for (std::size_t i = lo; i < hi; ++i) {
         // a sleeper is neither kicked nor moved, and nothing reads its forces:
         // skipped. A waking one (kWaking) is not: its forces are reset here,
@@ -108,6 +108,8 @@ PredictResult predict_rows(const DemConfig& cfg, DemState& s, std::size_t lo, st
             xi[k] = integrate ? xk : xi[k];
             vi[k] = integrate ? vk : vi[k];
             wi[k] = integrate ? wk : wi[k];
+            speed = std::max(speed, std::fabs(vi[k]));
+            old_force = std::max(old_force, std::fabs(fo[k]));
             if constexpr (kRef) d2 += (xi[k] - ref[o + k]) * (xi[k] - ref[o + k]);  // (ref is empty without)
         }
         moved2 = std::max(moved2, integrate ? d2 : 0.0);
@@ -118,11 +120,11 @@ PredictResult predict_rows(const DemConfig& cfg, DemState& s, std::size_t lo, st
         fi[2] = mobile ? mass[i] * g2 : 0.0;
         ti[0] = ti[1] = ti[2] = 0.0;
     }
-    return {moved2, speed2};
+    return {moved2, speed2, speed, old_force};
 }
 
 template <bool kSleepers, bool kRef>
-PredictResult predict_rows(const DemConfig& cfg, DemState& s, std::size_t lo, std::size_t hi, bool kick) {
+RowPredict predict_rows(const DemConfig& cfg, DemState& s, std::size_t lo, std::size_t hi, bool kick) {
     return kick ? predict_rows<kSleepers, kRef, true>(cfg, s, lo, hi)
                 : predict_rows<kSleepers, kRef, false>(cfg, s, lo, hi);
 }
@@ -155,12 +157,29 @@ double kick_rows(const DemConfig& cfg, DemState& s, std::uint32_t lo, std::uint3
 
 }  // namespace
 
-PredictResult predict_particles(const DemConfig& cfg, DemState& s, bool pending_kick) {
-    const std::size_t n = s.particles.size();
-    const bool have_ref = s.neighbors.reference_position_m.size() == 3 * n;
+RowPredict predict_row_range(const DemConfig& cfg, DemState& s, std::size_t lo, std::size_t hi, bool pending_kick) {
+    const bool have_ref = s.neighbors.reference_position_m.size() == 3 * s.particles.size();
     const bool sleepers = !s.awake.empty();
+    RowPredict v{0, 0, 0, 0};
+    if (cfg.vector_predict && hi - lo >= 8 && vector_predict_available()) {  // blocks of eight, then the rest one at a time
+        const VectorPredictResult r = predict_rows_vector(cfg, s, lo, hi, sleepers, have_ref, pending_kick);
+        v = {r.moved2_m2, r.speed2_m2_s2, r.speed_m_s, r.old_force_N};
+        lo = r.end;
+    }
+    RowPredict r;
+    if (sleepers)
+        r = have_ref ? predict_rows<true, true>(cfg, s, lo, hi, pending_kick)
+                     : predict_rows<true, false>(cfg, s, lo, hi, pending_kick);
+    else
+        r = have_ref ? predict_rows<false, true>(cfg, s, lo, hi, pending_kick)
+                     : predict_rows<false, false>(cfg, s, lo, hi, pending_kick);
+    return {std::max(v.moved2_m2, r.moved2_m2), std::max(v.kick_speed2_m2_s2, r.kick_speed2_m2_s2),
+            std::max(v.speed_m_s, r.speed_m_s), std::max(v.old_force_N, r.old_force_N)};
+}
+
+PredictResult predict_particles(const DemConfig& cfg, DemState& s, bool pending_kick) {
+    const bool have_ref = s.neighbors.reference_position_m.size() == 3 * s.particles.size();
     const int blocks = static_cast<int>(s.particle_split.size()) - 1;
-    const bool vector = cfg.vector_predict && vector_predict_available();
     double moved2 = 0, speed2 = 0;
     BlockClaims claims(blocks);
     // the blocks of stepped rows (DemState::particle_split), taken as
@@ -168,24 +187,38 @@ PredictResult predict_particles(const DemConfig& cfg, DemState& s, bool pending_
 #pragma omp parallel num_threads(std::min(blocks, omp_get_max_threads())) reduction(max : moved2, speed2)
     for_claimed_blocks(claims, [&](int t) {
         for_active_rows(s, s.particle_split[t], s.particle_split[t + 1], [&](std::size_t lo, std::size_t hi) {
-            if (vector && hi - lo >= 8) {  // blocks of eight, then the rest one at a time
-                const VectorPredictResult v = predict_rows_vector(cfg, s, lo, hi, sleepers, have_ref, pending_kick);
-                moved2 = std::max(moved2, v.moved2_m2);
-                speed2 = std::max(speed2, v.speed2_m2_s2);
-                lo = v.end;
-            }
-            PredictResult r;
-            if (sleepers)
-                r = have_ref ? predict_rows<true, true>(cfg, s, lo, hi, pending_kick)
-                             : predict_rows<true, false>(cfg, s, lo, hi, pending_kick);
-            else
-                r = have_ref ? predict_rows<false, true>(cfg, s, lo, hi, pending_kick)
-                             : predict_rows<false, false>(cfg, s, lo, hi, pending_kick);
-            moved2 = std::max(moved2, r.moved_m);
-            speed2 = std::max(speed2, r.kick_speed2);
+            const RowPredict r = predict_row_range(cfg, s, lo, hi, pending_kick);
+            moved2 = std::max(moved2, r.moved2_m2);
+            speed2 = std::max(speed2, r.kick_speed2_m2_s2);
         });
     });
     return {have_ref ? std::sqrt(moved2) : std::numeric_limits<double>::infinity(), speed2};
+}
+
+double largest_force_component_N(const DemState& s, std::size_t lo, std::size_t hi) {
+    const double* f = s.particles.force_N.data();
+    if (vector_predict_available()) return largest_magnitude_vector(f, 3 * lo, 3 * hi);
+    double m = 0;  // (a NaN is caught by the speed check: a max that skips it is enough here)
+#pragma omp simd reduction(max : m)
+    for (std::size_t k = 3 * lo; k < 3 * hi; ++k) m = std::max(m, std::fabs(f[k]));
+    return m;
+}
+
+MoveBoundTerms move_bound_terms(const DemState& s, std::size_t lo, std::size_t hi) {
+    const double* v = s.particles.velocity_m_s.data();
+    const double* f_old = s.force_old_N.data();
+    double speed = 0, old_force = 0;
+#pragma omp simd reduction(max : speed, old_force)
+    for (std::size_t k = 3 * lo; k < 3 * hi; ++k) {
+        speed = std::max(speed, std::fabs(v[k]));
+        old_force = std::max(old_force, std::fabs(f_old[k]));
+    }
+    return {speed, largest_force_component_N(s, lo, hi), old_force, s.largest_inverse_mass_per_kg};
+}
+
+double next_move_bound_m(const DemConfig& cfg, const MoveBoundTerms& t) {
+    const double dt = cfg.dt_s, sqrt3 = std::sqrt(3.0);
+    return dt * sqrt3 * (t.speed_m_s + dt * t.inverse_mass_per_kg * (t.force_N + 0.5 * t.old_force_N));
 }
 
 double kick_particles(const DemConfig& cfg, DemState& s, std::uint32_t lo, std::uint32_t hi) {

@@ -23,6 +23,19 @@ struct PredictResult {
     double kick_speed2;    ///< largest squared speed after the pending kick, if one was done (m^2/s^2; 0 if none)
 };
 
+/// What the predict of a range of rows found (squared, to be combined by max).
+struct RowPredict {
+    double moved2_m2;          ///< largest squared displacement of an integrated particle since the list's build
+    double kick_speed2_m2_s2;  ///< largest squared speed after the pending kick (0 if none)
+    double speed_m_s;          ///< largest |component| of the velocities after the predict (m/s)
+    double old_force_N;        ///< largest |component| of the forces at t it used (N)
+};
+
+/// The predict (after the pending kick with `pending_kick`) of the rows
+/// [lo, hi) on the calling thread, as predict_particles() does each of its
+/// blocks' rows: the same bits whichever thread or range does a particle.
+RowPredict predict_row_range(const DemConfig& cfg, DemState& s, std::size_t lo, std::size_t hi, bool pending_kick);
+
 /// Predicts every stepped particle from the forces at t, which are in
 /// s.force_old_N / s.torque_old_Nm (the caller swapped them in), and starts
 /// s.particles.force_N / torque_Nm at gravity (mobile) or zero. With
@@ -30,6 +43,30 @@ struct PredictResult {
 /// before t: they are still in s.particles.force_N / torque_Nm on entry.
 /// Runs on the threads' blocks of the stepped rows (stepped_rows.h).
 PredictResult predict_particles(const DemConfig& cfg, DemState& s, bool pending_kick);
+
+/// What bounds how far the next step can move a particle (streamed steps,
+/// dem_world.cpp): the largest |component| of the velocities, of the forces
+/// at t (s.particles.force_N: the next kick's a_new) and of those before
+/// (s.force_old_N), and the largest 1/m. Combined by max.
+struct MoveBoundTerms {
+    double speed_m_s = 0;
+    double force_N = 0;
+    double old_force_N = 0;
+    double inverse_mass_per_kg = 0;
+};
+
+/// The terms of rows [lo, hi), whose forces at t are complete.
+MoveBoundTerms move_bound_terms(const DemState& s, std::size_t lo, std::size_t hi);
+
+/// The largest |component| of s.particles.force_N over rows [lo, hi) (N):
+/// the one term a streamed step's predict cannot give (RowPredict has the others).
+double largest_force_component_N(const DemState& s, std::size_t lo, std::size_t hi);
+
+/// The most the next step can move any particle, by its pending kick
+/// v += (a_new - a_old) dt/2 (damping only shrinks it) and predict
+/// x += (v + a_new dt/2) dt: |dx| <= dt (|v| + dt |a_new| + dt/2 |a_old|),
+/// each norm at most sqrt(3) times the largest component (m). NaN if a term is.
+double next_move_bound_m(const DemConfig& cfg, const MoveBoundTerms& terms);
 
 /// The kick v += (a_new - a_old) dt/2 (and the settling's background damping)
 /// of the integrated particles among rows [lo, hi), with a_new in

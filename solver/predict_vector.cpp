@@ -113,7 +113,7 @@ template <bool kSleepers, bool kRef, bool kKick>
     double* __restrict w = p.angular_velocity_rad_s.data();
     double* __restrict f = p.force_N.data();  // the kick's a_old on entry, then the new forces' start
     double* __restrict tq = p.torque_Nm.data();
-    __m512d moved2 = zero, speed2 = zero;
+    __m512d moved2 = zero, speed2 = zero, speed = zero, old_force = zero;
     const std::size_t end = lo + (hi - lo) / 8 * 8;
     for (std::size_t i = lo; i < end; i += 8) {
         const unsigned mobile = bytes_equal(flag + i, kMobile);
@@ -165,6 +165,8 @@ template <bool kSleepers, bool kRef, bool kKick>
             const __m512d wk = _mm512_add_pd(wq, _mm512_mul_pd(_mm512_mul_pd(tn, ii.q[q]), v_dt));
             // (a kicked particle moves: kicked is a subset of moved)
             _mm512_mask_storeu_pd(v + c, move_k.q[q], vk);
+            speed = _mm512_max_pd(speed, _mm512_abs_pd(_mm512_mask_blend_pd(move_k.q[q], vq, vk)));
+            old_force = _mm512_max_pd(old_force, _mm512_abs_pd(fn));
             _mm512_mask_storeu_pd(w + c, move_k.q[q], wk);
             _mm512_mask_storeu_pd(x + c, move_k.q[q], xk);
             if constexpr (kRef) {
@@ -185,10 +187,19 @@ template <bool kSleepers, bool kRef, bool kKick>
             moved2 = max_like_std(moved2, _mm512_maskz_mov_pd(static_cast<__mmask8>(moved), sum));
         }
     }
-    return {end, largest(moved2), largest(speed2)};
+    return {end, largest(moved2), largest(speed2), _mm512_reduce_max_pd(speed), _mm512_reduce_max_pd(old_force)};
 }
 
 }  // namespace
+
+[[gnu::target("avx512f")]] double largest_magnitude_vector(const double* a, std::size_t lo, std::size_t hi) {
+    __m512d m = _mm512_setzero_pd();
+    for (std::size_t k = lo; k < hi; k += 8) {
+        const __mmask8 lanes = hi - k >= 8 ? static_cast<__mmask8>(0xff) : static_cast<__mmask8>((1u << (hi - k)) - 1);
+        m = _mm512_max_pd(m, _mm512_abs_pd(_mm512_maskz_loadu_pd(lanes, a + k)));
+    }
+    return _mm512_reduce_max_pd(m);
+}
 
 bool vector_predict_available() {
     return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
@@ -215,8 +226,10 @@ VectorPredictResult predict_rows_vector(const DemConfig& cfg, DemState& s, std::
 bool vector_predict_available() { return false; }
 
 VectorPredictResult predict_rows_vector(const DemConfig&, DemState&, std::size_t lo, std::size_t, bool, bool, bool) {
-    return {lo, 0, 0};
+    return {lo, 0, 0, 0, 0};
 }
+
+double largest_magnitude_vector(const double*, std::size_t, std::size_t) { return 0; }
 
 #endif
 

@@ -20,6 +20,8 @@ struct VectorPredictResult {
     std::size_t end;      ///< first row not done (the caller's scalar loop takes the rest)
     double moved2_m2;     ///< largest squared displacement from the list's reference (with `ref`; else 0)
     double speed2_m2_s2;  ///< largest squared speed after the kick (with `kick`; else 0)
+    double speed_m_s;     ///< largest |component| of the velocities after the predict
+    double old_force_N;   ///< largest |component| of the forces at t it used
 };
 
 /// True where this CPU runs the vector predict (AVX-512 F and DQ, BMI2).
@@ -29,5 +31,9 @@ bool vector_predict_available();
 /// ref, kick>() does them. Only call where vector_predict_available().
 VectorPredictResult predict_rows_vector(const DemConfig& cfg, DemState& s, std::size_t lo, std::size_t hi,
                                         bool sleepers, bool ref, bool kick);
+
+/// The largest |a[k]| over k in [lo, hi), with AVX-512 F (a NaN may be
+/// skipped: exact otherwise, as max is). Only call where vector_predict_available().
+double largest_magnitude_vector(const double* a, std::size_t lo, std::size_t hi);
 
 }  // namespace snowdem::solver
