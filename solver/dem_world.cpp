@@ -267,10 +267,16 @@ constexpr std::uint32_t kStreamChunkRows = 256;  ///< rows of forces between two
 // and force pass apart: nothing but particle pairs (no board, nobody asleep),
 // and no list rebuild possible, as the last step bounded it (a rebuild needs
 // the predict of every particle before any force).
+// A step's move bound with room for rounding: 1 % (the terms' own rounding
+// is ~1e-16 of them) and 1e-9 skins (the positions' rounding, ~1e-17 m a
+// step, for a bed so still that its bound is near zero) (m).
+double padded_move_bound_m(const DemConfig& cfg, const DemState& s) {
+    return 1.01 * s.next_move_bound_m + 1e-9 * cfg.skin_m;
+}
+
 bool streamable(const DemConfig& cfg, const DemState& s) {
-    constexpr double kSafety = 1.01;  // rounding of the bound's terms, far above
     return cfg.streamed_steps && !s.board && s.awake.empty() && !cfg.active_region.enabled &&
-           s.moved_since_build_m + kSafety * s.next_move_bound_m < 0.5 * cfg.skin_m;
+           s.moved_bound_m + padded_move_bound_m(cfg, s) < 0.5 * cfg.skin_m;
 }
 
 // Whether the steps after this one may be streamed, with the forces at t
@@ -323,7 +329,7 @@ StreamedStep streamed_predict_forces(const DemConfig& cfg, DemState& s, bool pen
             f = std::max(f, largest_force_component_N(s, lo, hi));
         };
         const auto predict = [&](std::uint32_t lo, std::uint32_t hi) {
-            const RowPredict r = predict_row_range(cfg, s, lo, hi, pending_kick);
+            const RowPredict r = predict_row_range(cfg, s, lo, hi, pending_kick, /*measure_moved=*/false);
             moved2 = std::max(moved2, r.moved2_m2);
             speed2 = std::max(speed2, r.kick_speed2_m2_s2);
             v = std::max(v, r.speed_m_s), f_old = std::max(f_old, r.old_force_N);
@@ -400,8 +406,6 @@ void check_board(const DemConfig& cfg, const DemState& s) {
     }
 }
 
-// One step. `kick_pending`: the last step left its particles' kick to this
-// step's predict; `leave_kick`: this step leaves its own to the next.
 // One step as one sweep (streamable() said so): the same bits as
 // step_once()'s phases, which would find no rebuild due.
 void step_once_streamed(const DemConfig& cfg, DemState& s, bool kick_pending, bool leave_kick) {
@@ -412,14 +416,13 @@ void step_once_streamed(const DemConfig& cfg, DemState& s, bool kick_pending, bo
     s.t_s += cfg.dt_s;
     ++s.step;
     ++s.streamed_steps;
-    s.moved_since_build_m = std::sqrt(r.predicted.moved2_m2);
-    if (s.moved_since_build_m >= 0.5 * cfg.skin_m)  // the bound failed: a bug, not a state to go on from (NaN: the speed check's)
-        fail(s, "a streamed step moved a particle " + std::to_string(s.moved_since_build_m) +
-                    " m since the list's build, past the bound of its step");
+    s.moved_bound_m += padded_move_bound_m(cfg, s);  // (its moves are not measured: no reference read)
     s.next_move_bound_m = next_move_bound_m(cfg, r.next);
     if (!leave_kick) check_particles(cfg, s, r.worst_speed2);
 }
 
+// One step. `kick_pending`: the last step left its particles' kick to this
+// step's predict; `leave_kick`: this step leaves its own to the next.
 void step_once(const DemConfig& cfg, DemState& s, bool kick_pending, bool leave_kick) {
     if (streamable(cfg, s)) return step_once_streamed(cfg, s, kick_pending, leave_kick);
     const double h = 0.5 * cfg.dt_s;
@@ -440,7 +443,7 @@ void step_once(const DemConfig& cfg, DemState& s, bool kick_pending, bool leave_
     ++s.step;
     const long builds = s.neighbors.builds;
     update_neighbors(cfg, s, false, predicted.moved_m);
-    s.moved_since_build_m = s.neighbors.builds != builds ? 0.0 : predicted.moved_m;
+    s.moved_bound_m = s.neighbors.builds != builds ? 0.0 : predicted.moved_m;
     // forces at t + dt, then kick with them
     const double worst_speed2 = forces_and_kick(cfg, s, !leave_kick);
     bound_next_move(cfg, s);
@@ -466,7 +469,7 @@ void dem_initialize(const DemConfig& cfg, DemState& s) {
     s.awake.clear();
     s.awake_count = static_cast<long>(p.count(kMobile));
     // the state may have been set from outside: no step is streamed before one has bounded the next
-    s.moved_since_build_m = s.next_move_bound_m = std::numeric_limits<double>::infinity();
+    s.moved_bound_m = s.next_move_bound_m = std::numeric_limits<double>::infinity();
     update_neighbors(cfg, s, true, 0.0);
     for (std::size_t i = 0; i < n; ++i)
         for (int d = 0; d < 3; ++d) {

@@ -132,11 +132,12 @@ struct DemState {
     double largest_inverse_mass_per_kg = 0;      ///< the largest of them (1/kg)
     std::vector<std::uint8_t> awake;             ///< (n) 1 = integrated; empty when the active region is off
     long awake_count = 0;                        ///< awake mobile particles (all mobile when off)
-    /// Largest displacement of an integrated particle since the list's build,
-    /// as of the last step (m; infinite: not known)
-    double moved_since_build_m = std::numeric_limits<double>::infinity();
+    /// At least the largest displacement of an integrated particle since the
+    /// list's build, as of the last step (m; infinite: not known): measured by
+    /// a step apart, the sum of the steps' bounds since by streamed steps
+    double moved_bound_m = std::numeric_limits<double>::infinity();
     /// The most the next step can move a particle (m; infinite: not known):
-    /// with moved_since_build_m, whether it may need a rebuild of the list
+    /// with moved_bound_m, whether it may need a rebuild of the list
     double next_move_bound_m = std::numeric_limits<double>::infinity();
     long streamed_steps = 0;                     ///< steps done as one sweep (DemConfig::streamed_steps)
 };

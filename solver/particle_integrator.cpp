@@ -157,8 +157,9 @@ double kick_rows(const DemConfig& cfg, DemState& s, std::uint32_t lo, std::uint3
 
 }  // namespace
 
-RowPredict predict_row_range(const DemConfig& cfg, DemState& s, std::size_t lo, std::size_t hi, bool pending_kick) {
-    const bool have_ref = s.neighbors.reference_position_m.size() == 3 * s.particles.size();
+RowPredict predict_row_range(const DemConfig& cfg, DemState& s, std::size_t lo, std::size_t hi, bool pending_kick,
+                             bool measure_moved) {
+    const bool have_ref = measure_moved && s.neighbors.reference_position_m.size() == 3 * s.particles.size();
     const bool sleepers = !s.awake.empty();
     RowPredict v{0, 0, 0, 0};
     if (cfg.vector_predict && hi - lo >= 8 && vector_predict_available()) {  // blocks of eight, then the rest one at a time
@@ -187,7 +188,7 @@ PredictResult predict_particles(const DemConfig& cfg, DemState& s, bool pending_
 #pragma omp parallel num_threads(std::min(blocks, omp_get_max_threads())) reduction(max : moved2, speed2)
     for_claimed_blocks(claims, [&](int t) {
         for_active_rows(s, s.particle_split[t], s.particle_split[t + 1], [&](std::size_t lo, std::size_t hi) {
-            const RowPredict r = predict_row_range(cfg, s, lo, hi, pending_kick);
+            const RowPredict r = predict_row_range(cfg, s, lo, hi, pending_kick, true);
             moved2 = std::max(moved2, r.moved2_m2);
             speed2 = std::max(speed2, r.kick_speed2_m2_s2);
         });

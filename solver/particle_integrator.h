@@ -25,7 +25,7 @@ struct PredictResult {
 
 /// What the predict of a range of rows found (squared, to be combined by max).
 struct RowPredict {
-    double moved2_m2;          ///< largest squared displacement of an integrated particle since the list's build
+    double moved2_m2;          ///< largest squared displacement of an integrated particle since the list's build (if measured)
     double kick_speed2_m2_s2;  ///< largest squared speed after the pending kick (0 if none)
     double speed_m_s;          ///< largest |component| of the velocities after the predict (m/s)
     double old_force_N;        ///< largest |component| of the forces at t it used (N)
@@ -34,7 +34,10 @@ struct RowPredict {
 /// The predict (after the pending kick with `pending_kick`) of the rows
 /// [lo, hi) on the calling thread, as predict_particles() does each of its
 /// blocks' rows: the same bits whichever thread or range does a particle.
-RowPredict predict_row_range(const DemConfig& cfg, DemState& s, std::size_t lo, std::size_t hi, bool pending_kick);
+/// Without `measure_moved` it reads no reference positions (moved2_m2 is 0):
+/// a streamed step knows from a bound that no rebuild can be due.
+RowPredict predict_row_range(const DemConfig& cfg, DemState& s, std::size_t lo, std::size_t hi, bool pending_kick,
+                             bool measure_moved);
 
 /// Predicts every stepped particle from the forces at t, which are in
 /// s.force_old_N / s.torque_old_Nm (the caller swapped them in), and starts
