@@ -280,19 +280,17 @@ bool streamable(const DemConfig& cfg, const DemState& s) {
 }
 
 // Whether the steps after this one may be streamed, with the forces at t
-// complete: the bound of the next step's moves, from every stepped row.
-void bound_next_move(const DemConfig& cfg, DemState& s) {
+// complete: the bound of the next step's moves, from the predict's maxima
+// and those of the new forces over every stepped row.
+void bound_next_move(const DemConfig& cfg, DemState& s, const PredictResult& predicted) {
     s.next_move_bound_m = std::numeric_limits<double>::infinity();
     if (!cfg.streamed_steps || s.board || !s.awake.empty() || cfg.active_region.enabled) return;
     const int blocks = static_cast<int>(s.row_split.size()) - 1;
-    double v = 0, f = 0, f_old = 0, inv_m = 0;
-#pragma omp parallel for num_threads(std::min(blocks, omp_get_max_threads())) reduction(max : v, f, f_old, inv_m)
-    for (int t = 0; t < blocks; ++t) {
-        const MoveBoundTerms m = move_bound_terms(s, s.row_split[t], s.row_split[t + 1]);
-        v = std::max(v, m.speed_m_s), f = std::max(f, m.force_N);
-        f_old = std::max(f_old, m.old_force_N), inv_m = std::max(inv_m, m.inverse_mass_per_kg);
-    }
-    s.next_move_bound_m = next_move_bound_m(cfg, {v, f, f_old, inv_m});
+    double f = 0;
+#pragma omp parallel for num_threads(std::min(blocks, omp_get_max_threads())) reduction(max : f)
+    for (int t = 0; t < blocks; ++t) f = std::max(f, largest_force_component_N(s, s.row_split[t], s.row_split[t + 1]));
+    s.next_move_bound_m =
+        next_move_bound_m(cfg, {predicted.speed_m_s, f, predicted.old_force_N, s.largest_inverse_mass_per_kg});
 }
 
 struct StreamedStep {
@@ -407,7 +405,11 @@ void check_board(const DemConfig& cfg, const DemState& s) {
 }
 
 // One step as one sweep (streamable() said so): the same bits as
-// step_once()'s phases, which would find no rebuild due.
+// step_once()'s phases, which would find no rebuild due. Only the failure
+// path differs: the pending kick's speed check comes after the forces (it
+// needs every particle's kick), so a NumericalFailure leaves the step's
+// forces done, and with this step's own kick done too the fastest particle
+// it names is looked for among the kicked velocities.
 void step_once_streamed(const DemConfig& cfg, DemState& s, bool kick_pending, bool leave_kick) {
     s.particles.force_N.swap(s.force_old_N);
     s.particles.torque_Nm.swap(s.torque_old_Nm);
@@ -446,7 +448,7 @@ void step_once(const DemConfig& cfg, DemState& s, bool kick_pending, bool leave_
     s.moved_bound_m = s.neighbors.builds != builds ? 0.0 : predicted.moved_m;
     // forces at t + dt, then kick with them
     const double worst_speed2 = forces_and_kick(cfg, s, !leave_kick);
-    bound_next_move(cfg, s);
+    bound_next_move(cfg, s, predicted);
     if (s.board) {
         BoardBody& b = *s.board;
         kick(b.props, b.state, board_total_force(cfg, b), board_total_torque(b, s.t_s), h);
@@ -486,6 +488,9 @@ void dem_initialize(const DemConfig& cfg, DemState& s) {
 }
 
 long dem_steps(const DemConfig& cfg, DemState& s, long count, const std::function<bool(const DemState&)>& stop) {
+    // the caller may have moved particles or changed dt since the last call:
+    // the first step measures the moves again (it is not streamed)
+    s.moved_bound_m = std::numeric_limits<double>::infinity();
     bool kick_pending = false;
     for (long k = 0; k < count; ++k) {
         // the update of who sleeps reads the kicked velocities: no kick left over it

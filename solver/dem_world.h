@@ -160,7 +160,9 @@ void dem_step(const DemConfig& cfg, DemState& s);
 /// After each step `stop` (if given) may end the run early: it sees the time,
 /// the step and the board, not the particles' velocities (their kick may be
 /// pending then). Returns the steps done. On return the state is complete;
-/// after a NumericalFailure the particles' velocities may be a kick short.
+/// after a NumericalFailure the particles' velocities may be a kick short
+/// (or, after a streamed step, the step's forces done). Its steps are
+/// streamed where that gives the same bits (DemConfig::streamed_steps).
 long dem_steps(const DemConfig& cfg, DemState& s, long count,
                const std::function<bool(const DemState&)>& stop = {});
 

@@ -181,19 +181,21 @@ RowPredict predict_row_range(const DemConfig& cfg, DemState& s, std::size_t lo, 
 PredictResult predict_particles(const DemConfig& cfg, DemState& s, bool pending_kick) {
     const bool have_ref = s.neighbors.reference_position_m.size() == 3 * s.particles.size();
     const int blocks = static_cast<int>(s.particle_split.size()) - 1;
-    double moved2 = 0, speed2 = 0;
+    double moved2 = 0, speed2 = 0, speed = 0, old_force = 0;
     BlockClaims claims(blocks);
     // the blocks of stepped rows (DemState::particle_split), taken as
     // block_claims.h says: a particle's predict does not depend on its block
-#pragma omp parallel num_threads(std::min(blocks, omp_get_max_threads())) reduction(max : moved2, speed2)
+#pragma omp parallel num_threads(std::min(blocks, omp_get_max_threads())) \
+    reduction(max : moved2, speed2, speed, old_force)
     for_claimed_blocks(claims, [&](int t) {
         for_active_rows(s, s.particle_split[t], s.particle_split[t + 1], [&](std::size_t lo, std::size_t hi) {
             const RowPredict r = predict_row_range(cfg, s, lo, hi, pending_kick, true);
             moved2 = std::max(moved2, r.moved2_m2);
             speed2 = std::max(speed2, r.kick_speed2_m2_s2);
+            speed = std::max(speed, r.speed_m_s), old_force = std::max(old_force, r.old_force_N);
         });
     });
-    return {have_ref ? std::sqrt(moved2) : std::numeric_limits<double>::infinity(), speed2};
+    return {have_ref ? std::sqrt(moved2) : std::numeric_limits<double>::infinity(), speed2, speed, old_force};
 }
 
 double largest_force_component_N(const DemState& s, std::size_t lo, std::size_t hi) {
@@ -203,18 +205,6 @@ double largest_force_component_N(const DemState& s, std::size_t lo, std::size_t 
 #pragma omp simd reduction(max : m)
     for (std::size_t k = 3 * lo; k < 3 * hi; ++k) m = std::max(m, std::fabs(f[k]));
     return m;
-}
-
-MoveBoundTerms move_bound_terms(const DemState& s, std::size_t lo, std::size_t hi) {
-    const double* v = s.particles.velocity_m_s.data();
-    const double* f_old = s.force_old_N.data();
-    double speed = 0, old_force = 0;
-#pragma omp simd reduction(max : speed, old_force)
-    for (std::size_t k = 3 * lo; k < 3 * hi; ++k) {
-        speed = std::max(speed, std::fabs(v[k]));
-        old_force = std::max(old_force, std::fabs(f_old[k]));
-    }
-    return {speed, largest_force_component_N(s, lo, hi), old_force, s.largest_inverse_mass_per_kg};
 }
 
 double next_move_bound_m(const DemConfig& cfg, const MoveBoundTerms& t) {

@@ -21,6 +21,8 @@ namespace snowdem::solver {
 struct PredictResult {
     double moved_m;        ///< largest displacement of an integrated particle since the list's build (m; inf before one)
     double kick_speed2;    ///< largest squared speed after the pending kick, if one was done (m^2/s^2; 0 if none)
+    double speed_m_s;      ///< largest |component| of the velocities after the predict (m/s)
+    double old_force_N;    ///< largest |component| of the forces at t it used (N)
 };
 
 /// What the predict of a range of rows found (squared, to be combined by max).
@@ -58,11 +60,9 @@ struct MoveBoundTerms {
     double inverse_mass_per_kg = 0;
 };
 
-/// The terms of rows [lo, hi), whose forces at t are complete.
-MoveBoundTerms move_bound_terms(const DemState& s, std::size_t lo, std::size_t hi);
-
 /// The largest |component| of s.particles.force_N over rows [lo, hi) (N):
-/// the one term a streamed step's predict cannot give (RowPredict has the others).
+/// the one term of the bound that the predict cannot give (RowPredict and
+/// PredictResult have the others).
 double largest_force_component_N(const DemState& s, std::size_t lo, std::size_t hi);
 
 /// The most the next step can move any particle, by its pending kick
