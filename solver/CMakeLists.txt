@@ -10,6 +10,7 @@ add_library(snowdem_solver STATIC
   pair_forces.cpp
   pair_filter_vector.cpp
   dem_world.cpp
+  streamed_step.cpp
   particle_integrator.cpp
   predict_vector.cpp
   active_region.cpp

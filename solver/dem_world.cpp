@@ -6,7 +6,9 @@
 #include "errors.h"
 #include "pair_forces.h"
 #include "particle_integrator.h"
+#include "step_phases.h"
 #include "stepped_rows.h"
+#include "streamed_step.h"
 
 #include <omp.h>
 
@@ -192,35 +194,6 @@ void board_forces(const DemConfig& cfg, DemState& s) {
     }
 }
 
-// Adds to the particles [lo, hi) (block t) the forces the earlier blocks
-// left for them, in block order, then the board's (DESIGN.md §4: a fixed
-// summation order, so a rerun is bit-identical for a split of the rows).
-void collect_forces(DemState& s, int t, std::uint32_t lo, std::uint32_t hi) {
-    double* f = s.particles.force_N.data();
-    double* tq = s.particles.torque_Nm.data();
-    const std::uint64_t reach = s.neighbors.reach;  // a block's partners lie within reach of its last row
-    for (int u = 0; u < t; ++u) {
-        if (s.row_split[u + 1] + reach <= lo) continue;  // block u ends too far before this one
-        for (const BoundaryForce& r : s.boundary[u]) {
-            if (r.j < lo || r.j >= hi) continue;
-            for (int d = 0; d < 3; ++d) {
-                f[3 * r.j + d] += r.force_N[d];
-                tq[3 * r.j + d] += r.torque_Nm[d];
-            }
-        }
-    }
-    if (!s.board) return;
-    const BoardBody& b = *s.board;
-    const auto first = std::lower_bound(b.candidates.begin(), b.candidates.end(), lo);
-    for (std::size_t k = first - b.candidates.begin(); k < b.candidates.size() && b.candidates[k] < hi; ++k) {
-        const std::uint32_t i = b.candidates[k];
-        for (int d = 0; d < 3; ++d) {
-            f[3 * i + d] += b.particle_load[6 * k + d];
-            tq[3 * i + d] += b.particle_load[6 * k + 3 + d];
-        }
-    }
-}
-
 // Forces at t + dt, then (with `kick`) the second half kick. Each block of
 // rows (and its particles) is taken by one thread (block_claims.h), which
 // writes the block's pair forces straight into the particle arrays, except
@@ -259,137 +232,12 @@ double forces_and_kick(const DemConfig& cfg, DemState& s, bool kick) {
     return worst2;
 }
 
-// ---- phase: predict and forces in one sweep (streamed) -----------------------
-
-constexpr std::uint32_t kStreamChunkRows = 256;  ///< rows of forces between two predicts (about half a bed's reach)
-
-// Whether this step may run as one sweep with the same bits as its predict
-// and force pass apart: nothing but particle pairs (no board, nobody asleep),
-// and no list rebuild possible, as the last step bounded it (a rebuild needs
-// the predict of every particle before any force).
-// A step's move bound with room for rounding: 1 % (the terms' own rounding
-// is ~1e-16 of them) and 1e-9 skins (the positions' rounding, ~1e-17 m a
-// step, for a bed so still that its bound is near zero) (m).
-double padded_move_bound_m(const DemConfig& cfg, const DemState& s) {
-    return 1.01 * s.next_move_bound_m + 1e-9 * cfg.skin_m;
-}
-
-bool streamable(const DemConfig& cfg, const DemState& s) {
-    return cfg.streamed_steps && !s.board && s.awake.empty() && !cfg.active_region.enabled &&
-           s.moved_bound_m + padded_move_bound_m(cfg, s) < 0.5 * cfg.skin_m;
-}
-
-// Whether the steps after this one may be streamed, with the forces at t
-// complete: the bound of the next step's moves, from the predict's maxima
-// and those of the new forces over every stepped row.
-void bound_next_move(const DemConfig& cfg, DemState& s, const PredictResult& predicted) {
-    s.next_move_bound_m = std::numeric_limits<double>::infinity();
-    if (!cfg.streamed_steps || s.board || !s.awake.empty() || cfg.active_region.enabled) return;
-    const int blocks = static_cast<int>(s.row_split.size()) - 1;
-    double f = 0;
-#pragma omp parallel for num_threads(std::min(blocks, omp_get_max_threads())) reduction(max : f)
-    for (int t = 0; t < blocks; ++t) f = std::max(f, largest_force_component_N(s, s.row_split[t], s.row_split[t + 1]));
-    s.next_move_bound_m =
-        next_move_bound_m(cfg, {predicted.speed_m_s, f, predicted.old_force_N, s.largest_inverse_mass_per_kg});
-}
-
-struct StreamedStep {
-    RowPredict predicted;
-    double worst_speed2;  ///< the kick's, with `kick`
-    MoveBoundTerms next;  ///< the terms of the next step's bound
-};
-
-// The predict and the forces at t + dt in one sweep over each block's rows,
-// so that a particle's state comes into the caches once a step, not twice
-// (the predict's pass and the force pass's). A row's partners lie at most
-// `reach` rows after it: the predict runs that far ahead of the forces. First
-// every block's first reach + chunk rows are predicted, which also covers the
-// rows past each block's end that its last rows reach (the next blocks'
-// first ones); after a barrier, each block streams. Then as
-// forces_and_kick(), and the next step's bound: a row's forces are complete
-// once its chunk is done, but for the first `reach` rows of a block, which
-// the earlier blocks add to after the barrier.
-StreamedStep streamed_predict_forces(const DemConfig& cfg, DemState& s, bool pending_kick, bool kick) {
-    const int blocks = static_cast<int>(s.row_split.size()) - 1;
-    const std::uint64_t reach = s.neighbors.reach;
-    s.boundary.resize(blocks);
-    std::vector<std::uint32_t> predicted_to(blocks);
-    double moved2 = 0, speed2 = 0, worst2 = 0, v = 0, f = 0, f_old = 0;
-    const auto reached = [&](std::uint32_t row, std::uint32_t end) {  // min(end, row + reach)
-        return static_cast<std::uint32_t>(std::min<std::uint64_t>(end, row + reach));
-    };
-    BlockClaims lead_claims(blocks), claims(blocks), collect_claims(blocks);
-#pragma omp parallel num_threads(std::min(blocks, omp_get_max_threads())) \
-    reduction(max : moved2, speed2, worst2, v, f, f_old)
-    {
-        // (defined in the region: they add to its threads' copies of the maxima)
-        const auto bound = [&](std::uint32_t lo, std::uint32_t hi) {
-            f = std::max(f, largest_force_component_N(s, lo, hi));
-        };
-        const auto predict = [&](std::uint32_t lo, std::uint32_t hi) {
-            const RowPredict r = predict_row_range(cfg, s, lo, hi, pending_kick, /*measure_moved=*/false);
-            moved2 = std::max(moved2, r.moved2_m2);
-            speed2 = std::max(speed2, r.kick_speed2_m2_s2);
-            v = std::max(v, r.speed_m_s), f_old = std::max(f_old, r.old_force_N);
-        };
-        for_claimed_blocks(lead_claims, [&](int t) {
-            const std::uint32_t a = s.row_split[t], b = s.row_split[t + 1];
-            predicted_to[t] = std::min(b, reached(a, b) + kStreamChunkRows);
-            predict(a, predicted_to[t]);
-        });
-#pragma omp barrier
-        for_claimed_blocks(claims, [&](int t) {
-            const std::uint32_t a = s.row_split[t], b = s.row_split[t + 1];
-            s.boundary[t].clear();
-            std::uint32_t done = predicted_to[t];
-            for (std::uint32_t r = a; r < b; r += kStreamChunkRows) {
-                const std::uint32_t e = std::min(b, r + kStreamChunkRows);
-                if (const std::uint32_t want = reached(e, b); done < want) {
-                    predict(done, want);
-                    done = want;
-                }
-                pair_forces(cfg, s, r, e, b, s.particles.force_N.data(), s.particles.torque_Nm.data(),
-                            s.boundary[t]);
-                if (e > reached(a, b)) bound(std::max(r, reached(a, b)), e);
-            }
-        });
-#pragma omp barrier
-        for_claimed_blocks(collect_claims, [&](int t) {
-            const std::uint32_t a = s.row_split[t], b = s.row_split[t + 1];
-            collect_forces(s, t, a, b);
-            bound(a, reached(a, b));
-            if (kick) worst2 = std::max(worst2, kick_particles(cfg, s, a, b));
-        });
-    }
-    return {{moved2, speed2, 0, 0}, worst2, {v, f, f_old, s.largest_inverse_mass_per_kg}};
-}
-
 // ---- phase: checks ----------------------------------------------------------
 
 [[noreturn]] void fail(const DemState& s, const std::string& what) {
     std::ostringstream m;
     m << "numerical failure at step " << s.step << ", t = " << s.t_s << " s: " << what;
     throw NumericalFailure(m.str());
-}
-
-// A particle faster than the limit (or NaN) stops the run, named: the fastest
-// one (a kick done in the next step's predict leaves the speeds predicted, so
-// the one over the limit may no longer be). `worst_speed2` is the kick's.
-void check_particles(const DemConfig& cfg, const DemState& s, double worst_speed2) {
-    const double limit2 = cfg.speed_limit_m_s * cfg.speed_limit_m_s;
-    if (worst_speed2 <= limit2) return;
-    const Particles& p = s.particles;
-    std::size_t worst = 0;
-    double worst_v2 = -1;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        if (!integrated(s, i)) continue;
-        const double v2 = V3CMap(&p.velocity_m_s[3 * i]).squaredNorm();
-        if (!(v2 <= worst_v2)) worst = i, worst_v2 = v2 == v2 ? v2 : std::numeric_limits<double>::infinity();
-    }
-    std::ostringstream m;
-    m << "particle " << p.id[worst] << " has speed " << std::sqrt(std::max(worst_v2, worst_speed2)) << " m/s (limit "
-      << cfg.speed_limit_m_s << " m/s); the time step " << cfg.dt_s << " s is likely too large";
-    fail(s, m.str());
 }
 
 void check_board(const DemConfig& cfg, const DemState& s) {
@@ -402,25 +250,6 @@ void check_board(const DemConfig& cfg, const DemState& s) {
         m << "the board's state is not finite or too fast (speed " << v << " m/s)";
         fail(s, m.str());
     }
-}
-
-// One step as one sweep (streamable() said so): the same bits as
-// step_once()'s phases, which would find no rebuild due. Only the failure
-// path differs: the pending kick's speed check comes after the forces (it
-// needs every particle's kick), so a NumericalFailure leaves the step's
-// forces done, and with this step's own kick done too the fastest particle
-// it names is looked for among the kicked velocities.
-void step_once_streamed(const DemConfig& cfg, DemState& s, bool kick_pending, bool leave_kick) {
-    s.particles.force_N.swap(s.force_old_N);
-    s.particles.torque_Nm.swap(s.torque_old_Nm);
-    const StreamedStep r = streamed_predict_forces(cfg, s, kick_pending, !leave_kick);
-    if (kick_pending) check_particles(cfg, s, r.predicted.kick_speed2_m2_s2);  // (the last step's)
-    s.t_s += cfg.dt_s;
-    ++s.step;
-    ++s.streamed_steps;
-    s.moved_bound_m += padded_move_bound_m(cfg, s);  // (its moves are not measured: no reference read)
-    s.next_move_bound_m = next_move_bound_m(cfg, r.next);
-    if (!leave_kick) check_particles(cfg, s, r.worst_speed2);
 }
 
 // One step. `kick_pending`: the last step left its particles' kick to this
@@ -464,6 +293,57 @@ void step_once(const DemConfig& cfg, DemState& s, bool kick_pending, bool leave_
 }
 
 }  // namespace
+
+// ---- phases shared with the streamed step (step_phases.h) -------------------
+
+// Adds to the particles [lo, hi) (block t) the forces the earlier blocks
+// left for them, in block order, then the board's (DESIGN.md §4: a fixed
+// summation order, so a rerun is bit-identical for a split of the rows).
+void collect_forces(DemState& s, int t, std::uint32_t lo, std::uint32_t hi) {
+    double* f = s.particles.force_N.data();
+    double* tq = s.particles.torque_Nm.data();
+    const std::uint64_t reach = s.neighbors.reach;  // a block's partners lie within reach of its last row
+    for (int u = 0; u < t; ++u) {
+        if (s.row_split[u + 1] + reach <= lo) continue;  // block u ends too far before this one
+        for (const BoundaryForce& r : s.boundary[u]) {
+            if (r.j < lo || r.j >= hi) continue;
+            for (int d = 0; d < 3; ++d) {
+                f[3 * r.j + d] += r.force_N[d];
+                tq[3 * r.j + d] += r.torque_Nm[d];
+            }
+        }
+    }
+    if (!s.board) return;
+    const BoardBody& b = *s.board;
+    const auto first = std::lower_bound(b.candidates.begin(), b.candidates.end(), lo);
+    for (std::size_t k = first - b.candidates.begin(); k < b.candidates.size() && b.candidates[k] < hi; ++k) {
+        const std::uint32_t i = b.candidates[k];
+        for (int d = 0; d < 3; ++d) {
+            f[3 * i + d] += b.particle_load[6 * k + d];
+            tq[3 * i + d] += b.particle_load[6 * k + 3 + d];
+        }
+    }
+}
+
+// A particle faster than the limit (or NaN) stops the run, named: the fastest
+// one (a kick done in the next step's predict leaves the speeds predicted, so
+// the one over the limit may no longer be). `worst_speed2` is the kick's.
+void check_particles(const DemConfig& cfg, const DemState& s, double worst_speed2) {
+    const double limit2 = cfg.speed_limit_m_s * cfg.speed_limit_m_s;
+    if (worst_speed2 <= limit2) return;
+    const Particles& p = s.particles;
+    std::size_t worst = 0;
+    double worst_v2 = -1;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (!integrated(s, i)) continue;
+        const double v2 = V3CMap(&p.velocity_m_s[3 * i]).squaredNorm();
+        if (!(v2 <= worst_v2)) worst = i, worst_v2 = v2 == v2 ? v2 : std::numeric_limits<double>::infinity();
+    }
+    std::ostringstream m;
+    m << "particle " << p.id[worst] << " has speed " << std::sqrt(std::max(worst_v2, worst_speed2)) << " m/s (limit "
+      << cfg.speed_limit_m_s << " m/s); the time step " << cfg.dt_s << " s is likely too large";
+    fail(s, m.str());
+}
 
 void dem_initialize(const DemConfig& cfg, DemState& s) {
     Particles& p = s.particles;

@@ -62,7 +62,7 @@ struct DemConfig {
     /// which runs with false.
     bool vector_pair_filter = true;
     /// A step's predict and force pass in one sweep over the rows where they
-    /// give the same bits as apart (dem_world.cpp, streamed_predict_forces):
+    /// give the same bits as apart (solver/streamed_step.h):
     /// no board, nobody asleep, and no list rebuild possible this step.
     bool streamed_steps = true;
     ActiveRegionParams active_region;     ///< sleeping of resting snow far from the board

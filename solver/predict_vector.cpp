@@ -187,18 +187,18 @@ template <bool kSleepers, bool kRef, bool kKick>
             moved2 = max_like_std(moved2, _mm512_maskz_mov_pd(static_cast<__mmask8>(moved), sum));
         }
     }
-    return {end, largest(moved2), largest(speed2), _mm512_reduce_max_pd(speed), _mm512_reduce_max_pd(old_force)};
+    return {end, largest(moved2), largest(speed2), largest(speed), largest(old_force)};
 }
 
 }  // namespace
 
-[[gnu::target("avx512f")]] double largest_magnitude_vector(const double* a, std::size_t lo, std::size_t hi) {
+[[gnu::target("avx512f,avx512dq,bmi2")]] double largest_magnitude_vector(const double* a, std::size_t lo, std::size_t hi) {
     __m512d m = _mm512_setzero_pd();
     for (std::size_t k = lo; k < hi; k += 8) {
         const __mmask8 lanes = hi - k >= 8 ? static_cast<__mmask8>(0xff) : static_cast<__mmask8>((1u << (hi - k)) - 1);
         m = _mm512_max_pd(m, _mm512_abs_pd(_mm512_maskz_loadu_pd(lanes, a + k)));
     }
-    return _mm512_reduce_max_pd(m);
+    return largest(m);
 }
 
 bool vector_predict_available() {

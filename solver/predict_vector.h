@@ -32,7 +32,7 @@ bool vector_predict_available();
 VectorPredictResult predict_rows_vector(const DemConfig& cfg, DemState& s, std::size_t lo, std::size_t hi,
                                         bool sleepers, bool ref, bool kick);
 
-/// The largest |a[k]| over k in [lo, hi), with AVX-512 F (a NaN may be
+/// The largest |a[k]| over k in [lo, hi), with AVX-512 (a NaN may be
 /// skipped: exact otherwise, as max is). Only call where vector_predict_available().
 double largest_magnitude_vector(const double* a, std::size_t lo, std::size_t hi);
 
