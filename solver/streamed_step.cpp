@@ -26,9 +26,9 @@ double padded_move_bound_m(const DemConfig& cfg, const DemState& s) {
 }
 
 struct StreamedStep {
-    RowPredict predicted;
-    double worst_speed2;  ///< the kick's, with `kick`
-    MoveBoundTerms next;  ///< the terms of the next step's bound
+    double pending_kick_speed2;  ///< the largest squared speed after the pending kick (m^2/s^2)
+    double worst_speed2;         ///< the same after this step's kick, with `kick`
+    MoveBoundTerms next;         ///< the terms of the next step's bound
 };
 
 // The predict and the forces at t + dt in one sweep over each block's rows,
@@ -46,13 +46,13 @@ StreamedStep streamed_predict_forces(const DemConfig& cfg, DemState& s, bool pen
     const std::uint64_t reach = s.neighbors.reach;
     s.boundary.resize(blocks);
     std::vector<std::uint32_t> predicted_to(blocks);
-    double moved2 = 0, speed2 = 0, worst2 = 0, v = 0, f = 0, f_old = 0;
+    double speed2 = 0, worst2 = 0, v = 0, f = 0, f_old = 0;
     const auto reached = [&](std::uint32_t row, std::uint32_t end) {  // min(end, row + reach)
         return static_cast<std::uint32_t>(std::min<std::uint64_t>(end, row + reach));
     };
     BlockClaims lead_claims(blocks), claims(blocks), collect_claims(blocks);
 #pragma omp parallel num_threads(std::min(blocks, omp_get_max_threads())) \
-    reduction(max : moved2, speed2, worst2, v, f, f_old)
+    reduction(max : speed2, worst2, v, f, f_old)
     {
         // (defined in the region: they add to its threads' copies of the maxima)
         const auto bound = [&](std::uint32_t lo, std::uint32_t hi) {
@@ -60,7 +60,6 @@ StreamedStep streamed_predict_forces(const DemConfig& cfg, DemState& s, bool pen
         };
         const auto predict = [&](std::uint32_t lo, std::uint32_t hi) {
             const RowPredict r = predict_row_range(cfg, s, lo, hi, pending_kick, /*measure_moved=*/false);
-            moved2 = std::max(moved2, r.moved2_m2);
             speed2 = std::max(speed2, r.kick_speed2_m2_s2);
             v = std::max(v, r.speed_m_s), f_old = std::max(f_old, r.old_force_N);
         };
@@ -93,7 +92,7 @@ StreamedStep streamed_predict_forces(const DemConfig& cfg, DemState& s, bool pen
             if (kick) worst2 = std::max(worst2, kick_particles(cfg, s, a, b));
         });
     }
-    return {{moved2, speed2, 0, 0}, worst2, {v, f, f_old, s.largest_inverse_mass_per_kg}};
+    return {speed2, worst2, {v, f, f_old, s.largest_inverse_mass_per_kg}};
 }
 
 }  // namespace
@@ -131,7 +130,7 @@ void step_once_streamed(const DemConfig& cfg, DemState& s, bool kick_pending, bo
     s.particles.force_N.swap(s.force_old_N);
     s.particles.torque_Nm.swap(s.torque_old_Nm);
     const StreamedStep r = streamed_predict_forces(cfg, s, kick_pending, !leave_kick);
-    if (kick_pending) check_particles(cfg, s, r.predicted.kick_speed2_m2_s2);  // (the last step's)
+    if (kick_pending) check_particles(cfg, s, r.pending_kick_speed2);  // (the last step's)
     s.t_s += cfg.dt_s;
     ++s.step;
     ++s.streamed_steps;
