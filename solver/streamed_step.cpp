@@ -25,6 +25,12 @@ double padded_move_bound_m(const DemConfig& cfg, const DemState& s) {
     return 1.01 * s.next_move_bound_m + 1e-9 * cfg.skin_m;
 }
 
+// A world whose steps may be streamed at all: nothing but particle pairs
+// (no board, nobody asleep), and the switch on.
+bool streams_at_all(const DemConfig& cfg, const DemState& s) {
+    return cfg.streamed_steps && !s.board && s.awake.empty() && !cfg.active_region.enabled;
+}
+
 struct StreamedStep {
     double pending_kick_speed2;  ///< the largest squared speed after the pending kick (m^2/s^2)
     double worst_speed2;         ///< the same after this step's kick, with `kick`
@@ -98,12 +104,11 @@ StreamedStep streamed_predict_forces(const DemConfig& cfg, DemState& s, bool pen
 }  // namespace
 
 // Whether this step may run as one sweep with the same bits as its predict
-// and force pass apart: nothing but particle pairs (no board, nobody asleep),
-// and no list rebuild possible, as the last step bounded it (a rebuild needs
-// the predict of every particle before any force).
+// and force pass apart: streams_at_all(), and no list rebuild possible, as
+// the last step bounded it (a rebuild needs the predict of every particle
+// before any force).
 bool streamable(const DemConfig& cfg, const DemState& s) {
-    return cfg.streamed_steps && !s.board && s.awake.empty() && !cfg.active_region.enabled &&
-           s.moved_bound_m + padded_move_bound_m(cfg, s) < 0.5 * cfg.skin_m;
+    return streams_at_all(cfg, s) && s.moved_bound_m + padded_move_bound_m(cfg, s) < 0.5 * cfg.skin_m;
 }
 
 // Whether the steps after this one may be streamed, with the forces at t
@@ -111,7 +116,7 @@ bool streamable(const DemConfig& cfg, const DemState& s) {
 // and those of the new forces over every stepped row.
 void bound_next_move(const DemConfig& cfg, DemState& s, const PredictResult& predicted) {
     s.next_move_bound_m = std::numeric_limits<double>::infinity();
-    if (!cfg.streamed_steps || s.board || !s.awake.empty() || cfg.active_region.enabled) return;
+    if (!streams_at_all(cfg, s)) return;
     const int blocks = static_cast<int>(s.row_split.size()) - 1;
     double f = 0;
 #pragma omp parallel for num_threads(std::min(blocks, omp_get_max_threads())) reduction(max : f)

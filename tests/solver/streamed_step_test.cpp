@@ -8,11 +8,13 @@
 #include "tests/solver/test_scenes.h"
 
 #include "solver/dem_world.h"
-#include "solver/particle_integrator.h"
 
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <random>
 
 namespace snowdem {
