@@ -50,7 +50,7 @@ RowPredict predict_row_range(const DemConfig& cfg, DemState& s, std::size_t lo, 
 PredictResult predict_particles(const DemConfig& cfg, DemState& s, bool pending_kick);
 
 /// What bounds how far the next step can move a particle (streamed steps,
-/// dem_world.cpp): the largest |component| of the velocities, of the forces
+/// streamed_step.h): the largest |component| of the velocities, of the forces
 /// at t (s.particles.force_N: the next kick's a_new) and of those before
 /// (s.force_old_N), and the largest 1/m. Combined by max.
 struct MoveBoundTerms {
