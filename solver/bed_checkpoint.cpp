@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <type_traits>
 #include <unistd.h>
 
 namespace snowdem::solver {
@@ -20,8 +21,20 @@ public:
     explicit Writer(const std::string& path) : out_(path, std::ios::binary | std::ios::trunc) {
         if (!out_) throw std::runtime_error("cannot write bed checkpoint " + path);
     }
+    // A value's bytes as in memory, but its padding zeroed: padding holds
+    // whatever the memory held before (BedParams has four bytes after
+    // `layers`), and the same bed must be the same file byte for byte.
     template <class T>
-    void value(const T& v) { out_.write(reinterpret_cast<const char*>(&v), sizeof v); }
+    void value(const T& v) {
+        static_assert(std::is_trivially_copyable_v<T>);
+        if constexpr (std::is_array_v<T>) {
+            out_.write(reinterpret_cast<const char*>(&v), sizeof v);  // (the magic: chars, no padding)
+        } else {
+            T copy = v;
+            __builtin_clear_padding(&copy);
+            out_.write(reinterpret_cast<const char*>(&copy), sizeof copy);
+        }
+    }
     template <class T>
     void array(const std::vector<T>& v) {
         value<std::uint64_t>(v.size());

@@ -8,7 +8,11 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <new>
 
 namespace snowdem {
 namespace {
@@ -101,6 +105,40 @@ TEST(SnowBed, CheckpointReloadsBitIdentically) {
     std::filesystem::resize_file(path, std::filesystem::file_size(path) / 2);
     EXPECT_THROW(solver::load_bed(path), std::runtime_error);
     std::filesystem::remove_all(dir);
+}
+
+// The same bed is the same file, byte for byte, whatever the padding bytes of
+// its parameter structs held (BedParams has four after `layers`): a bed
+// cache's files can be compared by checksum.
+TEST(SnowBed, TheSameBedWritesTheSameBytes) {
+    const auto& bed = shared_bed();
+    const auto dir = std::filesystem::temp_directory_path() / ("snowdem-bed-bytes-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    std::vector<std::string> bytes;
+    for (const unsigned char fill : {0x00, 0xa5}) {
+        solver::SnowBed copy = bed;
+        // BedParams as if built in memory that held `fill`: default-initialised
+        // in place (its padding keeps the fill), then set member by member
+        alignas(solver::BedParams) unsigned char raw[sizeof(solver::BedParams)];
+        std::memset(raw, fill, sizeof raw);
+        auto* params = new (raw) solver::BedParams;
+        params->slope_angle_rad = bed.bed.slope_angle_rad;
+        params->length_m = bed.bed.length_m;
+        params->width_m = bed.bed.width_m;
+        params->layers = bed.bed.layers;
+        params->seed = bed.bed.seed;
+        params->settle_max_time_s = bed.bed.settle_max_time_s;
+        params->settle_kinetic_energy_J = bed.bed.settle_kinetic_energy_J;
+        std::memcpy(static_cast<void*>(&copy.bed), raw, sizeof raw);
+        const std::string path = (dir / ("bed-" + std::to_string(fill) + ".bin")).string();
+        solver::save_bed(copy, path);
+        std::ifstream in(path, std::ios::binary);
+        bytes.emplace_back(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    std::filesystem::remove_all(dir);
+    ASSERT_FALSE(bytes[0].empty());
+    EXPECT_EQ(bytes[0].size(), bytes[1].size());
+    EXPECT_TRUE(bytes[0] == bytes[1]) << "the bed files differ in their padding bytes";
 }
 
 TEST(SnowBed, KeyDependsOnEverythingButBoardFriction) {
