@@ -74,6 +74,8 @@ void mark_lost(const DemConfig& cfg, Particles& p) {
     }
 }
 
+bool any_lost(const Particles& p) { return std::find(p.flag.begin(), p.flag.end(), kLost) != p.flag.end(); }
+
 // Particles within reach of the board: its body-frame box grown by the
 // particle's radius and twice the skin. The list stays valid while the board's
 // displacement plus the particles' (bounded via the neighbour list's
@@ -128,6 +130,7 @@ void update_neighbors(const DemConfig& cfg, DemState& s, bool force, double move
         // with sleeping snow, most rows are where they were: copy those
         const bool keep_still = !force && !s.awake.empty() && cfg.active_region.compact;
         rebuild_neighbor_list(s.particles, cfg.skin_m, s.neighbors, keep_still);
+        s.lost_may_be_listed = any_lost(s.particles);
         set_active_rows(cfg, s, /*same_list=*/false);
         // 1/m changes with the masses and fixed flags only: set at a forced
         // rebuild (the first) or when particles were added
@@ -371,6 +374,8 @@ long dem_steps(const DemConfig& cfg, DemState& s, long count, const std::functio
     // the caller may have moved particles or changed dt since the last call:
     // the first step measures the moves again (it is not streamed)
     s.moved_bound_m = std::numeric_limits<double>::infinity();
+    // and it may have flagged particles lost that the list still holds
+    s.lost_may_be_listed = any_lost(s.particles);
     bool kick_pending = false;
     for (long k = 0; k < count; ++k) {
         // the update of who sleeps reads the kicked velocities: no kick left over it

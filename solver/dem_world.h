@@ -27,6 +27,9 @@ struct ActiveRegionParams {
     /// While the run's time is below start_s, start_margin_m replaces
     /// board_margin_m: the snow that takes the board's load as the turn starts
     /// lies further out than the snow that matters later (README, Performance).
+    /// (A study's run sets all of these from its RunParams, solver/scenario.h,
+    /// whose defaults are the validated ones: 0.30 m for 0.4 s. Here, for the
+    /// solver's own tests, none.)
     double start_margin_m = 0.15;  ///< (m)
     double start_s = 0.0;          ///< (s) 0: board_margin_m throughout
     double wake_speed_m_s = 0.02;   ///< an awake particle moving faster keeps itself and its neighbours awake (m/s)
@@ -140,6 +143,12 @@ struct DemState {
     /// with moved_bound_m, whether it may need a rebuild of the list
     double next_move_bound_m = std::numeric_limits<double>::infinity();
     long streamed_steps = 0;                     ///< steps done as one sweep (DemConfig::streamed_steps)
+    /// Whether some particle flagged kLost may still be in the neighbour
+    /// list, so the pair pass must look at each listed pair's flags. A
+    /// rebuild lists no lost particle, but code between dem_steps() calls may
+    /// flag some (a bed's settling drops the fallen ones): dem_steps() and
+    /// each rebuild set it from the flags (true: some particle is lost).
+    bool lost_may_be_listed = true;
 };
 
 /// Board-frame load torque at time t: the sum of the active segments (N m).

@@ -67,10 +67,11 @@ SNOWDEM_AVX512_INLINE Components transpose(const __m256d (&a)[8]) {
              _mm512_shuffle_f64x2(z03, z47, 0x44)}};
 }
 
-// Each lane's x_i - x_j as a triple, its radii, and the or of all sixteen
-// particles' flags (a lost one is rare: its lane is found apart). Lanes
-// outside `lanes` (kFull: none) repeat the first pair.
-template <bool kFull>
+// Each lane's x_i - x_j as a triple, its radii, and (kFlags) the or of all
+// sixteen particles' flags (a lost one is rare: its lane is found apart;
+// without kFlags, 0: no listed particle is lost). Lanes outside `lanes`
+// (kFull: none) repeat the first pair.
+template <bool kFull, bool kFlags>
 SNOWDEM_AVX512_INLINE unsigned lane_geometry(const double* x, const double* rad, const std::uint8_t* flag,
                                              const std::uint32_t* ie, const std::uint32_t* je, __mmask8 lanes,
                                              __m256d (&d)[8], double (&ri)[8], double (&rj)[8]) {
@@ -80,7 +81,7 @@ SNOWDEM_AVX512_INLINE unsigned lane_geometry(const double* x, const double* rad,
         const std::size_t i = in ? ie[l] : ie[0], j = in ? je[l] : je[0];
         d[l] = _mm256_sub_pd(load_triple(x, i), load_triple(x, j));
         ri[l] = rad[i], rj[l] = rad[j];
-        flags |= flag[i] | flag[j];
+        if constexpr (kFlags) flags |= flag[i] | flag[j];
     }
     return flags;
 }
@@ -144,7 +145,10 @@ SNOWDEM_AVX512_INLINE void prefetch_leading_edge(const DemState& s, std::uint32_
 
 // The touching pairs of the listed ones: their particles, list index,
 // geometry and springs; every listed spring cleared but a sleeping pair's.
-template <bool kSleepers>
+// kLostListed: some listed particle may be lost (DemState::lost_may_be_listed),
+// so each block's flags are read; without it they are not (the bench: 3-5 %
+// sooner, sixteen byte loads a block of eight pairs fewer).
+template <bool kSleepers, bool kLostListed>
 SNOWDEM_AVX512 std::uint32_t keep_touching(DemState& s, std::uint32_t r0, std::uint32_t r1, PairBatch& b) {
     const Particles& p = s.particles;
     const double* x = p.position_m.data();
@@ -169,8 +173,9 @@ SNOWDEM_AVX512 std::uint32_t keep_touching(DemState& s, std::uint32_t r0, std::u
         // x_i - x_j lane by lane (the same subtraction), then as three vectors
         __m256d d[8];
         double ri_l[8], rj_l[8];
-        const unsigned flags = lanes == 0xff ? lane_geometry<true>(x, rad, flag, ie, je, lanes, d, ri_l, rj_l)
-                                             : lane_geometry<false>(x, rad, flag, ie, je, lanes, d, ri_l, rj_l);
+        const unsigned flags = lanes == 0xff
+                                   ? lane_geometry<true, kLostListed>(x, rad, flag, ie, je, lanes, d, ri_l, rj_l)
+                                   : lane_geometry<false, kLostListed>(x, rad, flag, ie, je, lanes, d, ri_l, rj_l);
         const Components dx = transpose(d);
         const __m512d dx0 = dx.c[0], dx1 = dx.c[1], dx2 = dx.c[2];
         const __m512d ri = _mm512_setr_pd(ri_l[0], ri_l[1], ri_l[2], ri_l[3], ri_l[4], ri_l[5], ri_l[6], ri_l[7]);
@@ -254,7 +259,12 @@ bool vector_pair_filter_available() {
 
 std::uint32_t filter_pairs_vector(DemState& s, std::uint32_t r0, std::uint32_t r1, PairBatch& b, bool sleepers,
                                   bool rolling) {
-    const std::uint32_t m = sleepers ? keep_touching<true>(s, r0, r1, b) : keep_touching<false>(s, r0, r1, b);
+    const bool lost = s.lost_may_be_listed;
+    std::uint32_t m;
+    if (sleepers)
+        m = lost ? keep_touching<true, true>(s, r0, r1, b) : keep_touching<true, false>(s, r0, r1, b);
+    else
+        m = lost ? keep_touching<false, true>(s, r0, r1, b) : keep_touching<false, false>(s, r0, r1, b);
     if (rolling)
         load_motion<true>(s, m, b);
     else

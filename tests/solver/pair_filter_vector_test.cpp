@@ -53,6 +53,7 @@ void expect_same_as_scalar(const solver::DemConfig& cfg, int layers, bool sleepe
     solver::DemState a = column(cfg, snow, layers, 5 + static_cast<unsigned>(layers));
     const std::size_t n = a.particles.size();
     a.particles.flag[n - 1 - lost_from_end] = solver::kLost;  // lost between rebuilds
+    a.lost_may_be_listed = true;  // (as dem_steps() finds at its next call)
     if (sleepers) {
         a.awake.assign(n, solver::kAwake);
         for (std::size_t i = 0; i < n; i += 2) a.awake[i] = solver::kAsleep;
@@ -98,6 +99,30 @@ TEST_F(PairFilterVector, EqualsTheScalarFilterWithSleepersAndRollingFriction) {
         SCOPED_TRACE(testing::Message() << layers << " layers");
         expect_same_as_scalar(cfg, layers, true, static_cast<std::size_t>(layers % 3));
     }
+}
+
+// A particle flagged lost between dem_steps() calls (as a bed's settling
+// drops one that fell off) is still listed: dem_steps() sees the flag, and
+// the vector filter, which reads the pairs' flags only then, leaves the
+// lost particle's pairs out as the scalar filter does.
+TEST_F(PairFilterVector, DemStepsFindsParticlesFlaggedLostBetweenCalls) {
+    const solver::DemConfig cfg = test::config(test::snow());
+    solver::DemState a = column(cfg, test::snow(), 6, 11);
+    EXPECT_FALSE(a.lost_may_be_listed) << "a list just built holds no lost particle";
+    const std::size_t q = a.particles.size() - 2;  // a mobile sphere of the top layer
+    ASSERT_EQ(a.particles.flag[q], solver::kMobile);
+    a.particles.flag[q] = solver::kLost;
+    solver::DemState b = a;
+    solver::DemConfig vector = cfg, scalar = cfg;
+    vector.vector_pair_filter = true;
+    scalar.vector_pair_filter = false;
+    solver::dem_steps(vector, a, 3);
+    solver::dem_steps(scalar, b, 3);
+    EXPECT_TRUE(a.lost_may_be_listed);
+    EXPECT_EQ(a.particles.position_m, b.particles.position_m);
+    EXPECT_EQ(a.particles.velocity_m_s, b.particles.velocity_m_s);
+    EXPECT_EQ(a.particles.angular_velocity_rad_s, b.particles.angular_velocity_rad_s);
+    EXPECT_EQ(a.neighbors.spring_m, b.neighbors.spring_m);
 }
 
 }  // namespace
