@@ -72,8 +72,13 @@ struct RunParams {
     double skid_threshold_deg = 3.0;      ///< |mean attack angle| above this reads as a skid (deg)
     bool active_region = false;           ///< resting snow far from the board sleeps (issue 5; JSON run.active_region); its agreement with full stepping: tests/bench/active_region_validation, README Performance
     double active_region_margin_m = 0.15; ///< with the active region: snow within this of the board's box stays awake (m)
-    double active_region_start_margin_m = 0.15; ///< the margin instead while t < active_region_start_s (m)
-    double active_region_start_s = 0.0;   ///< how long the start margin holds (s); 0: none
+    /// While the turn starts (t < active_region_start_s) the margin is
+    /// active_region_start_margin_m: the snow that takes the board's load then
+    /// lies further out (README, Performance: with 0.15 m from the start R10's
+    /// peak lateral force came out 2-3 % below full stepping's on both beds
+    /// validated; with 0.30 m for 0.4 s within 0.2 %, at ~1.3x the time).
+    double active_region_start_margin_m = 0.30; ///< the margin instead while t < active_region_start_s (m)
+    double active_region_start_s = 0.4;   ///< how long the start margin holds (s); 0: none
     double active_region_wake_speed_m_s = 0.02; ///< with the active region: awake snow faster than this keeps itself and its neighbours awake (m/s)
     std::vector<TorqueSegment> torques = {
         {0.0, std::numeric_limits<double>::infinity(), Eigen::Vector3d(-30.0, 0.0, 0.0)},

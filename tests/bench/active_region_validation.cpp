@@ -281,6 +281,10 @@ int main(int argc, char** argv) {
     const snowdem::solver::SnowBed bed = cache.get(study.snow, study.bed, study.bed.seed);
     std::printf("active region validation: %s, bed %s (%zu particles), %.2f s, %d threads\n", positional[0].c_str(),
                 bed.key.c_str(), bed.particles.size(), study.run.duration_s, omp_get_max_threads());
+    const auto& run = study.run;
+    std::printf("active region: margin %.3f m (%.3f m while t < %.2f s), wake speed %.4f m/s\n",
+                run.active_region_margin_m, run.active_region_start_margin_m, run.active_region_start_s,
+                run.active_region_wake_speed_m_s);
     std::printf("pass: |difference| <= 2 %% of the full-stepping value, or <= the absolute tolerance\n");
     std::printf("(0.002 m for Y, 2 N for F_Y, 0.1 deg for angles, 1 mm for sink: near zero a relative figure means nothing)\n");
     if (members > 1)

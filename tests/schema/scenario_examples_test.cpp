@@ -39,14 +39,14 @@ TEST(ScenarioExamples, FastPaperExampleIsThePaperStudyWithTheActiveRegion) {
     expect_example("examples/paper_study_fast.json", expected);
 }
 
-TEST(ScenarioExamples, FastStartExampleWidensTheMarginWhileTheTurnStarts) {
+TEST(ScenarioExamples, FastNarrowExampleKeepsTheMarginFromTheStart) {
     solver::Study expected = solver::paper_study();
-    expected.name = "paper_study_fast_start";
+    expected.name = "paper_study_fast_narrow";
     expected.run.active_region = true;
-    expected.run.active_region_start_margin_m = 0.30;
-    expected.run.active_region_start_s = 0.4;
-    expect_example("examples/paper_study_fast_start.json", expected);
+    expected.run.active_region_start_s = 0.0;
+    expect_example("examples/paper_study_fast_narrow.json", expected);
 }
+
 
 TEST(ScenarioExamples, QuickExampleDecodesToCoarserBedWithSameBoards) {
     solver::Study expected = solver::paper_study();
