@@ -146,8 +146,8 @@ SNOWDEM_AVX512_INLINE void prefetch_leading_edge(const DemState& s, std::uint32_
 // The touching pairs of the listed ones: their particles, list index,
 // geometry and springs; every listed spring cleared but a sleeping pair's.
 // kLostListed: some listed particle may be lost (DemState::lost_may_be_listed),
-// so each block's flags are read; without it they are not (the bench: 3-5 %
-// sooner, sixteen byte loads a block of eight pairs fewer).
+// so each block's flags are read; without it they are not (sixteen byte
+// loads a block of eight pairs fewer: the 100 k bench about 2.5 % sooner).
 template <bool kSleepers, bool kLostListed>
 SNOWDEM_AVX512 std::uint32_t keep_touching(DemState& s, std::uint32_t r0, std::uint32_t r1, PairBatch& b) {
     const Particles& p = s.particles;

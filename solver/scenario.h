@@ -76,7 +76,7 @@ struct RunParams {
     /// active_region_start_margin_m: the snow that takes the board's load then
     /// lies further out (README, Performance: with 0.15 m from the start R10's
     /// peak lateral force came out 2-3 % below full stepping's on both beds
-    /// validated; with 0.30 m for 0.4 s within 0.2 %, at ~1.3x the time).
+    /// validated; with 0.30 m for 0.4 s within 0.2 %, at ~1.35x the time).
     double active_region_start_margin_m = 0.30; ///< the margin instead while t < active_region_start_s (m)
     double active_region_start_s = 0.4;   ///< how long the start margin holds (s); 0: none
     double active_region_wake_speed_m_s = 0.02; ///< with the active region: awake snow faster than this keeps itself and its neighbours awake (m/s)

@@ -47,7 +47,6 @@ TEST(ScenarioExamples, FastNarrowExampleKeepsTheMarginFromTheStart) {
     expect_example("examples/paper_study_fast_narrow.json", expected);
 }
 
-
 TEST(ScenarioExamples, QuickExampleDecodesToCoarserBedWithSameBoards) {
     solver::Study expected = solver::paper_study();
     expected.name = "quick_study";
