@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
-#include <type_traits>
 #include <unistd.h>
 
 namespace snowdem::solver {
@@ -21,20 +20,8 @@ public:
     explicit Writer(const std::string& path) : out_(path, std::ios::binary | std::ios::trunc) {
         if (!out_) throw std::runtime_error("cannot write bed checkpoint " + path);
     }
-    // A value's bytes as in memory, but its padding zeroed: padding holds
-    // whatever the memory held before (BedParams has four bytes after
-    // `layers`), and the same bed must be the same file byte for byte.
     template <class T>
-    void value(const T& v) {
-        static_assert(std::is_trivially_copyable_v<T>);
-        if constexpr (std::is_array_v<T>) {
-            out_.write(reinterpret_cast<const char*>(&v), sizeof v);  // (the magic: chars, no padding)
-        } else {
-            T copy = v;
-            __builtin_clear_padding(&copy);
-            out_.write(reinterpret_cast<const char*>(&copy), sizeof copy);
-        }
-    }
+    void value(const T& v) { out_.write(reinterpret_cast<const char*>(&v), sizeof v); }
     template <class T>
     void array(const std::vector<T>& v) {
         value<std::uint64_t>(v.size());
@@ -97,6 +84,25 @@ private:
     std::uint64_t size_ = 0;
 };
 
+// BedParams as the file has always held it (the struct's bytes), but with
+// its padding zero: four bytes after `layers` hold whatever the memory held,
+// and the same bed must be the same file byte for byte. Each member is
+// copied to its offset in a zeroed buffer.
+std::array<char, sizeof(BedParams)> padding_zeroed(const BedParams& b) {
+    static_assert(sizeof(BedParams) == 7 * 8, "a BedParams member was added: copy it here too");
+    std::array<char, sizeof(BedParams)> bytes{};
+    const auto put = [&](const auto& member) {
+        const auto offset = reinterpret_cast<const char*>(&member) - reinterpret_cast<const char*>(&b);
+        std::memcpy(bytes.data() + offset, &member, sizeof member);
+    };
+    put(b.slope_angle_rad), put(b.length_m), put(b.width_m), put(b.layers), put(b.seed);
+    put(b.settle_max_time_s), put(b.settle_kinetic_energy_J);
+    return bytes;
+}
+
+// SnowParams is written as it is: doubles only, no padding.
+static_assert(sizeof(SnowParams) == 9 * sizeof(double), "SnowParams gained a member: zero its padding as BedParams'");
+
 }  // namespace
 
 void save_bed(const SnowBed& bed, const std::string& path) {
@@ -107,7 +113,7 @@ void save_bed(const SnowBed& bed, const std::string& path) {
         w.value(kBedFormatVersion);
         w.text(bed.key);
         w.value(bed.snow);
-        w.value(bed.bed);
+        w.value(padding_zeroed(bed.bed));
         w.value(bed.seed);
         w.value(bed.surface_height_m);
         w.value(bed.settle_time_s);
