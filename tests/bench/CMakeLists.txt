@@ -3,14 +3,18 @@ add_executable(active_region_validation active_region_validation.cpp)
 target_link_libraries(active_region_validation PRIVATE snowdem_solver snowdem_schema)
 
 # The active region against full stepping on the quick study (30 mm, 3 layers;
-# a few minutes on 2 quiet cores). Registered only with
-# -DSNOWDEM_VALIDATION_TESTS=ON, so the normal runs (ctest, ctest -LE paper)
-# leave it out; then `ctest -L validation`.
+# ten members a mode, about 7 minutes on 2 quiet cores). One run against one
+# compares two draws of a chaotic bed (README, Validation), and on this coarse
+# bed ten members cannot resolve 2 % of the angles (their se is 1.5-17 %):
+# the check fails only on a difference the members resolve beyond tolerance
+# (--judge-resolved; it fails, for one, with the margin 0 and no waking).
+# Registered only with -DSNOWDEM_VALIDATION_TESTS=ON, so the normal runs
+# (ctest, ctest -LE paper) leave it out; then `ctest -L validation`.
 option(SNOWDEM_VALIDATION_TESTS "Register the validation programs as ctests (label validation)" OFF)
 if(SNOWDEM_VALIDATION_TESTS)
   add_test(NAME active_region_validation_quick
            COMMAND active_region_validation ${PROJECT_SOURCE_DIR}/schema/examples/quick_study.json
-                   ${CMAKE_BINARY_DIR}/bed-cache)
+                   ${CMAKE_BINARY_DIR}/bed-cache --ensemble 10 --judge-resolved)
   set_tests_properties(active_region_validation_quick PROPERTIES
     LABELS validation TIMEOUT 1800 ENVIRONMENT "OMP_WAIT_POLICY=passive")
 endif()

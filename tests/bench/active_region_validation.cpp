@@ -1,7 +1,8 @@
 // Validation of the active region (issue 5), a program and not a test: runs
 // every board of a study on its first bed with full stepping and with the
 // active region, and prints the paper's metrics side by side with their
-// differences; exit 0 when every metric agrees within tolerance.
+// differences; exit 0 when every metric agrees within tolerance (or, with
+// --judge-resolved, when no difference is resolved outside it).
 //
 // usage: active_region_validation STUDY.json [BED_CACHE_DIR] [DURATION_S]
 //                                 [--boards NAME,NAME,...] [--csv DIR]
@@ -34,6 +35,13 @@
 //   --first-member F  members F .. F+K-1 instead of 0 .. K-1 (starting F um
 //                  further down): a second invocation adds K new members to
 //                  a first one's, whose printed values can then be pooled.
+//   --judge-resolved  with --ensemble: exit 1 only where a difference is
+//                  outside tolerance by more than 2 se (the members resolve
+//                  it), not where its 2-se interval straddles the tolerance.
+//                  A consistency check for beds whose angles K members
+//                  cannot resolve to 2 % (the quick study's ctest); every
+//                  row prints its 2-se verdict (within / OUTSIDE / unresolved)
+//                  either way, and without it the exit is by the 2 % test.
 //
 // e.g. (README, Performance; the paper bed's four boards took 40 min on the
 // shared 2-core VM at load 8-13, ~1.5 min a full board on quiet cores):
@@ -152,20 +160,50 @@ double sd_of(const std::vector<double>& v) {
     return std::sqrt(sum / (v.size() - 1));
 }
 
-// One metric: the means of the full and active members side by side.
+// What an ensemble's means can say about one metric's difference d with
+// standard error se against the tolerance t: |d| + 2 se <= t, within;
+// |d| - 2 se > t, outside; else the members cannot tell.
+enum class Resolved { kWithin, kOutside, kUnresolved };
+
+Resolved resolve(double diff, double se, double tolerance) {
+    if (std::abs(diff) + 2 * se <= tolerance) return Resolved::kWithin;
+    if (std::abs(diff) - 2 * se > tolerance) return Resolved::kOutside;
+    return Resolved::kUnresolved;
+}
+
+const char* resolved_name(Resolved r) {
+    return r == Resolved::kWithin ? "within" : r == Resolved::kOutside ? "OUTSIDE" : "unresolved";
+}
+
+struct Verdicts {
+    bool all_ok = true;            ///< every mean difference within tolerance (the validation's test)
+    bool none_outside = true;      ///< no difference outside it by more than 2 se (--judge-resolved)
+    int unresolved = 0;            ///< metrics whose 2-se interval straddles the tolerance
+};
+
+// One metric: the means of the full and active members side by side; with
+// members, each mode's spread, the standard error of the difference and what
+// it resolves at 2 se.
 void print_row(const MetricInfo& info, const std::vector<double>& full, const std::vector<double>& active,
-               bool& all_ok) {
+               Verdicts& v) {
     const double f = mean_of(full), a = mean_of(active);
     const double diff = a - f;
     const double rel = f != 0 ? diff / std::abs(f) : 0;
+    const double tolerance = std::max(0.02 * std::abs(f), info.tolerance_abs);
     const bool ok = std::abs(rel) <= 0.02 || std::abs(diff) <= info.tolerance_abs;
-    all_ok = all_ok && ok;
+    v.all_ok = v.all_ok && ok;
     std::printf("  %-26s %12.5f %12.5f %+11.5f %+8.2f%%  %-7s", info.name, f, a, diff, 100 * rel,
                 ok ? "ok" : "OUTSIDE");
     if (full.size() > 1) {
         const double sf = sd_of(full), sa = sd_of(active);
         const double se = std::sqrt((sf * sf + sa * sa) / full.size());
-        std::printf(" %10.5f %10.5f %10.5f (%5.2f%%)", sf, sa, se, f != 0 ? 100 * se / std::abs(f) : 0.0);
+        const Resolved r = resolve(diff, se, tolerance);
+        v.none_outside = v.none_outside && r != Resolved::kOutside;
+        v.unresolved += r == Resolved::kUnresolved;
+        std::printf(" %10.5f %10.5f %10.5f (%5.2f%%)  %s", sf, sa, se, f != 0 ? 100 * se / std::abs(f) : 0.0,
+                    resolved_name(r));
+    } else {
+        v.none_outside = v.none_outside && ok;  // one member a mode: nothing to resolve with
     }
     std::printf("\n");
 }
@@ -238,6 +276,7 @@ int main(int argc, char** argv) {
     std::string csv_dir;
     int members = 1, first_member = 0;
     bool active_only = false;  // a trial setting against full-stepping figures already at hand
+    bool judge_resolved = false;  // exit by the 2-se verdicts: fail only on a difference the members resolve
     double margin_m = NAN, wake_m_s = NAN, start_margin_m = NAN, start_s = 0;
     for (int k = 1; k < argc; ++k) {
         if (!std::strcmp(argv[k], "--boards") && k + 1 < argc) only = split_names(argv[++k]);
@@ -245,6 +284,7 @@ int main(int argc, char** argv) {
         else if (!std::strcmp(argv[k], "--ensemble") && k + 1 < argc) members = std::stoi(argv[++k]);
         else if (!std::strcmp(argv[k], "--first-member") && k + 1 < argc) first_member = std::stoi(argv[++k]);
         else if (!std::strcmp(argv[k], "--active-only")) active_only = true;
+        else if (!std::strcmp(argv[k], "--judge-resolved")) judge_resolved = true;
         else if (!std::strcmp(argv[k], "--margin") && k + 1 < argc) margin_m = std::stod(argv[++k]);
         else if (!std::strcmp(argv[k], "--wake-speed") && k + 1 < argc) wake_m_s = std::stod(argv[++k]);
         else if (!std::strcmp(argv[k], "--start-margin") && k + 2 < argc) {
@@ -256,7 +296,8 @@ int main(int argc, char** argv) {
     if (positional.empty() || positional.size() > 3 || members < 1 || first_member < 0) {
         std::fprintf(stderr,
                      "usage: %s STUDY.json [BED_CACHE_DIR] [DURATION_S] [--boards NAME,...] [--csv DIR] "
-                     "[--ensemble K] [--first-member F] [--active-only] [--margin M] [--wake-speed V] [--start-margin M S]\n",
+                     "[--ensemble K] [--first-member F] [--active-only] [--margin M] [--wake-speed V] [--start-margin M S] "
+                     "[--judge-resolved]\n",
                      argv[0]);
         return 2;
     }
@@ -291,7 +332,7 @@ int main(int argc, char** argv) {
         std::printf("ensemble: %d runs a mode (members %d to %d), member k starting k um further down; full and "
                     "active are the members' means, sd their spread, se the standard error of the difference\n",
                     members, first_member, first_member + members - 1);
-    bool all_ok = true;
+    Verdicts verdicts;
     int ran = 0;
     double wall_full = 0, wall_active = 0;
     for (const auto& board : study.boards) {
@@ -331,7 +372,7 @@ int main(int argc, char** argv) {
         std::printf("  %-26s %12s %12s %11s %9s  %-7s", "metric", "full", "active", "diff", "rel", "");
         if (members > 1) std::printf(" %10s %10s %10s %8s", "sd full", "sd active", "se diff", "(of full)");
         std::printf("\n");
-        for (int q = 0; q < kMetricCount; ++q) print_row(kMetrics[q], values[0][q], values[1][q], all_ok);
+        for (int q = 0; q < kMetricCount; ++q) print_row(kMetrics[q], values[0][q], values[1][q], verdicts);
         if (members > 1)
             for (int q = 0; q < kMetricCount; ++q) {
                 std::printf("  (members) %-24s", kMetrics[q].name);
@@ -345,7 +386,8 @@ int main(int argc, char** argv) {
         std::printf("  (not judged) largest |Y_active(t) - Y_full(t)| over the run: %.5f m", max_path_gap(runs[0], runs[1]));
         if (members > 1) std::printf(" (member %d of each)", first_member);
         std::printf("\n");
-        all_ok = all_ok && left[0] == left[1];
+        verdicts.all_ok = verdicts.all_ok && left[0] == left[1];
+        verdicts.none_outside = verdicts.none_outside && left[0] == left[1];
         if (!csv_dir.empty()) {
             write_csv(csv_dir + "/" + board.name + ".csv", runs[0], runs[1]);
             if (members > 1) write_bins_csv(csv_dir + "/" + board.name + "-bins.csv", bins);
@@ -358,6 +400,11 @@ int main(int argc, char** argv) {
     }
     std::printf("\nall boards: wall full %.1f s, active region %.1f s (%.2fx)\n", wall_full, wall_active,
                 wall_full / wall_active);
-    std::printf("%s\n", all_ok ? "ALL WITHIN TOLERANCE" : "SOME METRICS OUTSIDE TOLERANCE");
-    return all_ok ? 0 : 1;
+    std::printf("%s\n", verdicts.all_ok ? "ALL WITHIN TOLERANCE" : "SOME METRICS OUTSIDE TOLERANCE");
+    if (members > 1)
+        std::printf("at 2 se: %s (%d metrics unresolved)\n",
+                    verdicts.none_outside ? "no difference outside tolerance" : "SOME DIFFERENCES OUTSIDE TOLERANCE",
+                    verdicts.unresolved);
+    if (judge_resolved) return verdicts.none_outside ? 0 : 1;
+    return verdicts.all_ok ? 0 : 1;
 }
