@@ -189,8 +189,9 @@ void print_row(const MetricInfo& info, const std::vector<double>& full, const st
     const double f = mean_of(full), a = mean_of(active);
     const double diff = a - f;
     const double rel = f != 0 ? diff / std::abs(f) : 0;
+    // 2 % of the full value, or the absolute tolerance near zero
     const double tolerance = std::max(0.02 * std::abs(f), info.tolerance_abs);
-    const bool ok = std::abs(rel) <= 0.02 || std::abs(diff) <= info.tolerance_abs;
+    const bool ok = std::abs(diff) <= tolerance;
     v.all_ok = v.all_ok && ok;
     std::printf("  %-26s %12.5f %12.5f %+11.5f %+8.2f%%  %-7s", info.name, f, a, diff, 100 * rel,
                 ok ? "ok" : "OUTSIDE");
