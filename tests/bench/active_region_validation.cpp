@@ -371,7 +371,8 @@ int main(int argc, char** argv) {
                     board.name.c_str(), wall[0], wall[1], wall[0] / wall[1], 100 * awake[0].mean(),
                     100 * awake[1].mean());
         std::printf("  %-26s %12s %12s %11s %9s  %-7s", "metric", "full", "active", "diff", "rel", "");
-        if (members > 1) std::printf(" %10s %10s %10s %8s", "sd full", "sd active", "se diff", "(of full)");
+        if (members > 1)
+            std::printf(" %10s %10s %10s %8s  %s", "sd full", "sd active", "se diff", "(of full)", "at 2 se");
         std::printf("\n");
         for (int q = 0; q < kMetricCount; ++q) print_row(kMetrics[q], values[0][q], values[1][q], verdicts);
         if (members > 1)
