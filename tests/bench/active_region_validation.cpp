@@ -203,8 +203,6 @@ void print_row(const MetricInfo& info, const std::vector<double>& full, const st
         v.unresolved += r == Resolved::kUnresolved;
         std::printf(" %10.5f %10.5f %10.5f (%5.2f%%)  %s", sf, sa, se, f != 0 ? 100 * se / std::abs(f) : 0.0,
                     resolved_name(r));
-    } else {
-        v.none_outside = v.none_outside && ok;  // one member a mode: nothing to resolve with
     }
     std::printf("\n");
 }
@@ -293,6 +291,11 @@ int main(int argc, char** argv) {
             start_s = std::stod(argv[++k]);
         }
         else positional.emplace_back(argv[k]);
+    }
+    if (judge_resolved && (members < 2 || active_only)) {
+        std::fprintf(stderr, "--judge-resolved needs --ensemble K with K >= 2 of both modes (no --active-only): "
+                             "it judges the standard error of their difference\n");
+        return 2;
     }
     if (positional.empty() || positional.size() > 3 || members < 1 || first_member < 0) {
         std::fprintf(stderr,
