@@ -91,6 +91,7 @@ std::span<const Field<RunParams>> run_fields() {
         field("active_region_wake_speed_m_s", kNum, &RunParams::active_region_wake_speed_m_s, above(0, 10)),
         field("active_region_start_margin_m", kNum, &RunParams::active_region_start_margin_m, closed(0, 2)),
         field("active_region_start_s", kNum, &RunParams::active_region_start_s, closed(0, 10)),
+        field("mixed_precision", FieldType::boolean, &RunParams::mixed_precision, closed(0, 0)),
     };
     return fields;
 }

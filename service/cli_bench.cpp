@@ -25,6 +25,9 @@ namespace {
 
 constexpr const char* kBenchUsage =
     "usage: snowdem bench [--particles N] [--steps S] [--threads T] [--skin M] [--bed-cache DIR] [--lammps-data FILE] [--unstreamed]\n"
+    "                    [--pair-precision mixed|double]\n"
+    "  --pair-precision  the pairs' contact law in float on double differences (mixed, the default) or all in\n"
+    "                 double (DemConfig::pair_precision)\n"
     "  --skin M       Verlet skin (m; default 0.1 x the particle diameter), written to the LAMMPS input too\n"
     "  --unstreamed   every step's predict and force pass apart (DemConfig::streamed_steps off; the same bits)\n";
 
@@ -60,7 +63,8 @@ int cmd_bench(const Args& argv) {
     double skin_m = 0;
     const solver::SnowParams snow;  // the default snow
     try {
-        args = std::make_unique<CliArgs>(argv, std::set<std::string>{"particles", "steps", "threads", "skin", "bed-cache", "lammps-data"},
+        args = std::make_unique<CliArgs>(argv, std::set<std::string>{"particles", "steps", "threads", "skin", "bed-cache", "lammps-data",
+                                                               "pair-precision"},
                                          std::set<std::string>{"unstreamed"});
         if (!args->positionals().empty()) throw UsageError("unexpected argument " + args->positionals()[0]);
         particles = args->get_long("particles", 100000, 1000, 50000000);
@@ -68,6 +72,8 @@ int cmd_bench(const Args& argv) {
         threads = args->get_long("threads", omp_get_max_threads(), 1, 256);
         // a skin under 1 um would rebuild the list nearly every step; over a diameter lists far too many pairs
         skin_m = args->get_double("skin", 0.1 * snow.particle_diameter_m, 1e-6, snow.particle_diameter_m);
+        if (const std::string p = args->get("pair-precision", "mixed"); p != "mixed" && p != "double")
+            throw UsageError("--pair-precision must be mixed or double, not '" + p + "'");
     } catch (const UsageError& e) {
         std::fprintf(stderr, "snowdem bench: %s\n%s", e.what(), kBenchUsage);
         return 2;
@@ -89,6 +95,8 @@ int cmd_bench(const Args& argv) {
     cfg.dt_s = solver::shortest_contact_time(snow) / 20;
     cfg.skin_m = skin_m;
     cfg.streamed_steps = !args->has("unstreamed");
+    const bool mixed = args->get("pair-precision", "mixed") == "mixed";
+    cfg.pair_precision = mixed ? solver::PairPrecision::kMixed : solver::PairPrecision::kDouble;
     const long mobile = static_cast<long>(bed.particles.count(solver::kMobile));
     const long total = static_cast<long>(bed.particles.size());
     if (args->has("lammps-data")) {
@@ -112,8 +120,8 @@ int cmd_bench(const Args& argv) {
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
     const double peak_bytes = usage.ru_maxrss * 1024.0;
-    std::printf("bed: %ld mobile + %ld fixed particles (tiled %s), dt %.3g s, skin %.3g m\n", mobile, total - mobile,
-                bed.key.c_str(), cfg.dt_s, cfg.skin_m);
+    std::printf("bed: %ld mobile + %ld fixed particles (tiled %s), dt %.3g s, skin %.3g m, pair law %s\n", mobile,
+                total - mobile, bed.key.c_str(), cfg.dt_s, cfg.skin_m, mixed ? "mixed" : "double");
     std::printf("threads %ld, steps %ld, wall %.3f s, cpu %.3f s, neighbour rebuilds %ld, streamed steps %ld\n", threads,
                 steps, wall_s, cpu_s, s.neighbors.builds - builds0, s.streamed_steps - streamed0);
     // on a shared machine the wall clock includes time others took: the rate

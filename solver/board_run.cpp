@@ -72,6 +72,7 @@ RunRecord run_board(const Study& study, const BoardDesign& board, const SnowBed&
     cfg.active_region.start_s = run.active_region_start_s;
     cfg.active_region.wake_speed_m_s = run.active_region_wake_speed_m_s;
     cfg.force_blocks = kRunForceBlocks;
+    cfg.pair_precision = run.mixed_precision ? PairPrecision::kMixed : PairPrecision::kDouble;
 
     DemState s;
     s.particles = bed.particles;

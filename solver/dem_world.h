@@ -40,6 +40,18 @@ struct ActiveRegionParams {
     bool compact = true;
 };
 
+/// The working precision of the particle pairs' contact law (pair_forces.h).
+enum class PairPrecision {
+    kDouble,  ///< every operation in double: pair_forces_reference() bit for bit
+    /// Positions, velocities, the contact test, the sums and the integration
+    /// in double; each touching pair's law in float, on differences taken in
+    /// double and rounded once (the springs are kept in float either way).
+    /// Twice the lanes a vector: the 100 k bench ~9 % faster on one thread and
+    /// ~10 % on two. Its agreement with kDouble on the paper's study:
+    /// tests/bench/active_region_validation --compare precision, README Performance.
+    kMixed,
+};
+
 struct DemConfig {
     ContactParams particle;           ///< particle-particle law
     ContactParams board;              ///< particle-board law
@@ -68,6 +80,7 @@ struct DemConfig {
     /// give the same bits as apart (solver/streamed_step.h):
     /// no board, nobody asleep, and no list rebuild possible this step.
     bool streamed_steps = true;
+    PairPrecision pair_precision = PairPrecision::kMixed;  ///< the particle pairs' law
     ActiveRegionParams active_region;     ///< sleeping of resting snow far from the board
 };
 

@@ -91,17 +91,35 @@ SNOWDEM_AVX512_INLINE unsigned lane_geometry(const double* x, const double* rad,
 SNOWDEM_AVX512_INLINE void store_kept(double* dst, __mmask8 keep, __m512d v) {
     _mm512_storeu_pd(dst, _mm512_maskz_compress_pd(keep, v));
 }
+SNOWDEM_AVX512_INLINE void store_kept(float* dst, __mmask8 keep, __m512d v) {  // (the mixed law's batch)
+    _mm256_storeu_ps(dst, _mm512_cvtpd_ps(_mm512_maskz_compress_pd(keep, v)));
+}
+SNOWDEM_AVX512_INLINE void store_kept(float* dst, __mmask8 keep, __m256 v) {
+    _mm256_storeu_ps(dst, _mm256_maskz_compress_ps(keep, v));
+}
 SNOWDEM_AVX512_INLINE void store_kept(std::uint32_t* dst, __mmask8 keep, __m256i v) {
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(dst), _mm256_maskz_compress_epi32(keep, v));
 }
 
 // Component c of eight pairs' springs, from their 24 interleaved floats
 // (a: floats 0..15, b: 16..23), as doubles.
-SNOWDEM_AVX512_INLINE __m512d spring_component(__m512 a, __m512 b, int c) {
+SNOWDEM_AVX512_INLINE __m256 spring_component(__m512 a, __m512 b, int c) {
     const __m512i idx = _mm512_add_epi32(_mm512_setr_epi32(0, 3, 6, 9, 12, 15, 18, 21, 0, 0, 0, 0, 0, 0, 0, 0),
                                          _mm512_set1_epi32(c));
-    return _mm512_cvtps_pd(_mm512_castps512_ps256(_mm512_permutex2var_ps(a, idx, b)));
+    return _mm512_castps512_ps256(_mm512_permutex2var_ps(a, idx, b));
 }
+
+// Eight lanes into a batch of Real: as they are (float), or widened to double.
+SNOWDEM_AVX512_INLINE __m512d in_batch(double*, __m256 v) { return _mm512_cvtps_pd(v); }
+SNOWDEM_AVX512_INLINE __m256 in_batch(float*, __m256 v) { return v; }
+
+// Eight doubles stored to a batch of Real (float: rounded once).
+SNOWDEM_AVX512_INLINE void store8(double* dst, __m512d v) { _mm512_storeu_pd(dst, v); }
+SNOWDEM_AVX512_INLINE void store8(float* dst, __m512d v) { _mm256_storeu_ps(dst, _mm512_cvtpd_ps(v)); }
+SNOWDEM_AVX512_INLINE void store_zeros8(double* dst) { _mm512_storeu_pd(dst, _mm512_setzero_pd()); }
+SNOWDEM_AVX512_INLINE void store_zeros8(float* dst) { _mm256_storeu_ps(dst, _mm256_setzero_ps()); }
+SNOWDEM_AVX512_INLINE __m512d load8(const double* src) { return _mm512_loadu_pd(src); }
+SNOWDEM_AVX512_INLINE __m512d load8(const float* src) { return _mm512_cvtps_pd(_mm256_loadu_ps(src)); }
 
 // Software prefetches. They change no bit: they only bring lines into the
 // caches early. The hardware prefetchers did not keep ahead of this filter's
@@ -148,15 +166,15 @@ SNOWDEM_AVX512_INLINE void prefetch_leading_edge(const DemState& s, std::uint32_
 // kLostListed: some listed particle may be lost (DemState::lost_may_be_listed),
 // so each block's flags are read; without it they are not (sixteen byte
 // loads a block of eight pairs fewer: the 100 k bench about 2.5 % sooner).
-template <bool kSleepers, bool kLostListed>
-SNOWDEM_AVX512 std::uint32_t keep_touching(DemState& s, std::uint32_t r0, std::uint32_t r1, PairBatch& b) {
+template <bool kSleepers, bool kLostListed, typename Real>
+SNOWDEM_AVX512 std::uint32_t keep_touching(DemState& s, std::uint32_t r0, std::uint32_t r1, PairBatch<Real>& b) {
     const Particles& p = s.particles;
     const double* x = p.position_m.data();
     const double* rad = p.radius_m.data();
     const std::uint8_t* flag = p.flag.data();
     const std::uint8_t* awake = s.awake.data();
     const std::uint32_t* row = s.neighbors.row_start.data();
-    fill_row_of(row, r0, r1, b);
+    fill_row_of(row, r0, r1, b.row_of);
     const std::uint32_t base = row[r0], listed = row[r1] - base;
     const std::uint32_t* nb = s.neighbors.neighbor.data() + base;
     float* spring = s.neighbors.spring_m.data() + 3 * static_cast<std::size_t>(base);
@@ -184,7 +202,8 @@ SNOWDEM_AVX512 std::uint32_t keep_touching(DemState& s, std::uint32_t r0, std::u
             _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx0, dx0), _mm512_mul_pd(dx1, dx1)), _mm512_mul_pd(dx2, dx2));
         const __m512d rsum = _mm512_add_pd(ri, rj);
         // !(dist2 >= rsum^2), as the scalar filter tests it
-        __mmask8 keep = _mm512_mask_cmp_pd_mask(lanes, dist2, _mm512_mul_pd(rsum, rsum), _CMP_NGE_UQ);
+        const __m512d rsum2 = _mm512_mul_pd(rsum, rsum);
+        __mmask8 keep = _mm512_mask_cmp_pd_mask(lanes, dist2, rsum2, _CMP_NGE_UQ);
         if (flags & kLost) [[unlikely]] keep &= static_cast<__mmask8>(~lost_lanes(flag, ie, je, lanes));
         __mmask8 sleeping = 0;
         if constexpr (kSleepers) {
@@ -198,8 +217,9 @@ SNOWDEM_AVX512 std::uint32_t keep_touching(DemState& s, std::uint32_t r0, std::u
         const auto in_b = static_cast<__mmask8>(floats > 16 ? (1u << (floats - 16)) - 1 : 0u);
         const __m512 sa = _mm512_maskz_loadu_ps(in_a, sp);
         const __m512 sb = _mm512_zextps256_ps512(_mm256_maskz_loadu_ps(in_b, sp + 16));
-        const __m512d s0 = spring_component(sa, sb, 0), s1 = spring_component(sa, sb, 1),
-                      s2 = spring_component(sa, sb, 2);
+        const auto s0 = in_batch(b.s0, spring_component(sa, sb, 0));
+        const auto s1 = in_batch(b.s1, spring_component(sa, sb, 1));
+        const auto s2 = in_batch(b.s2, spring_component(sa, sb, 2));
         // cleared in the list but a sleeping pair's (its three floats: bits 3l, 3l + 1, 3l + 2)
         const std::uint32_t kept_floats = kSleepers ? _pdep_u32(sleeping, 0x249249u) * 7u : 0u;
         _mm512_mask_storeu_ps(sp, static_cast<__mmask16>(in_a & ~kept_floats), _mm512_setzero_ps());
@@ -209,6 +229,7 @@ SNOWDEM_AVX512 std::uint32_t keep_touching(DemState& s, std::uint32_t r0, std::u
         store_kept(b.k + m, keep, _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(base + e)), lane));
         store_kept(b.dx0 + m, keep, dx0), store_kept(b.dx1 + m, keep, dx1), store_kept(b.dx2 + m, keep, dx2);
         store_kept(b.dist2 + m, keep, dist2), store_kept(b.rsum + m, keep, rsum);
+        if constexpr (sizeof(Real) < sizeof(double)) store_kept(b.gap2 + m, keep, _mm512_sub_pd(rsum2, dist2));
         store_kept(b.ri + m, keep, ri), store_kept(b.rj + m, keep, rj);
         store_kept(b.s0 + m, keep, s0), store_kept(b.s1 + m, keep, s1), store_kept(b.s2 + m, keep, s2);
         m += static_cast<std::uint32_t>(__builtin_popcount(keep));
@@ -216,14 +237,13 @@ SNOWDEM_AVX512 std::uint32_t keep_touching(DemState& s, std::uint32_t r0, std::u
     // the lanes past the last touching pair read particle 0 (radii 0) in load_motion()
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(b.i + m), _mm256_setzero_si256());
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(b.j + m), _mm256_setzero_si256());
-    _mm512_storeu_pd(b.ri + m, _mm512_setzero_pd());
-    _mm512_storeu_pd(b.rj + m, _mm512_setzero_pd());
+    store_zeros8(b.ri + m), store_zeros8(b.rj + m);
     return m;
 }
 
 // The m touching pairs' motion: the law's other inputs.
-template <bool kRolling>
-SNOWDEM_AVX512 void load_motion(const DemState& s, std::uint32_t m, PairBatch& b) {
+template <bool kRolling, typename Real>
+SNOWDEM_AVX512 void load_motion(const DemState& s, std::uint32_t m, PairBatch<Real>& b) {
     const double* v = s.particles.velocity_m_s.data();
     const double* w = s.particles.angular_velocity_rad_s.data();
     const double* inv_m = s.inverse_mass_per_kg.data();
@@ -237,16 +257,16 @@ SNOWDEM_AVX512 void load_motion(const DemState& s, std::uint32_t m, PairBatch& b
             inv_m_l[l] = inv_m[i] + inv_m[j];
         }
         const Components dvc = transpose(dv), wic = transpose(wi), wjc = transpose(wj);
-        const __m512d ri = _mm512_loadu_pd(b.ri + e), rj = _mm512_loadu_pd(b.rj + e);
-        double* dvo[3] = {b.dv0 + e, b.dv1 + e, b.dv2 + e};
-        double* q[3] = {b.q0 + e, b.q1 + e, b.q2 + e};
-        double* dw[3] = {b.dw0 + e, b.dw1 + e, b.dw2 + e};
+        const __m512d ri = load8(b.ri + e), rj = load8(b.rj + e);
+        Real* dvo[3] = {b.dv0 + e, b.dv1 + e, b.dv2 + e};
+        Real* q[3] = {b.q0 + e, b.q1 + e, b.q2 + e};
+        Real* dw[3] = {b.dw0 + e, b.dw1 + e, b.dw2 + e};
         for (int c = 0; c < 3; ++c) {
-            _mm512_storeu_pd(dvo[c], dvc.c[c]);
-            _mm512_storeu_pd(q[c], _mm512_add_pd(_mm512_mul_pd(ri, wic.c[c]), _mm512_mul_pd(rj, wjc.c[c])));
-            if constexpr (kRolling) _mm512_storeu_pd(dw[c], _mm512_sub_pd(wic.c[c], wjc.c[c]));
+            store8(dvo[c], dvc.c[c]);
+            store8(q[c], _mm512_add_pd(_mm512_mul_pd(ri, wic.c[c]), _mm512_mul_pd(rj, wjc.c[c])));
+            if constexpr (kRolling) store8(dw[c], _mm512_sub_pd(wic.c[c], wjc.c[c]));
         }
-        _mm512_storeu_pd(b.inv_m_sum + e, _mm512_load_pd(inv_m_l));
+        store8(b.inv_m_sum + e, _mm512_load_pd(inv_m_l));
     }
 }
 
@@ -257,7 +277,8 @@ bool vector_pair_filter_available() {
            __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("bmi2");
 }
 
-std::uint32_t filter_pairs_vector(DemState& s, std::uint32_t r0, std::uint32_t r1, PairBatch& b, bool sleepers,
+template <typename Real>
+std::uint32_t filter_pairs_vector(DemState& s, std::uint32_t r0, std::uint32_t r1, PairBatch<Real>& b, bool sleepers,
                                   bool rolling) {
     const bool lost = s.lost_may_be_listed;
     std::uint32_t m;
@@ -276,8 +297,14 @@ std::uint32_t filter_pairs_vector(DemState& s, std::uint32_t r0, std::uint32_t r
 
 bool vector_pair_filter_available() { return false; }
 
-std::uint32_t filter_pairs_vector(DemState&, std::uint32_t, std::uint32_t, PairBatch&, bool, bool) { return 0; }
+template <typename Real>
+std::uint32_t filter_pairs_vector(DemState&, std::uint32_t, std::uint32_t, PairBatch<Real>&, bool, bool) {
+    return 0;
+}
 
 #endif
+
+template std::uint32_t filter_pairs_vector(DemState&, std::uint32_t, std::uint32_t, PairBatch<double>&, bool, bool);
+template std::uint32_t filter_pairs_vector(DemState&, std::uint32_t, std::uint32_t, PairBatch<float>&, bool, bool);
 
 }  // namespace snowdem::solver

@@ -28,7 +28,9 @@ bool vector_pair_filter_available();
 /// and motion in list order, every listed spring cleared in the list but those
 /// of two sleepers (with `sleepers`). Returns the touching count. Only call
 /// where vector_pair_filter_available().
-std::uint32_t filter_pairs_vector(DemState& s, std::uint32_t r0, std::uint32_t r1, PairBatch& b, bool sleepers,
+/// Real: the batch's precision (double, or float for the mixed law).
+template <typename Real>
+std::uint32_t filter_pairs_vector(DemState& s, std::uint32_t r0, std::uint32_t r1, PairBatch<Real>& b, bool sleepers,
                                   bool rolling);
 
 }  // namespace snowdem::solver

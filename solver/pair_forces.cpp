@@ -9,6 +9,9 @@ namespace snowdem::solver {
 
 namespace {
 
+template <typename Real>
+constexpr bool kMixed = sizeof(Real) < sizeof(double);  ///< the mixed law's batch (float)
+
 // A force on a particle of a later block: left for that block.
 [[gnu::noinline]] void leave_for_owner(std::vector<BoundaryForce>& out, std::uint32_t j, double f0, double f1,
                                        double f2, double t0, double t1, double t2) {
@@ -105,8 +108,8 @@ void reference_rows(const DemConfig& cfg, DemState& s, std::uint32_t begin, std:
 // law's arithmetic (perf, AVX-512 clone). One flat loop over the pairs, no
 // loop per row (fill_row_of). Returns the touching count. With AVX-512,
 // filter_pairs_vector() does the same eight pairs at a time.
-template <bool kSleepers, bool kRolling>
-std::uint32_t gather_pairs(DemState& s, std::uint32_t r0, std::uint32_t r1, PairBatch& __restrict b) {
+template <bool kSleepers, bool kRolling, typename Real>
+std::uint32_t gather_pairs(DemState& s, std::uint32_t r0, std::uint32_t r1, PairBatch<Real>& __restrict b) {
     const Particles& p = s.particles;
     const double* __restrict x = p.position_m.data();
     const double* __restrict v = p.velocity_m_s.data();
@@ -119,7 +122,7 @@ std::uint32_t gather_pairs(DemState& s, std::uint32_t r0, std::uint32_t r1, Pair
     const std::uint32_t base = row[r0], listed = row[r1] - base;
     const std::uint32_t* __restrict nb = s.neighbors.neighbor.data() + base;
     float* __restrict spring = s.neighbors.spring_m.data() + 3 * static_cast<std::size_t>(base);
-    fill_row_of(row, r0, r1, b);
+    fill_row_of(row, r0, r1, b.row_of);
     const std::uint32_t* __restrict row_of = b.row_of;
     std::uint32_t m = 0;
     for (std::size_t e = 0; e < listed; ++e) {
@@ -131,8 +134,10 @@ std::uint32_t gather_pairs(DemState& s, std::uint32_t r0, std::uint32_t r1, Pair
         const bool sleeping = kSleepers && !(awake[i] | awake[j]);
         b.i[m] = static_cast<std::uint32_t>(i), b.j[m] = static_cast<std::uint32_t>(j);
         b.k[m] = base + static_cast<std::uint32_t>(e);
-        b.dx0[m] = dx0, b.dx1[m] = dx1, b.dx2[m] = dx2, b.dist2[m] = dist2, b.rsum[m] = rsum;
-        b.ri[m] = ri, b.rj[m] = rj;
+        b.dx0[m] = static_cast<Real>(dx0), b.dx1[m] = static_cast<Real>(dx1), b.dx2[m] = static_cast<Real>(dx2);
+        b.dist2[m] = static_cast<Real>(dist2), b.rsum[m] = static_cast<Real>(rsum);
+        if constexpr (kMixed<Real>) b.gap2[m] = static_cast<Real>(rsum * rsum - dist2);
+        b.ri[m] = static_cast<Real>(ri), b.rj[m] = static_cast<Real>(rj);
         const float s0 = spring[3 * e], s1 = spring[3 * e + 1], s2 = spring[3 * e + 2];
         b.s0[m] = s0, b.s1[m] = s1, b.s2[m] = s2;
         if constexpr (kSleepers) {
@@ -147,62 +152,80 @@ std::uint32_t gather_pairs(DemState& s, std::uint32_t r0, std::uint32_t r1, Pair
     for (std::uint32_t e = 0; e < m; ++e) {
         const std::size_t i = b.i[e], j = b.j[e];
         const double ri = b.ri[e], rj = b.rj[e];
-        b.dv0[e] = v[3 * i] - v[3 * j], b.dv1[e] = v[3 * i + 1] - v[3 * j + 1], b.dv2[e] = v[3 * i + 2] - v[3 * j + 2];
+        b.dv0[e] = static_cast<Real>(v[3 * i] - v[3 * j]), b.dv1[e] = static_cast<Real>(v[3 * i + 1] - v[3 * j + 1]);
+        b.dv2[e] = static_cast<Real>(v[3 * i + 2] - v[3 * j + 2]);
         const double wi0 = w[3 * i], wi1 = w[3 * i + 1], wi2 = w[3 * i + 2];
         const double wj0 = w[3 * j], wj1 = w[3 * j + 1], wj2 = w[3 * j + 2];
-        b.q0[e] = ri * wi0 + rj * wj0, b.q1[e] = ri * wi1 + rj * wj1, b.q2[e] = ri * wi2 + rj * wj2;
-        if constexpr (kRolling) b.dw0[e] = wi0 - wj0, b.dw1[e] = wi1 - wj1, b.dw2[e] = wi2 - wj2;
-        b.inv_m_sum[e] = inv_m[i] + inv_m[j];
+        b.q0[e] = static_cast<Real>(ri * wi0 + rj * wj0), b.q1[e] = static_cast<Real>(ri * wi1 + rj * wj1);
+        b.q2[e] = static_cast<Real>(ri * wi2 + rj * wj2);
+        if constexpr (kRolling) {
+            b.dw0[e] = static_cast<Real>(wi0 - wj0), b.dw1[e] = static_cast<Real>(wi1 - wj1);
+            b.dw2[e] = static_cast<Real>(wi2 - wj2);
+        }
+        b.inv_m_sum[e] = static_cast<Real>(inv_m[i] + inv_m[j]);
     }
     return m;
 }
 
-std::uint32_t gather_pairs(DemState& s, std::uint32_t r0, std::uint32_t r1, PairBatch& b, bool sleepers,
+template <typename Real>
+std::uint32_t gather_pairs(DemState& s, std::uint32_t r0, std::uint32_t r1, PairBatch<Real>& b, bool sleepers,
                            bool rolling) {
     if (sleepers) return rolling ? gather_pairs<true, true>(s, r0, r1, b) : gather_pairs<true, false>(s, r0, r1, b);
     return rolling ? gather_pairs<false, true>(s, r0, r1, b) : gather_pairs<false, false>(s, r0, r1, b);
 }
 
 // The contact law on the batch's touching pairs: the arithmetic of
-// contact_force_fast() with its branches as selects, so the loop vectorises
-// and every result is the reference's bit for bit (IEEE +, *, /, sqrt).
-template <bool kRolling>
-[[gnu::always_inline]] inline void batch_law(const DemConfig& cfg, std::uint32_t m, PairBatch& b) {
+// contact_force_fast() with its branches as selects, so the loop vectorises.
+// In double every result is the reference's bit for bit (IEEE +, *, /, sqrt).
+// In float (the mixed law) the same operations run on the batch's float
+// inputs, twice the lanes a vector, but for the overlap: r_i + r_j - |d| in
+// float would lose log2(r / delta) of its 24 bits (about ten at this bed's
+// overlaps), so it is (r_i + r_j)^2 - |d|^2, taken in double by the filter,
+// over r_i + r_j + |d|: the same quantity to a few float roundings of itself.
+template <bool kRolling, typename Real>
+[[gnu::always_inline]] inline void batch_law(const DemConfig& cfg, std::uint32_t m, PairBatch<Real>& b) {
     const ContactParams& law = cfg.particle;
-    const double dt = cfg.dt_s;
-    const double kn = law.normal_stiffness_N_m, kt = law.tangential_stiffness_N_m, mu = law.friction;
-    const double inv_kt = 1.0 / kt;
-    const double cn = law.normal_damping_per_sqrt_kg, ct = law.tangential_damping_per_sqrt_kg;
-    const double mu_r = law.rolling_friction;
+    const Real dt = static_cast<Real>(cfg.dt_s);
+    const Real kn = static_cast<Real>(law.normal_stiffness_N_m), kt = static_cast<Real>(law.tangential_stiffness_N_m);
+    const Real mu = static_cast<Real>(law.friction);
+    const Real inv_kt = static_cast<Real>(1.0 / law.tangential_stiffness_N_m);
+    const Real cn = static_cast<Real>(law.normal_damping_per_sqrt_kg);
+    const Real ct = static_cast<Real>(law.tangential_damping_per_sqrt_kg);
+    const Real mu_r = static_cast<Real>(law.rolling_friction);
+    const Real one = 1, zero = 0;
+    // whole blocks of kLawLanes (the lanes past m padded: pad_law_inputs()): a
+    // count GCC knows to be a multiple of the vector's lanes needs no remainder loop
+    const std::uint32_t lanes = (m + kLawLanes - 1) & ~(kLawLanes - 1);
 #pragma omp simd
-    for (std::uint32_t e = 0; e < m; ++e) {
-        const double ri = b.ri[e], rj = b.rj[e], rsum = b.rsum[e];
-        const double dist = std::sqrt(b.dist2[e]);
-        const double inv_dist = 1.0 / dist;
-        const double n0 = b.dx0[e] * inv_dist, n1 = b.dx1[e] * inv_dist, n2 = b.dx2[e] * inv_dist;
+    for (std::uint32_t e = 0; e < lanes; ++e) {
+        const Real rsum = b.rsum[e];
+        const Real dist = std::sqrt(b.dist2[e]);
+        const Real inv_dist = one / dist;
+        const Real overlap = kMixed<Real> ? b.gap2[e] / (rsum + dist) : rsum - dist;
+        const Real n0 = b.dx0[e] * inv_dist, n1 = b.dx1[e] * inv_dist, n2 = b.dx2[e] * inv_dist;
         // contact-point velocities: v_i + w_i x (-r_i n) minus v_j + w_j x (r_j n)
-        const double q0 = b.q0[e], q1 = b.q1[e], q2 = b.q2[e];
-        const double vr0 = b.dv0[e] - (q1 * n2 - q2 * n1);
-        const double vr1 = b.dv1[e] - (q2 * n0 - q0 * n2);
-        const double vr2 = b.dv2[e] - (q0 * n1 - q1 * n0);
+        const Real q0 = b.q0[e], q1 = b.q1[e], q2 = b.q2[e];
+        const Real vr0 = b.dv0[e] - (q1 * n2 - q2 * n1);
+        const Real vr1 = b.dv1[e] - (q2 * n0 - q0 * n2);
+        const Real vr2 = b.dv2[e] - (q0 * n1 - q1 * n0);
         // m* = 1 / (w_i + w_j), w = 0 for a fixed sphere; eta = 2 zeta sqrt(m* k)
-        const double sqrt_m = 1.0 / std::sqrt(b.inv_m_sum[e]);
-        const double vn = vr0 * n0 + vr1 * n1 + vr2 * n2;
-        const double vt0 = vr0 - vn * n0, vt1 = vr1 - vn * n1, vt2 = vr2 - vn * n2;
-        const double eta_n = cn * sqrt_m, eta_t = ct * sqrt_m;
+        const Real sqrt_m = one / std::sqrt(b.inv_m_sum[e]);
+        const Real vn = vr0 * n0 + vr1 * n1 + vr2 * n2;
+        const Real vt0 = vr0 - vn * n0, vt1 = vr1 - vn * n1, vt2 = vr2 - vn * n2;
+        const Real eta_n = cn * sqrt_m, eta_t = ct * sqrt_m;
         // Voigt normal, no tension: F_n = max(k_n delta - eta_n v_n, 0)
-        double fn = kn * (rsum - dist) - eta_n * vn;
-        fn = fn > 0 ? fn : 0;
+        Real fn = kn * overlap - eta_n * vn;
+        fn = fn > 0 ? fn : zero;
         // Cundall-Strack: rotate xi into the tangent plane keeping its length
-        double s0 = b.s0[e], s1 = b.s1[e], s2 = b.s2[e];
-        const double xi_n = s0 * n0 + s1 * n1 + s2 * n2;
-        const double len2_before = s0 * s0 + s1 * s1 + s2 * s2;
-        const double p0 = s0 - xi_n * n0, p1 = s1 - xi_n * n1, p2 = s2 - xi_n * n2;
-        const double len2_after = p0 * p0 + p1 * p1 + p2 * p2;
+        Real s0 = b.s0[e], s1 = b.s1[e], s2 = b.s2[e];
+        const Real xi_n = s0 * n0 + s1 * n1 + s2 * n2;
+        const Real len2_before = s0 * s0 + s1 * s1 + s2 * s2;
+        const Real p0 = s0 - xi_n * n0, p1 = s1 - xi_n * n1, p2 = s2 - xi_n * n2;
+        const Real len2_after = p0 * p0 + p1 * p1 + p2 * p2;
         // (every operation runs on every lane, the branches become selects)
         const bool rotate = xi_n != 0;
-        const double keep_any = std::sqrt(len2_before / len2_after);
-        const double keep = (rotate & (len2_after > 0)) ? keep_any : 1.0;
+        const Real keep_any = std::sqrt(len2_before / len2_after);
+        const Real keep = (rotate & (len2_after > 0)) ? keep_any : one;
         s0 = rotate ? p0 * keep : s0;
         s1 = rotate ? p1 * keep : s1;
         s2 = rotate ? p2 * keep : s2;
@@ -210,16 +233,16 @@ template <bool kRolling>
         s1 += vt1 * dt;
         s2 += vt2 * dt;
         // F_t = -k_t xi - eta_t v_t, capped at mu F_n (sliding: xi shrinks to match)
-        double f0 = -kt * s0 - eta_t * vt0, f1 = -kt * s1 - eta_t * vt1, f2 = -kt * s2 - eta_t * vt2;
-        const double ft2 = f0 * f0 + f1 * f1 + f2 * f2;
-        const double cap = mu * fn;
+        Real f0 = -kt * s0 - eta_t * vt0, f1 = -kt * s1 - eta_t * vt1, f2 = -kt * s2 - eta_t * vt2;
+        const Real ft2 = f0 * f0 + f1 * f1 + f2 * f2;
+        const Real cap = mu * fn;
         const bool slide = ft2 > cap * cap;
-        const double cut = cap / std::sqrt(ft2);
+        const Real cut = cap / std::sqrt(ft2);
         f0 = slide ? f0 * cut : f0;
         f1 = slide ? f1 * cut : f1;
         f2 = slide ? f2 * cut : f2;
-        const double sl0 = -(f0 + eta_t * vt0) * inv_kt, sl1 = -(f1 + eta_t * vt1) * inv_kt,
-                     sl2 = -(f2 + eta_t * vt2) * inv_kt;
+        const Real sl0 = -(f0 + eta_t * vt0) * inv_kt, sl1 = -(f1 + eta_t * vt1) * inv_kt,
+                   sl2 = -(f2 + eta_t * vt2) * inv_kt;
         b.s0[e] = slide ? sl0 : s0;
         b.s1[e] = slide ? sl1 : s1;
         b.s2[e] = slide ? sl2 : s2;
@@ -227,13 +250,14 @@ template <bool kRolling>
         b.f1[e] = fn * n1 + f1;
         b.f2[e] = fn * n2 + f2;
         // torque on each sphere from the tangential force at its contact point: -r (n x F_t)
-        const double c0 = n1 * f2 - n2 * f1, c1 = n2 * f0 - n0 * f2, c2 = n0 * f1 - n1 * f0;
-        double ti0 = -ri * c0, ti1 = -ri * c1, ti2 = -ri * c2;
-        double tj0 = -rj * c0, tj1 = -rj * c1, tj2 = -rj * c2;
+        const Real ri = b.ri[e], rj = b.rj[e];
+        const Real c0 = n1 * f2 - n2 * f1, c1 = n2 * f0 - n0 * f2, c2 = n0 * f1 - n1 * f0;
+        Real ti0 = -ri * c0, ti1 = -ri * c1, ti2 = -ri * c2;
+        Real tj0 = -rj * c0, tj1 = -rj * c1, tj2 = -rj * c2;
         if constexpr (kRolling) {
-            const double r0 = b.dw0[e], r1 = b.dw1[e], r2 = b.dw2[e];
-            const double w_len = std::sqrt(r0 * r0 + r1 * r1 + r2 * r2);
-            const double c = mu_r * (ri * rj / rsum) * fn / w_len;
+            const Real r0 = b.dw0[e], r1 = b.dw1[e], r2 = b.dw2[e];
+            const Real w_len = std::sqrt(r0 * r0 + r1 * r1 + r2 * r2);
+            const Real c = mu_r * (ri * rj / rsum) * fn / w_len;
             ti0 = w_len > 0 ? ti0 - c * r0 : ti0;
             ti1 = w_len > 0 ? ti1 - c * r1 : ti1;
             ti2 = w_len > 0 ? ti2 - c * r2 : ti2;
@@ -255,16 +279,23 @@ template <bool kRolling>
 #else
 #define SNOWDEM_LAW_CLONES
 #endif
-SNOWDEM_LAW_CLONES void batch_law_plain(const DemConfig& cfg, std::uint32_t m, PairBatch& b) {
+SNOWDEM_LAW_CLONES void batch_law_plain(const DemConfig& cfg, std::uint32_t m, PairBatch<double>& b) {
     batch_law<false>(cfg, m, b);
 }
-SNOWDEM_LAW_CLONES void batch_law_rolling(const DemConfig& cfg, std::uint32_t m, PairBatch& b) {
+SNOWDEM_LAW_CLONES void batch_law_rolling(const DemConfig& cfg, std::uint32_t m, PairBatch<double>& b) {
+    batch_law<true>(cfg, m, b);
+}
+SNOWDEM_LAW_CLONES void batch_law_plain(const DemConfig& cfg, std::uint32_t m, PairBatch<float>& b) {
+    batch_law<false>(cfg, m, b);
+}
+SNOWDEM_LAW_CLONES void batch_law_rolling(const DemConfig& cfg, std::uint32_t m, PairBatch<float>& b) {
     batch_law<true>(cfg, m, b);
 }
 
 // Sums pair by pair in list order, as the reference does, and writes the
 // touching pairs' springs back. One flat loop, like the filter.
-void scatter_pairs(DemState& s, std::uint32_t own_end, std::uint32_t m, const PairBatch& __restrict b,
+template <typename Real>
+void scatter_pairs(DemState& s, std::uint32_t own_end, std::uint32_t m, const PairBatch<Real>& __restrict b,
                    double* __restrict f, double* __restrict tq, std::vector<BoundaryForce>& out) {
     float* __restrict spring = s.neighbors.spring_m.data();
     for (std::uint32_t e = 0; e < m; ++e) {
@@ -274,18 +305,50 @@ void scatter_pairs(DemState& s, std::uint32_t own_end, std::uint32_t m, const Pa
         float* sk = spring + 3 * k;
         sk[0] = static_cast<float>(b.s0[e]), sk[1] = static_cast<float>(b.s1[e]), sk[2] = static_cast<float>(b.s2[e]);
         const double f0 = b.f0[e], f1 = b.f1[e], f2 = b.f2[e];
+        const double tj0 = b.tj0[e], tj1 = b.tj1[e], tj2 = b.tj2[e];
         double* fi = f + 3 * i;
         double* ti = tq + 3 * i;
         fi[0] += f0, fi[1] += f1, fi[2] += f2;
-        ti[0] += b.ti0[e], ti[1] += b.ti1[e], ti[2] += b.ti2[e];
+        ti[0] += static_cast<double>(b.ti0[e]), ti[1] += static_cast<double>(b.ti1[e]);
+        ti[2] += static_cast<double>(b.ti2[e]);
         if (j < own_end) [[likely]] {
             double* fj = f + 3 * j;
-            double* tj = tq + 3 * j;
+            double* tqj = tq + 3 * j;
             fj[0] -= f0, fj[1] -= f1, fj[2] -= f2;
-            tj[0] += b.tj0[e], tj[1] += b.tj1[e], tj[2] += b.tj2[e];
+            tqj[0] += tj0, tqj[1] += tj1, tqj[2] += tj2;
         } else {
-            leave_for_owner(out, static_cast<std::uint32_t>(j), -f0, -f1, -f2, b.tj0[e], b.tj1[e], b.tj2[e]);
+            leave_for_owner(out, static_cast<std::uint32_t>(j), -f0, -f1, -f2, tj0, tj1, tj2);
         }
+    }
+}
+
+// Rows [begin, end) in batches: filter, law, sums.
+template <typename Real>
+void batched_rows(const DemConfig& cfg, DemState& s, std::uint32_t begin, std::uint32_t end, std::uint32_t own_end,
+                  double* f, double* tq, std::vector<BoundaryForce>& out) {
+    const std::uint32_t* row = s.neighbors.row_start.data();
+    const bool rolling = cfg.particle.rolling_friction > 0;
+    const bool sleepers = !s.awake.empty();
+    const bool vector = cfg.vector_pair_filter && vector_pair_filter_available();
+    PairBatch<Real> b;
+    for (std::uint32_t r0 = begin; r0 < end;) {
+        // rows while their pairs fit the batch
+        std::uint32_t r1 = r0;
+        while (r1 < end && r1 - r0 < kBatch && row[r1 + 1] - row[r0] <= kBatch) ++r1;
+        if (r1 == r0) {  // one row longer than a batch (a dense clump): pair by pair, in double
+            reference_rows(cfg, s, r0, r0 + 1, own_end, f, tq, out);
+            r0 = r0 + 1;
+            continue;
+        }
+        const std::uint32_t m = vector ? filter_pairs_vector(s, r0, r1, b, sleepers, rolling)
+                                       : gather_pairs(s, r0, r1, b, sleepers, rolling);
+        pad_law_inputs(b, m);
+        if (rolling)
+            batch_law_rolling(cfg, m, b);
+        else
+            batch_law_plain(cfg, m, b);
+        scatter_pairs(s, own_end, m, b, f, tq, out);
+        r0 = r1;
     }
 }
 
@@ -303,29 +366,10 @@ void pair_forces(const DemConfig& cfg, DemState& s, std::uint32_t begin, std::ui
 
 void pair_forces(const DemConfig& cfg, DemState& s, std::uint32_t begin, std::uint32_t end, std::uint32_t own_end,
                  double* f, double* tq, std::vector<BoundaryForce>& out) {
-    const std::uint32_t* row = s.neighbors.row_start.data();
-    const bool rolling = cfg.particle.rolling_friction > 0;
-    const bool sleepers = !s.awake.empty();
-    const bool vector = cfg.vector_pair_filter && vector_pair_filter_available();
-    PairBatch b;
-    for (std::uint32_t r0 = begin; r0 < end;) {
-        // rows while their pairs fit the batch
-        std::uint32_t r1 = r0;
-        while (r1 < end && r1 - r0 < kBatch && row[r1 + 1] - row[r0] <= kBatch) ++r1;
-        if (r1 == r0) {  // one row longer than a batch (a dense clump): pair by pair
-            reference_rows(cfg, s, r0, r0 + 1, own_end, f, tq, out);
-            r0 = r0 + 1;
-            continue;
-        }
-        const std::uint32_t m = vector ? filter_pairs_vector(s, r0, r1, b, sleepers, rolling)
-                                       : gather_pairs(s, r0, r1, b, sleepers, rolling);
-        if (rolling)
-            batch_law_rolling(cfg, m, b);
-        else
-            batch_law_plain(cfg, m, b);
-        scatter_pairs(s, own_end, m, b, f, tq, out);
-        r0 = r1;
-    }
+    if (cfg.pair_precision == PairPrecision::kMixed)
+        batched_rows<float>(cfg, s, begin, end, own_end, f, tq, out);
+    else
+        batched_rows<double>(cfg, s, begin, end, own_end, f, tq, out);
 }
 
 }  // namespace snowdem::solver

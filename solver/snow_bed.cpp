@@ -233,6 +233,10 @@ SnowBed build_bed(const SnowParams& snow, const BedParams& bed_params, std::uint
     cfg.dt_s = shortest_contact_time(snow) / 20;
     cfg.skin_m = 0.1 * snow.particle_diameter_m;
     cfg.force_blocks = kBedForceBlocks;
+    // the settling keeps the double law: the beds, and so their cache keys,
+    // are those of the versions before the mixed law (the bed is a tenth of
+    // a study's time)
+    cfg.pair_precision = PairPrecision::kDouble;
 
     DemState s;
     s.particles = deposit(snow, bed_params, seed);

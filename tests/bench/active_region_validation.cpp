@@ -2,12 +2,15 @@
 // every board of a study on its first bed with full stepping and with the
 // active region, and prints the paper's metrics side by side with their
 // differences; exit 0 when every metric agrees within tolerance (or, with
-// --judge-resolved, when no difference is resolved outside it).
+// --judge-resolved, when no difference is resolved outside it). With
+// --compare precision it validates the mixed-precision pair law the same way:
+// the double law in place of full stepping, the mixed law in place of the
+// active region, both with the study's own active region setting.
 //
 // usage: active_region_validation STUDY.json [BED_CACHE_DIR] [DURATION_S]
 //                                 [--boards NAME,NAME,...] [--csv DIR]
 //                                 [--ensemble K] [--first-member F] [--active-only] [--margin M] [--wake-speed V]
-//                                 [--start-margin M S]
+//                                 [--start-margin M S] [--compare active|precision]
 //   BED_CACHE_DIR  settled beds (default ./bed-cache); built there the first time
 //   DURATION_S     overrides run.duration_s
 //   --boards       only these boards of the study
@@ -35,6 +38,13 @@
 //   --first-member F  members F .. F+K-1 instead of 0 .. K-1 (starting F um
 //                  further down): a second invocation adds K new members to
 //                  a first one's, whose printed values can then be pooled.
+//   --compare precision  the two modes are run.mixed_precision false
+//                  ("double", the table's first column) and true ("mixed",
+//                  the second; in the CSV files the "full" columns are the
+//                  double law's and the "active" ones the mixed law's), each
+//                  with the study's run.active_region; --margin, --wake-speed
+//                  and --start-margin then set both modes' active region.
+//                  Default: active (run.active_region false, then true).
 //   --judge-resolved  with --ensemble: exit 1 only where a difference is
 //                  outside tolerance by more than 2 se (the members resolve
 //                  it), not where its 2-se interval straddles the tolerance.
@@ -275,6 +285,7 @@ int main(int argc, char** argv) {
     std::string csv_dir;
     int members = 1, first_member = 0;
     bool active_only = false;  // a trial setting against full-stepping figures already at hand
+    bool compare_precision = false;  // the modes: the double law, the mixed law (not full, active)
     bool judge_resolved = false;  // exit by the 2-se verdicts: fail only on a difference the members resolve
     double margin_m = NAN, wake_m_s = NAN, start_margin_m = NAN, start_s = 0;
     for (int k = 1; k < argc; ++k) {
@@ -284,6 +295,14 @@ int main(int argc, char** argv) {
         else if (!std::strcmp(argv[k], "--first-member") && k + 1 < argc) first_member = std::stoi(argv[++k]);
         else if (!std::strcmp(argv[k], "--active-only")) active_only = true;
         else if (!std::strcmp(argv[k], "--judge-resolved")) judge_resolved = true;
+        else if (!std::strcmp(argv[k], "--compare") && k + 1 < argc) {
+            const std::string what = argv[++k];
+            if (what != "active" && what != "precision") {
+                std::fprintf(stderr, "--compare takes active or precision, not '%s'\n", what.c_str());
+                return 2;
+            }
+            compare_precision = what == "precision";
+        }
         else if (!std::strcmp(argv[k], "--margin") && k + 1 < argc) margin_m = std::stod(argv[++k]);
         else if (!std::strcmp(argv[k], "--wake-speed") && k + 1 < argc) wake_m_s = std::stod(argv[++k]);
         else if (!std::strcmp(argv[k], "--start-margin") && k + 2 < argc) {
@@ -291,6 +310,10 @@ int main(int argc, char** argv) {
             start_s = std::stod(argv[++k]);
         }
         else positional.emplace_back(argv[k]);
+    }
+    if (compare_precision && active_only) {
+        std::fprintf(stderr, "--active-only runs one mode: it cannot go with --compare precision\n");
+        return 2;
     }
     if (judge_resolved && (members < 2 || active_only)) {
         std::fprintf(stderr, "--judge-resolved needs --ensemble K with K >= 2 of both modes (no --active-only): "
@@ -301,7 +324,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr,
                      "usage: %s STUDY.json [BED_CACHE_DIR] [DURATION_S] [--boards NAME,...] [--csv DIR] "
                      "[--ensemble K] [--first-member F] [--active-only] [--margin M] [--wake-speed V] [--start-margin M S] "
-                     "[--judge-resolved]\n",
+                     "[--judge-resolved] [--compare active|precision]\n",
                      argv[0]);
         return 2;
     }
@@ -324,18 +347,25 @@ int main(int argc, char** argv) {
     if (!csv_dir.empty()) std::filesystem::create_directories(csv_dir);
     const snowdem::solver::BedCache cache(positional.size() > 1 ? positional[1] : "bed-cache");
     const snowdem::solver::SnowBed bed = cache.get(study.snow, study.bed, study.bed.seed);
-    std::printf("active region validation: %s, bed %s (%zu particles), %.2f s, %d threads\n", positional[0].c_str(),
+    const char* mode_name[2] = {"full", "active"};
+    if (compare_precision) mode_name[0] = "double", mode_name[1] = "mixed";
+    std::printf("%s validation: %s, bed %s (%zu particles), %.2f s, %d threads\n",
+                compare_precision ? "mixed precision" : "active region", positional[0].c_str(),
                 bed.key.c_str(), bed.particles.size(), study.run.duration_s, omp_get_max_threads());
     const auto& run = study.run;
+    if (compare_precision)
+        std::printf("modes: the pair law in double (double), in float on double differences (mixed); active region %s\n",
+                    run.active_region ? "on in both" : "off in both");
     std::printf("active region: margin %.3f m (%.3f m while t < %.2f s), wake speed %.4f m/s\n",
                 run.active_region_margin_m, run.active_region_start_margin_m, run.active_region_start_s,
                 run.active_region_wake_speed_m_s);
-    std::printf("pass: |difference| <= 2 %% of the full-stepping value, or <= the absolute tolerance\n");
+    std::printf("pass: |difference| <= 2 %% of the %s value, or <= the absolute tolerance\n",
+                compare_precision ? "double law's" : "full-stepping");
     std::printf("(0.002 m for Y, 2 N for F_Y, 0.1 deg for angles, 1 mm for sink: near zero a relative figure means nothing)\n");
     if (members > 1)
-        std::printf("ensemble: %d runs a mode (members %d to %d), member k starting k um further down; full and "
-                    "active are the members' means, sd their spread, se the standard error of the difference\n",
-                    members, first_member, first_member + members - 1);
+        std::printf("ensemble: %d runs a mode (members %d to %d), member k starting k um further down; %s and "
+                    "%s are the members' means, sd their spread, se the standard error of the difference\n",
+                    members, first_member, first_member + members - 1, mode_name[0], mode_name[1]);
     Verdicts verdicts;
     int ran = 0;
     double wall_full = 0, wall_active = 0;
@@ -352,12 +382,16 @@ int main(int argc, char** argv) {
         const double start_m = study.run.start_from_uphill_m;
         for (int mode = 0; mode < 2; ++mode)
             for (int k = 0; k < (mode == 0 && active_only ? 0 : members); ++k) {
-                study.run.active_region = mode == 1;
+                if (compare_precision)
+                    study.run.mixed_precision = mode == 1;
+                else
+                    study.run.active_region = mode == 1;
                 study.run.start_from_uphill_m = start_m + 1e-6 * (first_member + k);
                 RunRecord r = snowdem::solver::run_board(study, board, bed, 0, awake[mode].observer());
                 // progress on stderr: a board's ten full members take most of an hour on 2 cores
                 std::fprintf(stderr, "%s, %s, member %d (%d of %d): %.1f s\n", board.name.c_str(),
-                             mode ? "active region" : "full stepping", first_member + k, k + 1, members,
+                             compare_precision ? mode_name[mode] : mode ? "active region" : "full stepping",
+                             first_member + k, k + 1, members,
                              r.summary.wall_s);
                 const std::vector<double> m = metrics_of(r);
                 for (int q = 0; q < kMetricCount; ++q) values[mode][q].push_back(m[q]);
@@ -369,26 +403,30 @@ int main(int argc, char** argv) {
         study.run.start_from_uphill_m = start_m;
         wall_full += wall[0];
         wall_active += wall[1];
-        std::printf("\n%s: wall full %.1f s, active region %.1f s (%.2fx); mobile particles moving: %.0f %% (full), "
-                    "%.0f %% (active)\n",
-                    board.name.c_str(), wall[0], wall[1], wall[0] / wall[1], 100 * awake[0].mean(),
-                    100 * awake[1].mean());
-        std::printf("  %-26s %12s %12s %11s %9s  %-7s", "metric", "full", "active", "diff", "rel", "");
+        std::printf("\n%s: wall %s %.1f s, %s %.1f s (%.2fx); mobile particles moving: %.0f %% (%s), "
+                    "%.0f %% (%s)\n",
+                    board.name.c_str(), mode_name[0], wall[0], mode_name[1], wall[1], wall[0] / wall[1],
+                    100 * awake[0].mean(), mode_name[0], 100 * awake[1].mean(), mode_name[1]);
+        std::printf("  %-26s %12s %12s %11s %9s  %-7s", "metric", mode_name[0], mode_name[1], "diff", "rel", "");
         if (members > 1)
-            std::printf(" %10s %10s %10s %8s  %s", "sd full", "sd active", "se diff", "(of full)", "at 2 se");
+            std::printf(" %10s %10s %10s %8s  %s", (std::string("sd ") + mode_name[0]).c_str(),
+                        (std::string("sd ") + mode_name[1]).c_str(), "se diff",
+                        (std::string("(of ") + mode_name[0] + ")").c_str(), "at 2 se");
         std::printf("\n");
         for (int q = 0; q < kMetricCount; ++q) print_row(kMetrics[q], values[0][q], values[1][q], verdicts);
         if (members > 1)
             for (int q = 0; q < kMetricCount; ++q) {
                 std::printf("  (members) %-24s", kMetrics[q].name);
                 for (int mode = 0; mode < 2; ++mode) {
-                    std::printf(mode ? " | active" : " full");
+                    std::printf(mode ? " | %s" : " %s", mode_name[mode]);
                     for (double v : values[mode][q]) std::printf(" %.5g", v);
                 }
                 std::printf("\n");
             }
-        std::printf("  left slope: full %s, active %s\n", left[0] ? "yes" : "no", left[1] ? "yes" : "no");
-        std::printf("  (not judged) largest |Y_active(t) - Y_full(t)| over the run: %.5f m", max_path_gap(runs[0], runs[1]));
+        std::printf("  left slope: %s %s, %s %s\n", mode_name[0], left[0] ? "yes" : "no", mode_name[1],
+                    left[1] ? "yes" : "no");
+        std::printf("  (not judged) largest |Y_%s(t) - Y_%s(t)| over the run: %.5f m", mode_name[1], mode_name[0],
+                    max_path_gap(runs[0], runs[1]));
         if (members > 1) std::printf(" (member %d of each)", first_member);
         std::printf("\n");
         verdicts.all_ok = verdicts.all_ok && left[0] == left[1];
@@ -403,8 +441,8 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "no board of the study is named in --boards\n");
         return 2;
     }
-    std::printf("\nall boards: wall full %.1f s, active region %.1f s (%.2fx)\n", wall_full, wall_active,
-                wall_full / wall_active);
+    std::printf("\nall boards: wall %s %.1f s, %s %.1f s (%.2fx)\n", mode_name[0], wall_full, mode_name[1],
+                wall_active, wall_full / wall_active);
     std::printf("%s\n", verdicts.all_ok ? "ALL WITHIN TOLERANCE" : "SOME METRICS OUTSIDE TOLERANCE");
     if (members > 1)
         std::printf("at 2 se: %s (%d metrics unresolved)\n",

@@ -70,6 +70,7 @@ inline std::vector<std::string> differences(const solver::Study& a, const solver
     cmp(a.run.active_region_wake_speed_m_s == b.run.active_region_wake_speed_m_s, "run.active_region_wake_speed_m_s");
     cmp(a.run.active_region_start_margin_m == b.run.active_region_start_margin_m, "run.active_region_start_margin_m");
     cmp(a.run.active_region_start_s == b.run.active_region_start_s, "run.active_region_start_s");
+    cmp(a.run.mixed_precision == b.run.mixed_precision, "run.mixed_precision");
     cmp(a.run.torques.size() == b.run.torques.size(), "run.torques.size");
     for (std::size_t k = 0; k < std::min(a.run.torques.size(), b.run.torques.size()); ++k) {
         const auto &x = a.run.torques[k], &y = b.run.torques[k];

@@ -2,7 +2,8 @@
 // the scalar filter it replaces: the same forces, torques and springs bit for
 // bit, with lost particles among the last three of the arrays (where its
 // loads are masked), sleepers, rolling friction and rows whose pairs end
-// part-way through a block of eight.
+// part-way through a block of eight; with the double law's batch and with
+// the mixed law's (DemConfig::pair_precision).
 #include "solver/active_region.h"
 #include "solver/pair_filter_vector.h"
 #include "solver/pair_forces.h"
@@ -70,6 +71,10 @@ void expect_same_as_scalar(const solver::DemConfig& cfg, int layers, bool sleepe
     EXPECT_EQ(a.particles.torque_Nm, b.particles.torque_Nm);
 }
 
+constexpr solver::PairPrecision kPrecisions[] = {solver::PairPrecision::kDouble, solver::PairPrecision::kMixed};
+
+const char* name_of(solver::PairPrecision p) { return p == solver::PairPrecision::kDouble ? "double" : "mixed"; }
+
 class PairFilterVector : public ::testing::Test {
 protected:
     void SetUp() override {
@@ -78,26 +83,33 @@ protected:
 };
 
 TEST_F(PairFilterVector, EqualsTheScalarFilterForEveryTailLength) {
-    const solver::DemConfig cfg = test::config(test::snow());
-    std::set<std::size_t> tails;  // listed pairs % 8 of the scenes (one batch each: at most kBatch pairs)
-    for (int layers = 2; layers <= 16; ++layers) {
-        const solver::DemState s = column(cfg, test::snow(), layers, 5 + static_cast<unsigned>(layers));
-        if (s.neighbors.pairs() > solver::kBatch) break;
-        tails.insert(s.neighbors.pairs() % 8);
-        for (std::size_t lost : {0, 1, 2, 3}) {
-            SCOPED_TRACE(testing::Message() << layers << " layers, particle n-1-" << lost << " lost");
-            expect_same_as_scalar(cfg, layers, false, lost);
+    for (const solver::PairPrecision precision : kPrecisions) {
+        solver::DemConfig cfg = test::config(test::snow());
+        cfg.pair_precision = precision;
+        std::set<std::size_t> tails;  // listed pairs % 8 of the scenes (one batch each: at most kBatch pairs)
+        for (int layers = 2; layers <= 16; ++layers) {
+            const solver::DemState s = column(cfg, test::snow(), layers, 5 + static_cast<unsigned>(layers));
+            if (s.neighbors.pairs() > solver::kBatch) break;
+            tails.insert(s.neighbors.pairs() % 8);
+            for (std::size_t lost : {0, 1, 2, 3}) {
+                SCOPED_TRACE(testing::Message() << name_of(precision) << " law, " << layers << " layers, particle n-1-"
+                                                << lost << " lost");
+                expect_same_as_scalar(cfg, layers, false, lost);
+            }
         }
+        EXPECT_EQ(tails.size(), 8u) << "the scenes do not end their last block of eight at every lane";
     }
-    EXPECT_EQ(tails.size(), 8u) << "the scenes do not end their last block of eight at every lane";
 }
 
 TEST_F(PairFilterVector, EqualsTheScalarFilterWithSleepersAndRollingFriction) {
-    solver::DemConfig cfg = test::config(test::snow());
-    cfg.particle.rolling_friction = 0.05;
-    for (int layers = 2; layers <= 9; ++layers) {
-        SCOPED_TRACE(testing::Message() << layers << " layers");
-        expect_same_as_scalar(cfg, layers, true, static_cast<std::size_t>(layers % 3));
+    for (const solver::PairPrecision precision : kPrecisions) {
+        solver::DemConfig cfg = test::config(test::snow());
+        cfg.pair_precision = precision;
+        cfg.particle.rolling_friction = 0.05;
+        for (int layers = 2; layers <= 9; ++layers) {
+            SCOPED_TRACE(testing::Message() << name_of(precision) << " law, " << layers << " layers");
+            expect_same_as_scalar(cfg, layers, true, static_cast<std::size_t>(layers % 3));
+        }
     }
 }
 
@@ -106,7 +118,8 @@ TEST_F(PairFilterVector, EqualsTheScalarFilterWithSleepersAndRollingFriction) {
 // the vector filter, which reads the pairs' flags only then, leaves the
 // lost particle's pairs out as the scalar filter does.
 TEST_F(PairFilterVector, DemStepsFindsParticlesFlaggedLostBetweenCalls) {
-    const solver::DemConfig cfg = test::config(test::snow());
+    solver::DemConfig cfg = test::config(test::snow());
+    cfg.pair_precision = solver::PairPrecision::kDouble;  // (the mixed law's batch: EqualsTheScalarFilter...)
     solver::DemState a = column(cfg, test::snow(), 6, 11);
     EXPECT_FALSE(a.lost_may_be_listed) << "a list just built holds no lost particle";
     const std::size_t q = a.particles.size() - 2;  // a mobile sphere of the top layer

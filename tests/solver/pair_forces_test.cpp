@@ -1,6 +1,8 @@
-// The batched pair loop against the pair-by-pair reference: same forces,
-// torques and springs bit for bit, with sliding, sticking, fixed, lost and
-// sleeping particles, with and without rolling friction.
+// The batched pair loop against the pair-by-pair reference: with the double
+// law the same forces, torques and springs bit for bit, with sliding,
+// sticking, fixed, lost and sleeping particles, with and without rolling
+// friction; with the mixed law (DemConfig::pair_precision) the same to a few
+// float roundings, the overlaps of spheres that barely touch included.
 #include "solver/active_region.h"
 #include "solver/pair_forces.h"
 #include "test_scenes.h"
@@ -35,6 +37,7 @@ solver::DemState random_packing(const solver::DemConfig& cfg, const solver::Snow
 }
 
 void expect_same_forces(solver::DemConfig cfg, bool sleepers) {
+    cfg.pair_precision = solver::PairPrecision::kDouble;
     const solver::SnowParams snow = test::snow();
     solver::DemState a = random_packing(cfg, snow);
     a.particles.flag[37] = solver::kLost;  // lost between rebuilds
@@ -79,6 +82,79 @@ TEST(PairForces, BatchedEqualsReferenceWithRollingFrictionAndSleepers) {
     solver::DemConfig cfg = test::config(test::snow());
     cfg.particle.rolling_friction = 0.05;
     expect_same_forces(cfg, true);
+}
+
+// The largest |a_k - b_k| over the largest |b_k|.
+template <class A, class B>
+double largest_relative_difference(const A& a, const B& b) {
+    double diff = 0, size = 0;
+    for (std::size_t k = 0; k < b.size(); ++k) {
+        diff = std::max(diff, std::abs(static_cast<double>(a[k]) - static_cast<double>(b[k])));
+        size = std::max(size, std::abs(static_cast<double>(b[k])));
+    }
+    return size > 0 ? diff / size : INFINITY;
+}
+
+// One pass over all rows, mixed law or the double reference.
+void one_pass(const solver::DemConfig& cfg, solver::DemState& s, bool mixed) {
+    std::fill(s.particles.force_N.begin(), s.particles.force_N.end(), 0.0);
+    std::fill(s.particles.torque_Nm.begin(), s.particles.torque_Nm.end(), 0.0);
+    std::vector<solver::BoundaryForce> out;
+    const auto n = static_cast<std::uint32_t>(s.particles.size());
+    solver::DemConfig c = cfg;
+    c.pair_precision = solver::PairPrecision::kMixed;
+    if (mixed)
+        solver::pair_forces(c, s, 0, n, s.particles.force_N.data(), s.particles.torque_Nm.data(), out);
+    else
+        solver::pair_forces_reference(cfg, s, 0, n, s.particles.force_N.data(), s.particles.torque_Nm.data(), out);
+}
+
+// The mixed law's float roundings are ~6e-8 of each quantity; a few of them
+// add up in a particle's sums, so 1e-5 of the largest value is far from
+// them and far below any error of the law itself (a wrong term, a missing
+// select: differences of order one).
+TEST(PairForces, MixedLawAgreesWithTheDoubleLawToFloatRounding) {
+    for (const double mu_r : {0.0, 0.05}) {
+        SCOPED_TRACE(testing::Message() << "rolling friction " << mu_r);
+        solver::DemConfig cfg = test::config(test::snow());
+        cfg.particle.rolling_friction = mu_r;
+        solver::DemState a = random_packing(cfg, test::snow());
+        solver::DemState b = a;
+        one_pass(cfg, a, true);
+        one_pass(cfg, b, false);
+        EXPECT_LT(largest_relative_difference(a.particles.force_N, b.particles.force_N), 1e-5);
+        EXPECT_LT(largest_relative_difference(a.particles.torque_Nm, b.particles.torque_Nm), 1e-5);
+        EXPECT_LT(largest_relative_difference(a.neighbors.spring_m, b.neighbors.spring_m), 1e-5);
+        EXPECT_NE(a.particles.force_N, b.particles.force_N) << "the mixed law ran in double";
+        // the same pairs touch: a spring is cleared in both or in neither
+        for (std::size_t k = 0; k < a.neighbors.spring_m.size(); ++k)
+            ASSERT_EQ(a.neighbors.spring_m[k] == 0, b.neighbors.spring_m[k] == 0) << "spring float " << k;
+    }
+}
+
+// Two spheres 3 m from the origin overlapping by 1 um, about a settled bed's
+// overlap under its own weight (0.4 um a layer at k_n = 1e5 N/m): r_i + r_j -
+// |d| in float would lose ten of its 24 bits (its error ~1e-9 m, 1e-3 of the
+// overlap); the mixed law's (r_i + r_j)^2 - |d|^2 from doubles keeps it.
+TEST(PairForces, MixedLawKeepsTheOverlapOfBarelyTouchingSpheres) {
+    const solver::SnowParams snow = test::snow();
+    const solver::DemConfig cfg = test::config(snow);
+    const double r = 0.5 * snow.particle_diameter_m;
+    for (const double overlap_m : {1e-6, 3.7e-7, 2.3e-6}) {
+        SCOPED_TRACE(testing::Message() << "overlap " << overlap_m << " m");
+        solver::DemState s;
+        const Eigen::Vector3d x(3.1, 0.7, 0.2), u = Eigen::Vector3d(0.6, -0.3, 0.74).normalized();
+        test::add_sphere(s.particles, snow, x, Eigen::Vector3d::Zero(), r, solver::kMobile);
+        test::add_sphere(s.particles, snow, x + (2 * r - overlap_m) * u, Eigen::Vector3d::Zero(), r, solver::kMobile);
+        solver::dem_initialize(cfg, s);
+        solver::DemState b = s;
+        one_pass(cfg, s, true);
+        one_pass(cfg, b, false);
+        const Eigen::Vector3d f_mixed(s.particles.force_N.data()), f_double(b.particles.force_N.data());
+        // the double law itself: k_n times the overlap as the positions hold it
+        EXPECT_NEAR(f_double.norm(), cfg.particle.normal_stiffness_N_m * overlap_m, 1e-6 * f_double.norm());
+        EXPECT_LT((f_mixed - f_double).norm(), 1e-5 * f_double.norm());
+    }
 }
 
 }  // namespace
