@@ -179,9 +179,10 @@ std::uint32_t gather_pairs(DemState& s, std::uint32_t r0, std::uint32_t r1, Pair
 // In double every result is the reference's bit for bit (IEEE +, *, /, sqrt).
 // In float (the mixed law) the same operations run on the batch's float
 // inputs, twice the lanes a vector, but for the overlap: r_i + r_j - |d| in
-// float would lose log2(r / delta) of its 24 bits (about ten at this bed's
-// overlaps), so it is (r_i + r_j)^2 - |d|^2, taken in double by the filter,
-// over r_i + r_j + |d|: the same quantity to a few float roundings of itself.
+// float would lose log2((r_i + r_j) / delta) of its 24 bits (about twelve at
+// a bed's 1 um overlaps), so it is (r_i + r_j)^2 - |d|^2, taken in double by
+// the filter, over r_i + r_j + |d|: the same quantity to a few float
+// roundings of itself.
 template <bool kRolling, typename Real>
 [[gnu::always_inline]] inline void batch_law(const DemConfig& cfg, std::uint32_t m, PairBatch<Real>& b) {
     const ContactParams& law = cfg.particle;

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Pools the member values that active_region_validation prints ("(members)"
 lines) over several of its outputs, and prints each metric's pooled means, the
-relative difference (active - full) / |full| and its standard error.
+relative difference (active - full) / |full| and its standard error (with
+--compare precision outputs: mixed - double, the same columns).
 
 usage: pool_members.py FULL_OUTPUT... -- ACTIVE_OUTPUT...
   the full members are taken from the files before "--", the active ones from
@@ -20,7 +21,8 @@ def members(path):
     for line in open(path):
         if "(members)" not in line:
             continue
-        m = re.match(r"\s*\(members\)\s+(.*?)\s{2,}full(.*)\| active (.*)", line)
+        # "full ... | active ..." (the active region), "double ... | mixed ..." (--compare precision)
+        m = re.match(r"\s*\(members\)\s+(.*?)\s{2,}(?:full|double)(.*)\| (?:active|mixed) (.*)", line)
         out[m.group(1).strip()] = ([float(x) for x in m.group(2).split()], [float(x) for x in m.group(3).split()])
     return out
 
