@@ -23,7 +23,8 @@
 //                  with a full run's bins at hand). Each member's wall time
 //                  goes to stderr as it ends.
 //   --active-only  skips full stepping (to try a setting against full figures
-//                  at hand: the table's full column is then empty)
+//                  at hand: the table's full column is then empty); with
+//                  --compare precision it skips the double law the same way
 //   --margin M     run.active_region_margin_m for the active runs (m)
 //   --wake-speed V run.active_region_wake_speed_m_s for the active runs (m/s)
 //   --start-margin M S  run.active_region_start_margin_m = M (m) for the first
@@ -310,10 +311,6 @@ int main(int argc, char** argv) {
             start_s = std::stod(argv[++k]);
         }
         else positional.emplace_back(argv[k]);
-    }
-    if (compare_precision && active_only) {
-        std::fprintf(stderr, "--active-only runs one mode: it cannot go with --compare precision\n");
-        return 2;
     }
     if (judge_resolved && (members < 2 || active_only)) {
         std::fprintf(stderr, "--judge-resolved needs --ensemble K with K >= 2 of both modes (no --active-only): "
