@@ -20,6 +20,14 @@ constexpr std::uint32_t kLawLanes = 16;
 /// float for the mixed law, whose inputs are differences taken in double
 /// (x_i - x_j, v_i - v_j, (r_i + r_j)^2 - |x_i - x_j|^2) rounded once to float.
 template <typename Real>
+struct PairBatch;
+
+/// Whether a batch of Real is the mixed law's (float), whose filter also
+/// fills gap2.
+template <typename Real>
+constexpr bool kMixedLaw = sizeof(Real) < sizeof(double);
+
+template <typename Real>
 struct PairBatch {
     static constexpr std::uint32_t kSize = kBatch + kBatchSlack;
     std::uint32_t row_of[kSize + 1];  ///< (listed pairs) the row of each listed pair; first a count of row starts

@@ -102,7 +102,7 @@ SNOWDEM_AVX512_INLINE void store_kept(std::uint32_t* dst, __mmask8 keep, __m256i
 }
 
 // Component c of eight pairs' springs, from their 24 interleaved floats
-// (a: floats 0..15, b: 16..23), as doubles.
+// (a: floats 0..15, b: 16..23).
 SNOWDEM_AVX512_INLINE __m256 spring_component(__m512 a, __m512 b, int c) {
     const __m512i idx = _mm512_add_epi32(_mm512_setr_epi32(0, 3, 6, 9, 12, 15, 18, 21, 0, 0, 0, 0, 0, 0, 0, 0),
                                          _mm512_set1_epi32(c));
@@ -229,7 +229,7 @@ SNOWDEM_AVX512 std::uint32_t keep_touching(DemState& s, std::uint32_t r0, std::u
         store_kept(b.k + m, keep, _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(base + e)), lane));
         store_kept(b.dx0 + m, keep, dx0), store_kept(b.dx1 + m, keep, dx1), store_kept(b.dx2 + m, keep, dx2);
         store_kept(b.dist2 + m, keep, dist2), store_kept(b.rsum + m, keep, rsum);
-        if constexpr (sizeof(Real) < sizeof(double)) store_kept(b.gap2 + m, keep, _mm512_sub_pd(rsum2, dist2));
+        if constexpr (kMixedLaw<Real>) store_kept(b.gap2 + m, keep, _mm512_sub_pd(rsum2, dist2));
         store_kept(b.ri + m, keep, ri), store_kept(b.rj + m, keep, rj);
         store_kept(b.s0 + m, keep, s0), store_kept(b.s1 + m, keep, s1), store_kept(b.s2 + m, keep, s2);
         m += static_cast<std::uint32_t>(__builtin_popcount(keep));

@@ -9,9 +9,6 @@ namespace snowdem::solver {
 
 namespace {
 
-template <typename Real>
-constexpr bool kMixed = sizeof(Real) < sizeof(double);  ///< the mixed law's batch (float)
-
 // A force on a particle of a later block: left for that block.
 [[gnu::noinline]] void leave_for_owner(std::vector<BoundaryForce>& out, std::uint32_t j, double f0, double f1,
                                        double f2, double t0, double t1, double t2) {
@@ -136,7 +133,7 @@ std::uint32_t gather_pairs(DemState& s, std::uint32_t r0, std::uint32_t r1, Pair
         b.k[m] = base + static_cast<std::uint32_t>(e);
         b.dx0[m] = static_cast<Real>(dx0), b.dx1[m] = static_cast<Real>(dx1), b.dx2[m] = static_cast<Real>(dx2);
         b.dist2[m] = static_cast<Real>(dist2), b.rsum[m] = static_cast<Real>(rsum);
-        if constexpr (kMixed<Real>) b.gap2[m] = static_cast<Real>(rsum * rsum - dist2);
+        if constexpr (kMixedLaw<Real>) b.gap2[m] = static_cast<Real>(rsum * rsum - dist2);
         b.ri[m] = static_cast<Real>(ri), b.rj[m] = static_cast<Real>(rj);
         const float s0 = spring[3 * e], s1 = spring[3 * e + 1], s2 = spring[3 * e + 2];
         b.s0[m] = s0, b.s1[m] = s1, b.s2[m] = s2;
@@ -202,7 +199,7 @@ template <bool kRolling, typename Real>
         const Real rsum = b.rsum[e];
         const Real dist = std::sqrt(b.dist2[e]);
         const Real inv_dist = one / dist;
-        const Real overlap = kMixed<Real> ? b.gap2[e] / (rsum + dist) : rsum - dist;
+        const Real overlap = kMixedLaw<Real> ? b.gap2[e] / (rsum + dist) : rsum - dist;
         const Real n0 = b.dx0[e] * inv_dist, n1 = b.dx1[e] * inv_dist, n2 = b.dx2[e] * inv_dist;
         // contact-point velocities: v_i + w_i x (-r_i n) minus v_j + w_j x (r_j n)
         const Real q0 = b.q0[e], q1 = b.q1[e], q2 = b.q2[e];
