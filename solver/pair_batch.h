@@ -16,17 +16,14 @@ constexpr std::uint32_t kBatchSlack = 16;
 /// mixed law's samples: a batch holds ~75 touching pairs).
 constexpr std::uint32_t kLawLanes = 16;
 
-/// Real: the law's working precision (DemConfig::pair_precision): double, or
-/// float for the mixed law, whose inputs are differences taken in double
-/// (x_i - x_j, v_i - v_j, (r_i + r_j)^2 - |x_i - x_j|^2) rounded once to float.
-template <typename Real>
-struct PairBatch;
-
 /// Whether a batch of Real is the mixed law's (float), whose filter also
 /// fills gap2.
 template <typename Real>
 constexpr bool kMixedLaw = sizeof(Real) < sizeof(double);
 
+/// Real: the law's working precision (DemConfig::pair_precision): double, or
+/// float for the mixed law, whose inputs are differences taken in double
+/// (x_i - x_j, v_i - v_j, (r_i + r_j)^2 - |x_i - x_j|^2) rounded once to float.
 template <typename Real>
 struct PairBatch {
     static constexpr std::uint32_t kSize = kBatch + kBatchSlack;
