@@ -41,17 +41,32 @@ struct PairBatch {
     alignas(64) Real ti0[kSize], ti1[kSize], ti2[kSize], tj0[kSize], tj1[kSize], tj2[kSize];  ///< torques (N m)
 };
 
+/// Lanes [m, m + kLawLanes) of one array set to `value`: a count known at
+/// compile time, so a few vector stores (an unaligned start), where a loop
+/// over the lanes setting every array (the first version) was 336 scalar
+/// stores a batch, 5 % of the bench's samples.
+template <typename Real>
+[[gnu::always_inline]] inline void pad_lanes(Real* __restrict a, std::uint32_t m, Real value) {
+    Real* __restrict p = a + m;
+    for (std::uint32_t l = 0; l < kLawLanes; ++l) p[l] = value;
+}
+
 /// The law's inputs of lanes [m, m + kLawLanes): a harmless pair (unit
 /// distance and radii sum, no overlap, no motion, no spring), whose results
-/// nobody reads, so the law's blocks may run past m.
-template <typename Real>
-inline void pad_law_inputs(PairBatch<Real>& b, std::uint32_t m) {
-    for (std::uint32_t e = m; e < m + kLawLanes; ++e) {
-        b.dist2[e] = b.rsum[e] = b.inv_m_sum[e] = 1;
-        b.dx0[e] = b.dx1[e] = b.dx2[e] = b.gap2[e] = b.ri[e] = b.rj[e] = 0;
-        b.dv0[e] = b.dv1[e] = b.dv2[e] = b.q0[e] = b.q1[e] = b.q2[e] = b.dw0[e] = b.dw1[e] = b.dw2[e] = 0;
-        b.s0[e] = b.s1[e] = b.s2[e] = 0;
-    }
+/// nobody reads, so the law's blocks may run past m. Only the arrays the law
+/// reads (gap2 in float, the spin differences with rolling friction). Called
+/// by the law itself, so that each CPU's clone of it pads with its own vectors.
+template <bool kRolling, typename Real>
+[[gnu::always_inline]] inline void pad_law_inputs(PairBatch<Real>& b, std::uint32_t m) {
+    const Real one = 1, zero = 0;
+    pad_lanes(b.dist2, m, one), pad_lanes(b.rsum, m, one), pad_lanes(b.inv_m_sum, m, one);
+    pad_lanes(b.dx0, m, zero), pad_lanes(b.dx1, m, zero), pad_lanes(b.dx2, m, zero);
+    pad_lanes(b.ri, m, zero), pad_lanes(b.rj, m, zero);
+    pad_lanes(b.dv0, m, zero), pad_lanes(b.dv1, m, zero), pad_lanes(b.dv2, m, zero);
+    pad_lanes(b.q0, m, zero), pad_lanes(b.q1, m, zero), pad_lanes(b.q2, m, zero);
+    pad_lanes(b.s0, m, zero), pad_lanes(b.s1, m, zero), pad_lanes(b.s2, m, zero);
+    if constexpr (kMixedLaw<Real>) pad_lanes(b.gap2, m, zero);
+    if constexpr (kRolling) pad_lanes(b.dw0, m, zero), pad_lanes(b.dw1, m, zero), pad_lanes(b.dw2, m, zero);
 }
 
 /// row_of (PairBatch::row_of) for the listed pairs of rows [r0, r1) of a half list with row

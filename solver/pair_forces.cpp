@@ -191,8 +191,9 @@ template <bool kRolling, typename Real>
     const Real ct = static_cast<Real>(law.tangential_damping_per_sqrt_kg);
     const Real mu_r = static_cast<Real>(law.rolling_friction);
     const Real one = 1, zero = 0;
-    // whole blocks of kLawLanes (the lanes past m padded: pad_law_inputs()): a
-    // count GCC knows to be a multiple of the vector's lanes needs no remainder loop
+    // whole blocks of kLawLanes, the lanes past m padded: a count GCC knows
+    // to be a multiple of the vector's lanes needs no remainder loop
+    pad_law_inputs<kRolling>(b, m);
     const std::uint32_t lanes = (m + kLawLanes - 1) & ~(kLawLanes - 1);
 #pragma omp simd
     for (std::uint32_t e = 0; e < lanes; ++e) {
@@ -340,7 +341,6 @@ void batched_rows(const DemConfig& cfg, DemState& s, std::uint32_t begin, std::u
         }
         const std::uint32_t m = vector ? filter_pairs_vector(s, r0, r1, b, sleepers, rolling)
                                        : gather_pairs(s, r0, r1, b, sleepers, rolling);
-        pad_law_inputs(b, m);
         if (rolling)
             batch_law_rolling(cfg, m, b);
         else
