@@ -5,12 +5,14 @@
 // --judge-resolved, when no difference is resolved outside it). With
 // --compare precision it validates the mixed-precision pair law the same way:
 // the double law in place of full stepping, the mixed law in place of the
-// active region, both with the study's own active region setting.
+// active region, both with the study's own active region setting. With
+// --compare nudge it measures what the comparisons can tell: two modes that
+// run the same physics, each member's start as it is and 1 nm further down.
 //
 // usage: active_region_validation STUDY.json [BED_CACHE_DIR] [DURATION_S]
 //                                 [--boards NAME,NAME,...] [--csv DIR]
 //                                 [--ensemble K] [--first-member F] [--active-only] [--margin M] [--wake-speed V]
-//                                 [--start-margin M S] [--compare active|precision]
+//                                 [--start-margin M S] [--compare active|precision|nudge]
 //   BED_CACHE_DIR  settled beds (default ./bed-cache); built there the first time
 //   DURATION_S     overrides run.duration_s
 //   --boards       only these boards of the study
@@ -46,6 +48,17 @@
 //                  with the study's run.active_region; --margin, --wake-speed
 //                  and --start-margin then set both modes' active region.
 //                  Default: active (run.active_region false, then true).
+//   --compare nudge  the null comparison: both modes the study as it is
+//                  (its own active region setting and law), the second
+//                  ("nudged") with each member's start a further 1 nm down
+//                  the slope, a perturbation far below anything physical (a
+//                  float's rounding of a position 1 m out is 60 nm) at the
+//                  same starts as the first ("plain"). What its table shows
+//                  is the chaos alone: a difference the other comparisons
+//                  put outside 2 % means something only where this one,
+//                  with as many members, does not. With --active-only it
+//                  skips the plain runs (an active-region run's active
+//                  members, or a precision run's double ones, are they).
 //   --judge-resolved  with --ensemble: exit 1 only where a difference is
 //                  outside tolerance by more than 2 se (the members resolve
 //                  it), not where its 2-se interval straddles the tolerance.
@@ -80,6 +93,7 @@ namespace {
 using snowdem::solver::RunRecord;
 
 constexpr double kDeg = 180.0 / 3.14159265358979323846;
+constexpr double kNudge_m = 1e-9;  ///< --compare nudge: the second mode's extra start offset (m)
 
 // Lateral displacement Y(t) - Y(0) at the sample nearest t (m).
 double lateral_at(const RunRecord& r, double t_s) {
@@ -287,6 +301,7 @@ int main(int argc, char** argv) {
     int members = 1, first_member = 0;
     bool active_only = false;  // a trial setting against full-stepping figures already at hand
     bool compare_precision = false;  // the modes: the double law, the mixed law (not full, active)
+    bool compare_nudge = false;      // the modes: the study as it is, and each start 1 nm further down
     bool judge_resolved = false;  // exit by the 2-se verdicts: fail only on a difference the members resolve
     double margin_m = NAN, wake_m_s = NAN, start_margin_m = NAN, start_s = 0;
     for (int k = 1; k < argc; ++k) {
@@ -298,11 +313,12 @@ int main(int argc, char** argv) {
         else if (!std::strcmp(argv[k], "--judge-resolved")) judge_resolved = true;
         else if (!std::strcmp(argv[k], "--compare") && k + 1 < argc) {
             const std::string what = argv[++k];
-            if (what != "active" && what != "precision") {
-                std::fprintf(stderr, "--compare takes active or precision, not '%s'\n", what.c_str());
+            if (what != "active" && what != "precision" && what != "nudge") {
+                std::fprintf(stderr, "--compare takes active, precision or nudge, not '%s'\n", what.c_str());
                 return 2;
             }
             compare_precision = what == "precision";
+            compare_nudge = what == "nudge";
         }
         else if (!std::strcmp(argv[k], "--margin") && k + 1 < argc) margin_m = std::stod(argv[++k]);
         else if (!std::strcmp(argv[k], "--wake-speed") && k + 1 < argc) wake_m_s = std::stod(argv[++k]);
@@ -321,7 +337,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr,
                      "usage: %s STUDY.json [BED_CACHE_DIR] [DURATION_S] [--boards NAME,...] [--csv DIR] "
                      "[--ensemble K] [--first-member F] [--active-only] [--margin M] [--wake-speed V] [--start-margin M S] "
-                     "[--judge-resolved] [--compare active|precision]\n",
+                     "[--judge-resolved] [--compare active|precision|nudge]\n",
                      argv[0]);
         return 2;
     }
@@ -346,18 +362,24 @@ int main(int argc, char** argv) {
     const snowdem::solver::SnowBed bed = cache.get(study.snow, study.bed, study.bed.seed);
     const char* mode_name[2] = {"full", "active"};
     if (compare_precision) mode_name[0] = "double", mode_name[1] = "mixed";
+    if (compare_nudge) mode_name[0] = "plain", mode_name[1] = "nudged";
     std::printf("%s validation: %s, bed %s (%zu particles), %.2f s, %d threads\n",
-                compare_precision ? "mixed precision" : "active region", positional[0].c_str(),
+                compare_precision ? "mixed precision" : compare_nudge ? "null (nudge)" : "active region",
+                positional[0].c_str(),
                 bed.key.c_str(), bed.particles.size(), study.run.duration_s, omp_get_max_threads());
     const auto& run = study.run;
     if (compare_precision)
         std::printf("modes: the pair law in double (double), in float on double differences (mixed); active region %s\n",
                     run.active_region ? "on in both" : "off in both");
+    if (compare_nudge)
+        std::printf("modes: the same physics, each member's start as it is (plain) and 1 nm further down (nudged); "
+                    "active region %s, pair law %s in both\n",
+                    run.active_region ? "on" : "off", run.mixed_precision ? "mixed" : "double");
     std::printf("active region: margin %.3f m (%.3f m while t < %.2f s), wake speed %.4f m/s\n",
                 run.active_region_margin_m, run.active_region_start_margin_m, run.active_region_start_s,
                 run.active_region_wake_speed_m_s);
     std::printf("pass: |difference| <= 2 %% of the %s value, or <= the absolute tolerance\n",
-                compare_precision ? "double law's" : "full-stepping");
+                compare_precision ? "double law's" : compare_nudge ? "plain runs'" : "full-stepping");
     std::printf("(0.002 m for Y, 2 N for F_Y, 0.1 deg for angles, 1 mm for sink: near zero a relative figure means nothing)\n");
     if (members > 1)
         std::printf("ensemble: %d runs a mode (members %d to %d), member k starting k um further down; %s and "
@@ -381,13 +403,16 @@ int main(int argc, char** argv) {
             for (int k = 0; k < (mode == 0 && active_only ? 0 : members); ++k) {
                 if (compare_precision)
                     study.run.mixed_precision = mode == 1;
-                else
+                else if (!compare_nudge)
                     study.run.active_region = mode == 1;
-                study.run.start_from_uphill_m = start_m + 1e-6 * (first_member + k);
+                study.run.start_from_uphill_m =
+                    start_m + 1e-6 * (first_member + k) + (compare_nudge && mode == 1 ? kNudge_m : 0.0);
                 RunRecord r = snowdem::solver::run_board(study, board, bed, 0, awake[mode].observer());
                 // progress on stderr: a board's ten full members take most of an hour on 2 cores
                 std::fprintf(stderr, "%s, %s, member %d (%d of %d): %.1f s\n", board.name.c_str(),
-                             compare_precision ? mode_name[mode] : mode ? "active region" : "full stepping",
+                             compare_precision || compare_nudge ? mode_name[mode]
+                             : mode                              ? "active region"
+                                                                 : "full stepping",
                              first_member + k, k + 1, members,
                              r.summary.wall_s);
                 const std::vector<double> m = metrics_of(r);
