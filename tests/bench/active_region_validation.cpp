@@ -25,7 +25,8 @@
 //                  with a full run's bins at hand). Each member's wall time
 //                  goes to stderr as it ends.
 //   --active-only  skips full stepping (to try a setting against full figures
-//                  at hand: the table's full column is then empty); with
+//                  at hand: the table's full column is then empty, nothing is
+//                  judged, and the exit is 0 once the runs are done); with
 //                  --compare precision it skips the double law the same way
 //   --margin M     run.active_region_margin_m for the active runs (m)
 //   --wake-speed V run.active_region_wake_speed_m_s for the active runs (m/s)
@@ -211,6 +212,10 @@ struct Verdicts {
 // it resolves at 2 se.
 void print_row(const MetricInfo& info, const std::vector<double>& full, const std::vector<double>& active,
                Verdicts& v) {
+    if (full.empty()) {  // --active-only: no first-mode members here to judge against
+        std::printf("  %-26s %12s %12.5f  (not judged)\n", info.name, "-", mean_of(active));
+        return;
+    }
     const double f = mean_of(full), a = mean_of(active);
     const double diff = a - f;
     const double rel = f != 0 ? diff / std::abs(f) : 0;
@@ -465,6 +470,12 @@ int main(int argc, char** argv) {
     }
     std::printf("\nall boards: wall %s %.1f s, %s %.1f s (%.2fx)\n", mode_name[0], wall_full, mode_name[1],
                 wall_active, wall_full / wall_active);
+    if (active_only) {  // the members are for pool_members.py, against first-mode members run before
+        std::printf("NOT JUDGED (--active-only: no %s members; pool the printed members with "
+                    "tests/bench/validation-runs/pool_members.py)\n",
+                    mode_name[0]);
+        return 0;
+    }
     std::printf("%s\n", verdicts.all_ok ? "ALL WITHIN TOLERANCE" : "SOME METRICS OUTSIDE TOLERANCE");
     if (members > 1)
         std::printf("at 2 se: %s (%d metrics unresolved)\n",
