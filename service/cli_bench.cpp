@@ -26,8 +26,8 @@ namespace {
 constexpr const char* kBenchUsage =
     "usage: snowdem bench [--particles N] [--steps S] [--threads T] [--skin M] [--bed-cache DIR] [--lammps-data FILE] [--unstreamed]\n"
     "                    [--pair-precision mixed|double]\n"
-    "  --pair-precision  the pairs' contact law all in double (the default) or in float on double\n"
-    "                 differences (mixed; DemConfig::pair_precision)\n"
+    "  --pair-precision  the pairs' contact law in float on double differences (mixed, the default,\n"
+    "                 as a study runs it: run.mixed_precision) or all in double (DemConfig::pair_precision)\n"
     "  --skin M       Verlet skin (m; default 0.1 x the particle diameter), written to the LAMMPS input too\n"
     "  --unstreamed   every step's predict and force pass apart (DemConfig::streamed_steps off; the same bits)\n";
 
@@ -72,7 +72,7 @@ int cmd_bench(const Args& argv) {
         threads = args->get_long("threads", omp_get_max_threads(), 1, 256);
         // a skin under 1 um would rebuild the list nearly every step; over a diameter lists far too many pairs
         skin_m = args->get_double("skin", 0.1 * snow.particle_diameter_m, 1e-6, snow.particle_diameter_m);
-        if (const std::string p = args->get("pair-precision", "double"); p != "mixed" && p != "double")
+        if (const std::string p = args->get("pair-precision", "mixed"); p != "mixed" && p != "double")
             throw UsageError("--pair-precision must be mixed or double, not '" + p + "'");
     } catch (const UsageError& e) {
         std::fprintf(stderr, "snowdem bench: %s\n%s", e.what(), kBenchUsage);
@@ -95,7 +95,7 @@ int cmd_bench(const Args& argv) {
     cfg.dt_s = solver::shortest_contact_time(snow) / 20;
     cfg.skin_m = skin_m;
     cfg.streamed_steps = !args->has("unstreamed");
-    const bool mixed = args->get("pair-precision", "double") == "mixed";
+    const bool mixed = args->get("pair-precision", "mixed") == "mixed";
     cfg.pair_precision = mixed ? solver::PairPrecision::kMixed : solver::PairPrecision::kDouble;
     const long mobile = static_cast<long>(bed.particles.count(solver::kMobile));
     const long total = static_cast<long>(bed.particles.size());

@@ -46,10 +46,12 @@ enum class PairPrecision {
     /// Positions, velocities, the contact test, the sums and the integration
     /// in double; each touching pair's law in float, on differences taken in
     /// double and rounded once (the springs are kept in float either way).
-    /// Twice the lanes a vector: the 100 k bench 1.14-1.16x on one thread and
-    /// 1.10-1.16x on two. Not the default: its agreement with kDouble on the
-    /// paper's study is not yet shown within 2 % (tests/bench/active_region_validation
-    /// --compare precision, README Performance).
+    /// Twice the lanes a vector: the 100 k bench 1.18x on one thread and on
+    /// two. The default since session 26: per pass within float rounding of
+    /// kDouble (PairForces.MixedLaw*), and on the paper's study no result
+    /// moves further than a 1 nm shift of the board's start moves it
+    /// (tests/bench/active_region_validation --compare precision and
+    /// --compare nudge; README, Validation, *Mixed precision*).
     kMixed,
 };
 
@@ -81,7 +83,7 @@ struct DemConfig {
     /// give the same bits as apart (solver/streamed_step.h):
     /// no board, nobody asleep, and no list rebuild possible this step.
     bool streamed_steps = true;
-    PairPrecision pair_precision = PairPrecision::kDouble;  ///< the particle pairs' law
+    PairPrecision pair_precision = PairPrecision::kMixed;  ///< the particle pairs' law (RunParams::mixed_precision)
     ActiveRegionParams active_region;     ///< sleeping of resting snow far from the board
 };
 

@@ -81,10 +81,12 @@ struct RunParams {
     double active_region_start_s = 0.4;   ///< how long the start margin holds (s); 0: none
     double active_region_wake_speed_m_s = 0.02; ///< with the active region: awake snow faster than this keeps itself and its neighbours awake (m/s)
     /// The particle pairs' contact law in float on differences taken in
-    /// double (DemConfig::pair_precision kMixed); false: all in double. Off
-    /// by default until its agreement with double is shown within 2 %
-    /// (tests/bench/active_region_validation --compare precision, README Performance).
-    bool mixed_precision = false;
+    /// double (DemConfig::pair_precision kMixed, the default since session
+    /// 26); false: all in double. Its results differ from the double law's
+    /// no more than a 1 nm shift of the board's start does (the bed is
+    /// chaotic: tests/bench/active_region_validation --compare precision and
+    /// --compare nudge; README, Validation, *Mixed precision*).
+    bool mixed_precision = true;
     std::vector<TorqueSegment> torques = {
         {0.0, std::numeric_limits<double>::infinity(), Eigen::Vector3d(-30.0, 0.0, 0.0)},
         {0.0, 0.4, Eigen::Vector3d(0.0, 0.0, 5.0)},

@@ -7,8 +7,9 @@
 # carries the noise of both codes' runs (±25 % each on the development VM).
 # SKIN=M (metres) sets the Verlet skin of both codes (default 0.1 x the
 # particle diameter, 2 mm): a performance setting, not physics.
-# PRECISION=mixed runs snowdem's pair law in float on double differences
-# (snowdem bench --pair-precision mixed; default double, LAMMPS's precision).
+# PRECISION=double|mixed: snowdem's pair law (snowdem bench --pair-precision;
+# default mixed, the law a study runs: in float on differences taken in
+# double; double is LAMMPS's precision throughout).
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
@@ -29,7 +30,7 @@ rate_snowdem() {  # threads
   # thread takes tens of microseconds to wake, twice a step): its threads
   # spin a while at a barrier, as LAMMPS's MPI ranks poll
   env -u OMP_WAIT_POLICY "$snowdem" bench --particles "$particles" --steps "$steps" --threads "$1" ${SKIN:+--skin "$SKIN"} --bed-cache "$cache" \
-    --pair-precision "${PRECISION:-double}" \
+    --pair-precision "${PRECISION:-mixed}" \
     --lammps-data "$work/bed.data" > "$work/snowdem-$1.txt"
   grep '^particle_steps_per_s=' "$work/snowdem-$1.txt" | cut -d= -f2
 }

@@ -107,7 +107,7 @@ TEST(ScenarioCodec, RoundTripKeepsEveryFieldChangedFromItsDefault) {
     s.run.active_region_wake_speed_m_s = 0.004;
     s.run.active_region_start_margin_m = 0.25;
     s.run.active_region_start_s = 0.3;
-    s.run.mixed_precision = true;
+    s.run.mixed_precision = false;  // (the default is true)
     s.run.torques = {{0.1, 0.7, {-20, 1, 2}}, {0.05, kInf, {0, 0, 3}}, {0.5, 0.6, {1, -1, 0}}};
     solver::BoardDesign b;
     b.name = "custom";
