@@ -244,10 +244,12 @@ void write_csv(const std::string& path, const RunRecord& full, const RunRecord& 
     out << "t_s,y_full_m,y_" + o + "_m,F_Y_full_N,F_Y_" + o + "_N,attack_full_deg,attack_" + o +
                "_deg,edge_full_deg,edge_" + o + "_deg,contacts_full,contacts_" + o + "\n";
     const std::size_t n = std::min(full.samples.size(), active.samples.size());
-    char line[320];
+    char line[400];
+    // every digit of a double (%.17g): how two runs part while they still
+    // agree to 1e-9 is what --compare precision and nudge measure with it
     for (std::size_t k = 0; k < n; ++k) {
         const auto &a = full.samples[k], &b = active.samples[k];
-        std::snprintf(line, sizeof line, "%.4f,%.6f,%.6f,%.3f,%.3f,%.4f,%.4f,%.4f,%.4f,%d,%d\n", a.t_s,
+        std::snprintf(line, sizeof line, "%.6f,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%d\n", a.t_s,
                       a.position_m.y() - full.samples.front().position_m.y(),
                       b.position_m.y() - active.samples.front().position_m.y(), a.snow_force_N.y(),
                       b.snow_force_N.y(), a.attack_angle_rad * kDeg, b.attack_angle_rad * kDeg,
