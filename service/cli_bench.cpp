@@ -61,6 +61,7 @@ int cmd_bench(const Args& argv) {
     std::unique_ptr<CliArgs> args;
     long particles = 0, steps = 0, threads = 0;
     double skin_m = 0;
+    std::string precision;          // the pair law: mixed (the default) or double
     const solver::SnowParams snow;  // the default snow
     try {
         args = std::make_unique<CliArgs>(argv, std::set<std::string>{"particles", "steps", "threads", "skin", "bed-cache", "lammps-data",
@@ -72,8 +73,9 @@ int cmd_bench(const Args& argv) {
         threads = args->get_long("threads", omp_get_max_threads(), 1, 256);
         // a skin under 1 um would rebuild the list nearly every step; over a diameter lists far too many pairs
         skin_m = args->get_double("skin", 0.1 * snow.particle_diameter_m, 1e-6, snow.particle_diameter_m);
-        if (const std::string p = args->get("pair-precision", "mixed"); p != "mixed" && p != "double")
-            throw UsageError("--pair-precision must be mixed or double, not '" + p + "'");
+        precision = args->get("pair-precision", "mixed");
+        if (precision != "mixed" && precision != "double")
+            throw UsageError("--pair-precision must be mixed or double, not '" + precision + "'");
     } catch (const UsageError& e) {
         std::fprintf(stderr, "snowdem bench: %s\n%s", e.what(), kBenchUsage);
         return 2;
@@ -95,8 +97,7 @@ int cmd_bench(const Args& argv) {
     cfg.dt_s = solver::shortest_contact_time(snow) / 20;
     cfg.skin_m = skin_m;
     cfg.streamed_steps = !args->has("unstreamed");
-    const bool mixed = args->get("pair-precision", "mixed") == "mixed";
-    cfg.pair_precision = mixed ? solver::PairPrecision::kMixed : solver::PairPrecision::kDouble;
+    cfg.pair_precision = precision == "mixed" ? solver::PairPrecision::kMixed : solver::PairPrecision::kDouble;
     const long mobile = static_cast<long>(bed.particles.count(solver::kMobile));
     const long total = static_cast<long>(bed.particles.size());
     if (args->has("lammps-data")) {
@@ -121,7 +122,7 @@ int cmd_bench(const Args& argv) {
     getrusage(RUSAGE_SELF, &usage);
     const double peak_bytes = usage.ru_maxrss * 1024.0;
     std::printf("bed: %ld mobile + %ld fixed particles (tiled %s), dt %.3g s, skin %.3g m, pair law %s\n", mobile,
-                total - mobile, bed.key.c_str(), cfg.dt_s, cfg.skin_m, mixed ? "mixed" : "double");
+                total - mobile, bed.key.c_str(), cfg.dt_s, cfg.skin_m, precision.c_str());
     std::printf("threads %ld, steps %ld, wall %.3f s, cpu %.3f s, neighbour rebuilds %ld, streamed steps %ld\n", threads,
                 steps, wall_s, cpu_s, s.neighbors.builds - builds0, s.streamed_steps - streamed0);
     // on a shared machine the wall clock includes time others took: the rate
