@@ -19,7 +19,7 @@ endif()
 # Coverage feedback from the code under test, not only from the fuzz drivers:
 # the codec and the service. Not the solver: no target steps it, and the
 # sanitizer stage runs the solver's tests in this same build tree.
-foreach(lib snowdem_schema snowdem_service)
+foreach(lib snowdem_schema snowdem_service_common snowdem_service_store snowdem_service_api)
   target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
 if(NOT TARGET PkgConfig::HTTPLIB)
@@ -39,7 +39,7 @@ target_link_libraries(fuzz_study_codec PRIVATE snowdem_schema)
 snowdem_fuzz_target(fuzz_run_request run_request_fuzz.cpp)
 target_link_libraries(fuzz_run_request PRIVATE snowdem_schema)
 snowdem_fuzz_target(fuzz_http_dispatch http_dispatch_fuzz.cpp)
-target_link_libraries(fuzz_http_dispatch PRIVATE snowdem_service)
+target_link_libraries(fuzz_http_dispatch PRIVATE snowdem_service_api)
 
 # The smoke as tests: each target for a bounded time on a copy of its seeds.
 set(SNOWDEM_FUZZ_SMOKE_S 45 CACHE STRING "Seconds each fuzz target runs as a ctest test (label fuzz)")

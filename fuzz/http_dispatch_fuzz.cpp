@@ -9,11 +9,11 @@
 // to 599 and never 500 (an unexpected exception); every 4xx/5xx is
 // application/problem+json whose JSON names the same status; a token decoded
 // from any text encodes back to a token that decodes to the same position.
-#include "service/http_server.h"
-#include "service/page_token.h"
-#include "service/routes.h"
-#include "service/service_context.h"
-#include "service/store.h"
+#include "service/api/http_server.h"
+#include "service/api/page_token.h"
+#include "service/api/routes.h"
+#include "service/api/service_context.h"
+#include "service/store/store.h"
 
 #include <nlohmann/json.hpp>
 

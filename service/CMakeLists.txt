@@ -1,28 +1,28 @@
-# HTTP API, SQLite store, job queue, workers, and the `snowdem` CLI.
-# cpp-httplib 0.11 is a compiled library without CMake config (DESIGN.md §11).
+# The `snowdem` binary and the batch service, one static library per part:
+#   common  clock and log lines                  (no other part)
+#   store   SQLite, migrations, rows of runs     (common)
+#   worker  job queue, leases, the solver runner (store)
+#   api     HTTP handlers, routes, problem+json  (store)
+#   app     `snowdem serve` as an object         (api, worker)
+#   export  files a CLI run writes               (solver, schema)
+#   cli     the subcommands                      (app, export)
+# Every part includes from the repository root: "service/store/store.h".
+find_package(Threads REQUIRED)
+# cpp-httplib 0.11 ships a compiled library with pkg-config data but no CMake config.
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
-add_library(snowdem_cli STATIC
-  cli_args.cpp
-  cli_run.cpp
-  cli_bench.cpp
-  lammps_export.cpp
-  progress_printer.cpp
-  run_outputs.cpp
-  vtk_writer.cpp
-)
-target_include_directories(snowdem_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(snowdem_cli PUBLIC snowdem_solver snowdem_schema snowdem_render)
+add_subdirectory(common)
+add_subdirectory(store)
+add_subdirectory(worker)
+add_subdirectory(api)
+add_subdirectory(app)
+add_subdirectory(export)
+add_subdirectory(cli)
 
-add_executable(snowdem main.cpp)
-target_link_libraries(snowdem PRIVATE snowdem_cli)
+add_executable(snowdem cli/main.cpp)
+target_link_libraries(snowdem PRIVATE snowdem_service_cli)
 # The GL module (render/CMakeLists.txt) is not linked but dlopen()ed on the
 # first frame; the loader looks beside the binary first, so build it here.
 set_target_properties(snowdem_gl PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 add_dependencies(snowdem snowdem_gl)
 install(TARGETS snowdem RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-
-
-# The batch service (issue 3): its own file so the library can be built alone.
-include(${CMAKE_CURRENT_SOURCE_DIR}/snowdem_service.cmake)
-target_link_libraries(snowdem PRIVATE snowdem_service)

@@ -15,7 +15,7 @@ add_executable(hardening_tests
   hostile_request_test.cpp
 )
 target_include_directories(hardening_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../service)
-target_link_libraries(hardening_tests PRIVATE snowdem_service PkgConfig::HTTPLIB GTest::gtest_main)
+target_link_libraries(hardening_tests PRIVATE snowdem_service_app PkgConfig::HTTPLIB GTest::gtest_main)
 target_compile_definitions(hardening_tests PRIVATE
   SNOWDEM_BINARY="$<TARGET_FILE:snowdem>"
   SNOWDEM_TEST_BED_CACHE="${CMAKE_CURRENT_BINARY_DIR}/bed-cache"

@@ -1,6 +1,6 @@
 #include "harden_support.h"
 
-#include "service/sqlite.h"
+#include "service/store/sqlite.h"
 
 #include <arpa/inet.h>
 #include <netinet/in.h>

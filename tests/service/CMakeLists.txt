@@ -17,7 +17,7 @@ add_executable(service_tests
   disk_full_test.cpp
   route_match_test.cpp
 )
-target_link_libraries(service_tests PRIVATE snowdem_service PkgConfig::HTTPLIB GTest::gtest_main)
+target_link_libraries(service_tests PRIVATE snowdem_service_app PkgConfig::HTTPLIB GTest::gtest_main)
 target_compile_definitions(service_tests PRIVATE
   SNOWDEM_BINARY="$<TARGET_FILE:snowdem>"
   SNOWDEM_TEST_BED_CACHE="${CMAKE_CURRENT_BINARY_DIR}/bed-cache"

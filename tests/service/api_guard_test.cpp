@@ -1,6 +1,6 @@
 // What the service refuses: bad bodies, limits, a full queue, missing tokens.
 // Each refusal is a 4xx problem+json and writes nothing.
-#include "service/auth.h"
+#include "service/api/auth.h"
 #include "server_fixture.h"
 
 #include <fstream>

@@ -1,5 +1,5 @@
 // Reading back: pagination, results formats, restart, frames, ops routes, OpenAPI.
-#include "service/routes.h"
+#include "service/api/routes.h"
 #include "server_fixture.h"
 
 #include <regex>

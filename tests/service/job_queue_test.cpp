@@ -1,7 +1,7 @@
 // Claims, leases and ends of jobs on a real SQLite file.
-#include "service/job_queue.h"
-#include "service/run_results.h"
-#include "service/store.h"
+#include "service/store/run_result_rows.h"
+#include "service/store/store.h"
+#include "service/worker/job_queue.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // Route templates against paths, and page tokens.
-#include "service/api_types.h"
-#include "service/page_token.h"
+#include "service/api/api_types.h"
+#include "service/api/page_token.h"
 
 #include <gtest/gtest.h>
 

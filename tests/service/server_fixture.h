@@ -1,7 +1,7 @@
 #pragma once
 // A real server on a free loopback port, started in a thread for each test and
 // stopped + joined in TearDown. Include after every header that pulls Eigen.
-#include "service/solver_runner.h"
+#include "service/worker/solver_runner.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>

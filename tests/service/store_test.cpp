@@ -1,6 +1,6 @@
 // The store on real SQLite files: migrations, submissions, idempotency, listing.
-#include "service/migrations.h"
-#include "service/store.h"
+#include "service/store/migrations.h"
+#include "service/store/store.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 #include "test_support.h"
 
-#include "service/solver_runner.h"
-#include "service/sqlite.h"
+#include "service/store/sqlite.h"
+#include "service/worker/solver_runner.h"
 
 #include <signal.h>
 #include <spawn.h>

@@ -2,8 +2,8 @@
 // Shared pieces of the service tests: temp dirs, the tiny scenario, a server
 // fixture on a free loopback port, child processes, polling.
 // httplib.h comes last in every test file (its <resolv.h> `_res` breaks Eigen).
-#include "service/service_app.h"
-#include "service/store.h"
+#include "service/app/service_app.h"
+#include "service/store/store.h"
 
 #include <nlohmann/json.hpp>
 

@@ -1,0 +1,16 @@
+#pragma once
+// Every route of the API, by resource. The OpenAPI document lists the same.
+#include "service/api/api_types.h"
+#include "service/api/service_context.h"
+
+#include <vector>
+
+namespace snowdem::service {
+
+std::vector<Route> run_routes(ServiceContext& ctx);     ///< /v1/runs...
+std::vector<Route> study_routes(ServiceContext& ctx);   ///< /v1/studies...
+std::vector<Route> ops_routes(ServiceContext& ctx);     ///< /healthz, /readyz, /metrics, /openapi.json
+/// All of the above.
+std::vector<Route> all_routes(ServiceContext& ctx);
+
+}  // namespace snowdem::service

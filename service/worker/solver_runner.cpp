@@ -1,0 +1,157 @@
+#include "service/worker/solver_runner.h"
+
+#include "render/render.h"
+#include "schema/scenario_codec.h"
+#include "solver/board_run.h"
+#include "solver/errors.h"
+#include "solver/snow_bed.h"
+
+#include <fcntl.h>
+#include <omp.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+namespace snowdem::service {
+namespace {
+
+/// An exclusive flock on `path`, taken while checking for cancellation.
+class FileLock {
+public:
+    FileLock(const std::string& path, const JobControl& control, const std::string& phase) {
+        fd_ = ::open(path.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
+        if (fd_ < 0) return;  // no lock possible: building twice is only wasteful
+        while (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+            if (!control.progress(0.0, phase)) {
+                ::close(fd_);
+                throw solver::Cancelled();
+            }
+            std::this_thread::sleep_for(std::chrono::milliseconds(200));
+        }
+    }
+    ~FileLock() {
+        if (fd_ >= 0) ::close(fd_);  // closing releases the lock
+    }
+    FileLock(const FileLock&) = delete;
+    FileLock& operator=(const FileLock&) = delete;
+
+private:
+    int fd_ = -1;
+};
+
+// Progress of a job: the bed phase takes the first fifth, the run the rest.
+constexpr double kBedShare = 0.2;
+
+std::string read_bytes(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+/// A scratch directory for one job's renders, removed when the job ends.
+class ScratchDir {
+public:
+    explicit ScratchDir(const std::string& tag)
+        : path_(std::filesystem::temp_directory_path() /
+                ("snowdem-job-" + tag + "-" + std::to_string(::getpid()) + "-" +
+                 std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id())))) {
+        std::filesystem::remove_all(path_);
+        std::filesystem::create_directories(path_);
+    }
+    ~ScratchDir() {
+        std::error_code ec;
+        std::filesystem::remove_all(path_, ec);
+    }
+    const std::filesystem::path& path() const { return path_; }
+
+private:
+    std::filesystem::path path_;
+};
+
+// Raises this thread's OpenMP threads to at least `want` (at most the
+// machine's cores) for its lifetime, then puts the count back.
+class BedThreads {
+public:
+    explicit BedThreads(int want) : before_(omp_get_max_threads()) {
+        const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+        omp_set_num_threads(std::max(before_, std::min(want, cores)));
+    }
+    ~BedThreads() { omp_set_num_threads(before_); }
+    BedThreads(const BedThreads&) = delete;
+    BedThreads& operator=(const BedThreads&) = delete;
+
+private:
+    int before_;
+};
+
+}  // namespace
+
+JobRunner make_solver_runner(const std::string& bed_cache_dir, int threads, double frame_interval_s) {
+    std::filesystem::create_directories(bed_cache_dir);
+    return [bed_cache_dir, threads, frame_interval_s](const ClaimedJob& job, const JobControl& control) {
+        if (threads > 0) omp_set_num_threads(threads);  // this worker thread's parallel regions
+        const auto decoded = schema::decode_study(nlohmann::json::parse(job.scenario_json));
+        if (!decoded.ok())
+            throw solver::InvalidScenario("stored scenario does not decode: " +
+                                          (decoded.errors.empty() ? std::string("?") : decoded.errors[0].pointer + " " +
+                                                                                           decoded.errors[0].message));
+        const solver::Study& study = *decoded.value;
+        if (study.boards.size() != 1) throw solver::InvalidScenario("a run holds exactly one board");
+        const std::uint64_t seed = study.bed.seed + static_cast<std::uint64_t>(job.bed_index);
+        const solver::BedCache cache(bed_cache_dir);
+        const std::string key = solver::bed_key(study.snow, study.bed, seed);
+
+        solver::Observer bed_observer;
+        bed_observer.on_progress = [&](const solver::Progress& p) {
+            return control.progress(kBedShare * p.fraction, p.phase);
+        };
+        solver::SnowBed bed;
+        {
+            // One builder per key across processes; the others then load its checkpoint.
+            FileLock lock(cache.path_for(key) + ".lock", control, "waiting for bed " + key.substr(0, 12));
+            // A bed is the same on any thread count (solver::kBedForceBlocks), so it
+            // is settled on that many threads even by a one-thread worker: a study's
+            // other runs wait for this bed meanwhile, their cores idle.
+            const BedThreads bed_threads(solver::kBedForceBlocks);
+            bed = cache.get(study.snow, study.bed, seed, bed_observer);
+        }
+        solver::Observer run_observer;
+        run_observer.on_progress = [&](const solver::Progress& p) {
+            return control.progress(kBedShare + (1.0 - kBedShare) * p.fraction, p.phase);
+        };
+        // Frames: PNGs every frame_interval_s rendered off-screen in this worker
+        // thread, kept as BLOBs with the results (one transaction: a retried run
+        // leaves no orphan files), plus the board's STL and an animation.
+        RunResults results;
+        std::unique_ptr<ScratchDir> scratch;
+        std::unique_ptr<render::FrameWriter> frames;
+        if (frame_interval_s > 0) {
+            scratch = std::make_unique<ScratchDir>(std::to_string(job.run_id));
+            frames = std::make_unique<render::FrameWriter>(scratch->path());
+            run_observer.frame_interval_s = frame_interval_s;
+            run_observer.on_frame = [&](const solver::FrameView& v) { (*frames)(v); };
+        }
+        results.record = solver::run_board(study, study.boards[0], bed, job.bed_index, run_observer);
+        if (frames) {
+            frames->finish();
+            for (const render::FrameRecord& f : frames->frames())
+                results.frames.push_back({f.index, f.t_s, read_bytes(f.path)});
+            const auto stl = scratch->path() / "board.stl";
+            render::write_board_stl(solver::BoardShape(study.boards[0]), stl);
+            results.files.push_back({"board.stl", "model/stl", read_bytes(stl)});
+            const auto mp4 = scratch->path() / "animation.mp4";
+            if (render::make_animation(frames->frames_dir(), mp4).written)
+                results.files.push_back({"animation.mp4", "video/mp4", read_bytes(mp4)});
+        }
+        return results;
+    };
+}
+
+}  // namespace snowdem::service
