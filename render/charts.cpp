@@ -184,4 +184,40 @@ std::vector<std::filesystem::path> write_study_charts(const std::vector<solver::
             attack_angle_chart(st, averages, dir, settings)};
 }
 
+std::filesystem::path write_metrics_chart(const std::vector<solver::BoardStats>& table, const std::filesystem::path& dir,
+                                          const ChartSettings& settings) {
+    if (table.empty()) throw std::invalid_argument("write_metrics_chart: no boards");
+    if (!find_executable("gnuplot")) throw std::runtime_error("gnuplot is not installed (not on PATH): no charts written");
+    std::filesystem::create_directories(dir);
+    const auto data = dir / "metrics.dat", script = dir / "metrics.gp", png = dir / "metrics.png";
+    {
+        auto out = open_for_writing(data);
+        out << "# board_index mean ci_low ci_high, one block a metric: final Y (m), max |F_Y| (N), attack (deg)\n";
+        for (const auto stat : {&solver::BoardStats::final_lateral_m, &solver::BoardStats::max_abs_force_Y_N,
+                                &solver::BoardStats::mean_attack_angle_deg}) {
+            for (std::size_t b = 0; b < table.size(); ++b) {
+                const solver::Stat& s = table[b].*stat;
+                // one bed: no interval, the bar collapses onto the mean
+                const double lo = std::isfinite(s.ci_low) ? s.ci_low : s.mean, hi = std::isfinite(s.ci_high) ? s.ci_high : s.mean;
+                out << b << ' ' << s.mean << ' ' << lo << ' ' << hi << '\n';
+            }
+            out << "\n\n";
+        }
+    }
+    std::ostringstream tics;
+    for (std::size_t b = 0; b < table.size(); ++b)
+        tics << (b ? ", " : "") << quote_double(table[b].board_name) << ' ' << b;
+    auto gp = open_for_writing(script);
+    gp << preamble(settings, png) << "set multiplot layout 1,3 title 'Mean over the beds with its interval'\n"
+       << "unset key\nset xtics (" << tics.str() << ") noenhanced\nset xrange [-0.5:" << table.size() - 0.5 << "]\n";
+    const char* titles[] = {"final Y (m)", "max |F_Y| (N)", "attack angle (deg)"};
+    for (int m = 0; m < 3; ++m)
+        gp << "set title " << quote_single(titles[m]) << "\n"
+           << "plot " << quote_single(data.string()) << " index " << m
+           << " using 1:2:3:4 with yerrorbars pt 7 ps 1.2 lw 2 lc rgb '" << kPalette[0] << "'\n";
+    gp << "unset multiplot\n";
+    gp.close();
+    return run_gnuplot(script, png);
+}
+
 }  // namespace snowdem::render

@@ -3,6 +3,7 @@
 // data file and a script are written beside the PNG (so a chart can be
 // re-made or restyled by hand: `gnuplot trajectory.gp`), then gnuplot runs.
 #include "solver/run_record.h"
+#include "solver/study.h"
 
 #include <filesystem>
 #include <string>
@@ -27,5 +28,12 @@ struct ChartSettings {
 std::vector<std::filesystem::path> write_study_charts(const std::vector<solver::RunRecord>& runs,
                                                       const std::filesystem::path& dir,
                                                       const ChartSettings& settings = {});
+
+/// Writes metrics.png into dir (created): per board, final Y, peak |F_Y| and
+/// the attack angle, each as the mean with its interval over the beds as an
+/// error bar (a bar spans the table's ci95). Returns its path; throws as
+/// write_study_charts.
+std::filesystem::path write_metrics_chart(const std::vector<solver::BoardStats>& table, const std::filesystem::path& dir,
+                                          const ChartSettings& settings = {});
 
 }  // namespace snowdem::render

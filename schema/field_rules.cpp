@@ -10,6 +10,9 @@ namespace {
 
 using solver::BedParams;
 using solver::BoardDesign;
+using solver::BoardPair;
+using solver::CompareParams;
+using solver::ComparisonMargins;
 using solver::RunParams;
 using solver::SnowParams;
 using solver::Study;
@@ -41,7 +44,37 @@ constexpr FieldType kInt = FieldType::integer;
 std::span<const Field<Study>> study_fields() {
     static const Field<Study> fields[] = {
         field("name", FieldType::name, &Study::name, closed(1, kMaxNameLength)),
-        field("bed_count", kInt, &Study::bed_count, closed(1, 16)),
+        field("bed_count", kInt, &Study::bed_count, closed(1, kMaxBedCount)),
+    };
+    return fields;
+}
+
+std::span<const Field<CompareParams>> compare_fields() {
+    static const Field<CompareParams> fields[] = {
+        field("max_bed_count", kInt, &CompareParams::max_bed_count, closed(0, kMaxBedCount)),
+        field("bed_step", kInt, &CompareParams::bed_step, closed(1, kMaxBedCount)),
+    };
+    return fields;
+}
+
+std::span<const Field<ComparisonMargins>> margin_fields() {
+    using M = ComparisonMargins;
+    static const Field<M> fields[] = {
+        field("final_lateral_m", kNum, &M::final_lateral_m, closed(0, 10)),
+        field("max_lateral_m", kNum, &M::max_lateral_m, closed(0, 10)),
+        field("max_abs_force_Y_N", kNum, &M::max_abs_force_Y_N, closed(0, 1e4)),
+        field("mean_attack_angle_deg", kNum, &M::mean_attack_angle_deg, closed(0, 90)),
+        field("mean_edge_angle_deg", kNum, &M::mean_edge_angle_deg, closed(0, 90)),
+        field("sink_m", kNum, &M::sink_m, closed(0, 1)),
+        field("turn_radius_m", kNum, &M::turn_radius_m, closed(0, 1e3)),
+    };
+    return fields;
+}
+
+std::span<const Field<BoardPair>> pair_fields() {
+    static const Field<BoardPair> fields[] = {
+        field("a", FieldType::name, &BoardPair::a, closed(1, kMaxNameLength)),
+        field("b", FieldType::name, &BoardPair::b, closed(1, kMaxNameLength)),
     };
     return fields;
 }

@@ -56,19 +56,26 @@ inline constexpr std::string_view kNamePattern = "^[A-Za-z0-9_.-]{1,64}$";
 inline constexpr std::size_t kMaxNameLength = 64;
 inline constexpr std::size_t kMinBoards = 1, kMaxBoards = 64;
 inline constexpr std::size_t kMaxTorqueSegments = 16;
+inline constexpr std::size_t kMaxComparedPairs = 64;
+/// Most beds a study may run (its members).
+inline constexpr int kMaxBedCount = 64;
 /// Deepest nesting decode_*_text accepts (a study document needs 4).
 inline constexpr int kMaxDepth = 64;
 /// At most this many errors are reported; one more entry says how many were left out.
 inline constexpr std::size_t kMaxErrors = 100;
 
 /// Leaf fields of each object of the study document. Structural keys (snow, bed,
-/// run, boards, torques) are not in these tables; the codec handles them.
+/// run, boards, torques, compare, margins, pairs) are not in these tables; the
+/// codec handles them.
 std::span<const Field<solver::Study>> study_fields();  // name, bed_count
 std::span<const Field<solver::SnowParams>> snow_fields();
 std::span<const Field<solver::BedParams>> bed_fields();
 std::span<const Field<solver::RunParams>> run_fields();  // all but torques
 std::span<const Field<solver::TorqueSegment>> torque_fields();
 std::span<const Field<solver::BoardDesign>> board_fields();
+std::span<const Field<solver::CompareParams>> compare_fields();  // all but margins and pairs
+std::span<const Field<solver::ComparisonMargins>> margin_fields();
+std::span<const Field<solver::BoardPair>> pair_fields();
 
 /// True when `name` matches kNamePattern and is neither "." nor "..".
 bool valid_name(std::string_view name);

@@ -1,5 +1,8 @@
 #include "results_codec.h"
 
+#include "solver/study_metrics.h"
+
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string_view>
@@ -114,7 +117,10 @@ json to_json(const Column<Row> (&columns)[N], const std::vector<Row>& rows) {
 }
 
 json encode_stat(const solver::Stat& s) {
-    return {{"mean", number_or_null(s.mean)}, {"stddev", number_or_null(s.stddev)}, {"n", s.n}};
+    return {{"mean", s.n ? number_or_null(s.mean) : json(nullptr)},
+            {"stddev", number_or_null(s.stddev)},
+            {"ci95", json::array({number_or_null(s.ci_low), number_or_null(s.ci_high)})},
+            {"n", s.n}};
 }
 
 /// Characters a terminal shows (UTF-8 continuation bytes take no column).
@@ -132,14 +138,44 @@ std::string pad(const std::string& s, std::size_t width, bool left_align) {
 }
 
 /// "0.288 ± 0.005" (the spread only when there is more than one bed).
-std::string mean_sd(const solver::Stat& s, double scale, int decimals) {
-    if (s.n == 0) return "-";  // e.g. no finite turn radius on any bed
+/// "mean +- half-width of the interval", or the mean alone from one bed.
+std::string mean_ci(const solver::Stat& s, double scale, int decimals) {
+    if (s.n == 0) return "-";  // e.g. no steady turn on any bed
     if (!std::isfinite(s.mean)) return "inf";
     char text[80];
-    if (s.n > 1 && std::isfinite(s.stddev))
-        std::snprintf(text, sizeof text, "%.*f \u00b1 %.*f", decimals, s.mean * scale, decimals, s.stddev * scale);
+    const double half = 0.5 * (s.ci_high - s.ci_low);
+    if (s.n > 1 && std::isfinite(half))
+        std::snprintf(text, sizeof text, "%.*f \u00b1 %.*f", decimals, s.mean * scale, decimals, half * scale);
     else
         std::snprintf(text, sizeof text, "%.*f", decimals, s.mean * scale);
+    return text;
+}
+
+/// Fixed-width text of `cells` (the first row the header, underlined).
+std::string text_table(const std::vector<std::vector<std::string>>& cells) {
+    std::vector<std::size_t> width(cells.front().size(), 0);
+    for (const auto& row : cells)
+        for (std::size_t c = 0; c < row.size(); ++c) width[c] = std::max(width[c], display_width(row[c]));
+    std::string out;
+    for (std::size_t r = 0; r < cells.size(); ++r) {
+        for (std::size_t c = 0; c < cells[r].size(); ++c) {
+            out += c ? "  " : "";
+            out += pad(cells[r][c], width[c], c == 0);
+        }
+        out += '\n';
+        if (r == 0) {
+            std::size_t total = 0;
+            for (std::size_t w : width) total += w;
+            out += std::string(total + 2 * (width.size() - 1), '-') + '\n';
+        }
+    }
+    return out;
+}
+
+std::string number_text(double v, const char* format) {
+    if (!std::isfinite(v)) return v > 0 ? "inf" : (v < 0 ? "-inf" : "-");
+    char text[64];
+    std::snprintf(text, sizeof text, format, v);
     return text;
 }
 
@@ -196,32 +232,85 @@ std::string format_table(const std::vector<solver::BoardStats>& table) {
     for (const auto& r : table) {
         cells.push_back({
             r.board_name,
-            mean_sd(r.final_lateral_m, 1, 3),
-            mean_sd(r.max_abs_force_Y_N, 1, 1),
-            mean_sd(r.mean_attack_angle_deg, 1, 2),
-            mean_sd(r.mean_edge_angle_deg, 1, 2),
-            mean_sd(r.sink_m, 1000, 1),
-            mean_sd(r.turn_radius_m, 1, 2),
+            mean_ci(r.final_lateral_m, 1, 3),
+            mean_ci(r.max_abs_force_Y_N, 1, 1),
+            mean_ci(r.mean_attack_angle_deg, 1, 2),
+            mean_ci(r.mean_edge_angle_deg, 1, 2),
+            mean_ci(r.sink_m, 1000, 1),
+            mean_ci(r.turn_radius_m, 1, 2),
             std::to_string(r.left_slope_count) + "/" + std::to_string(r.final_lateral_m.n),
         });
     }
-    std::vector<std::size_t> width(header.size(), 0);
-    for (const auto& row : cells)
-        for (std::size_t c = 0; c < row.size(); ++c) width[c] = std::max(width[c], display_width(row[c]));
-    std::string out;
-    for (std::size_t r = 0; r < cells.size(); ++r) {
-        for (std::size_t c = 0; c < cells[r].size(); ++c) {
-            out += c ? "  " : "";
-            out += pad(cells[r][c], width[c], c == 0);
-        }
-        out += '\n';
-        if (r == 0) {
-            std::size_t total = 0;
-            for (std::size_t w : width) total += w;
-            out += std::string(total + 2 * (width.size() - 1), '-') + '\n';
-        }
+    return text_table(cells);
+}
+
+json encode_comparisons(const std::vector<solver::MetricComparison>& comparisons) {
+    json out = json::array();
+    for (const auto& c : comparisons) {
+        const auto& r = c.result;
+        out.push_back({
+            {"a", c.a},
+            {"b", c.b},
+            {"metric", std::string(c.metric)},
+            {"difference", r.n ? number_or_null(r.difference) : json(nullptr)},
+            {"ci95", json::array({number_or_null(r.ci_low), number_or_null(r.ci_high)})},
+            {"verdict", std::string(stats::verdict_name(r.verdict))},
+            {"members", r.members ? json(*r.members) : json(nullptr)},
+            {"n", r.n},
+            {"effect_size", number_or_null(r.effect_size)},
+        });
     }
     return out;
+}
+
+json encode_sweep(const solver::Study& study, const std::vector<solver::SweepResponse>& responses) {
+    if (responses.empty()) return nullptr;
+    json metrics = json::object();
+    for (const auto& r : responses) {
+        json value = json::array(), mean = json::array(), ci = json::array();
+        for (const auto& p : r.points) {
+            value.push_back(p.value);
+            mean.push_back(p.stat.n ? number_or_null(p.stat.mean) : json(nullptr));
+            ci.push_back(json::array({number_or_null(p.stat.ci_low), number_or_null(p.stat.ci_high)}));
+        }
+        metrics[std::string(r.metric)] = {
+            {"value", value}, {"mean", mean}, {"ci95", ci},
+            {"slope", number_or_null(r.fit.slope)},
+            {"slope_ci95", json::array({number_or_null(r.fit.slope_ci_low), number_or_null(r.fit.slope_ci_high)})},
+            {"intercept", number_or_null(r.fit.intercept)},
+            {"r_squared", number_or_null(r.fit.r_squared)},
+            {"n", r.fit.n},
+        };
+    }
+    return {{"field", study.sweep.field}, {"fit", study.sweep.fit_inverse ? "inverse" : "linear"}, {"metrics", metrics}};
+}
+
+std::string format_sweep(const solver::Study& study, const std::vector<solver::SweepResponse>& responses) {
+    if (responses.empty()) return "";
+    const std::string x = study.sweep.fit_inverse ? "1/" + study.sweep.field : study.sweep.field;
+    std::vector<std::vector<std::string>> cells = {{"metric", "slope against " + x, "95 % interval", "R^2", "points"}};
+    for (const auto& r : responses)
+        cells.push_back({std::string(r.metric), number_text(r.fit.slope, "%+.4g"),
+                         "[" + number_text(r.fit.slope_ci_low, "%+.4g") + ", " + number_text(r.fit.slope_ci_high, "%+.4g") + "]",
+                         number_text(r.fit.r_squared, "%.3f"), std::to_string(r.fit.n)});
+    return text_table(cells);
+}
+
+std::string format_comparisons(const std::vector<solver::MetricComparison>& comparisons) {
+    std::vector<std::vector<std::string>> cells = {
+        {"a - b", "metric", "difference", "95 % interval", "verdict", "members", "effect"}};
+    for (const auto& c : comparisons) {
+        const auto& r = c.result;
+        const auto& metrics = solver::study_metrics();
+        const auto m = std::find_if(metrics.begin(), metrics.end(), [&](const auto& x) { return x.key == c.metric; });
+        const std::string label = m != metrics.end() ? std::string(m->label) : std::string(c.metric);
+        std::string members = r.members ? std::to_string(*r.members) : "never";
+        if (r.verdict != stats::Verdict::unresolved) members = "(" + std::to_string(r.n) + ")";
+        cells.push_back({c.a + " - " + c.b, label, number_text(r.difference, "%+.4g"),
+                         "[" + number_text(r.ci_low, "%+.4g") + ", " + number_text(r.ci_high, "%+.4g") + "]",
+                         std::string(stats::verdict_name(r.verdict)), members, number_text(r.effect_size, "%+.2f")});
+    }
+    return text_table(cells);
 }
 
 }  // namespace snowdem::schema

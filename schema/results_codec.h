@@ -3,6 +3,7 @@
 // The CLI writes these files and the service serves the same text.
 #include "solver/run_record.h"
 #include "solver/study.h"
+#include "solver/sweep_response.h"
 
 #include <nlohmann/json.hpp>
 
@@ -25,9 +26,23 @@ nlohmann::json averages_json(const solver::RunRecord& run);
 /// mean_edge_angle_deg, sink_m, turn_radius_m (null when straight), skid ("skid"|"carve"),
 /// left_slope, left_slope_t_s, steps, particles, wall_s, particle_steps_per_s, seed, version.
 nlohmann::json encode_summary(const solver::RunSummary& summary);
-/// The study table: [{"board": name, "<metric>": {"mean", "stddev", "n"}, ...}, ...].
+/// The study table: [{"board": name, "<metric>": {"mean", "stddev", "ci95": [lo, hi], "n"}, ...}, ...]
+/// (ci95: the mean's interval over the beds, null ends with fewer than two).
 nlohmann::json encode_table(const std::vector<solver::BoardStats>& table);
-/// The study table as fixed-width text for a terminal.
+/// The study table as fixed-width text for a terminal: mean +- the half-width
+/// of its interval.
 std::string format_table(const std::vector<solver::BoardStats>& table);
+
+/// [{"a", "b", "metric", "difference", "ci95": [lo, hi], "verdict", "members", "n", "effect_size"}]:
+/// a - b bed by bed; members: the beds a power estimate says would resolve an
+/// unresolved comparison (null: no count would), the beds used when resolved.
+nlohmann::json encode_comparisons(const std::vector<solver::MetricComparison>& comparisons);
+/// {"field", "fit": "linear"|"inverse", "metrics": {key: {"value": [...], "mean": [...], "ci95": [[lo, hi], ...],
+/// "slope", "slope_ci95": [lo, hi], "intercept", "r_squared"}}}: null without a sweep.
+nlohmann::json encode_sweep(const solver::Study& study, const std::vector<solver::SweepResponse>& responses);
+/// The fitted slopes of a sweep as fixed-width text ("" without a sweep).
+std::string format_sweep(const solver::Study& study, const std::vector<solver::SweepResponse>& responses);
+/// The comparisons as fixed-width text; "members" in parentheses: resolved with these.
+std::string format_comparisons(const std::vector<solver::MetricComparison>& comparisons);
 
 }  // namespace snowdem::schema

@@ -9,6 +9,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 
 namespace snowdem::schema {
@@ -93,14 +94,20 @@ public:
 
     void study(const json& doc, const Layout& at, Study& s, bool with_boards) {
         if (!expect_object(doc, at.scenario)) return;
-        if (with_boards) leaves(doc, at.scenario, study_fields(), s, {"snow", "bed", "run", "boards"});
+        if (with_boards) leaves(doc, at.scenario, study_fields(), s, {"snow", "bed", "run", "boards", "compare", "sweep"});
         else leaves(doc, at.scenario, study_fields(), s, {"snow", "bed", "run"});
         if (doc.contains("snow") && expect_object(doc["snow"], at.scenario + "/snow"))
             leaves(doc["snow"], at.scenario + "/snow", snow_fields(), s.snow, {});
         if (doc.contains("bed") && expect_object(doc["bed"], at.scenario + "/bed"))
             leaves(doc["bed"], at.scenario + "/bed", bed_fields(), s.bed, {});
         if (doc.contains("run") && expect_object(doc["run"], at.scenario + "/run")) run(doc["run"], at, s.run);
-        if (with_boards) boards(doc, s);
+        const bool swept_board = with_boards && doc.contains("sweep") && doc["sweep"].is_object() && doc["sweep"].contains("board");
+        if (with_boards && swept_board && doc.contains("boards"))
+            errors.add("/boards", "a sweep with a board makes the boards: give one or the other");
+        else if (with_boards && !swept_board)
+            boards(doc, s);
+        if (with_boards && doc.contains("sweep")) sweep(doc["sweep"], s);
+        if (with_boards && doc.contains("compare")) compare(doc["compare"], s.compare);
     }
 
     bool board(const json& doc, const std::string& ptr, BoardDesign& b) {
@@ -195,6 +202,100 @@ private:
         run.torques = std::move(segments);
     }
 
+    /// {"board", "field", "values" | "from", "to", "steps", "fit"}: with a
+    /// board, the study's boards are made from it; without, the boards given
+    /// must hold the values (an encoded sweep).
+    void sweep(const json& doc, Study& s) {
+        const std::string ptr = "/sweep";
+        if (!expect_object(doc, ptr)) return;
+        for (const auto& item : doc.items())
+            if (!std::set<std::string>{"board", "field", "values", "from", "to", "steps", "fit"}.count(item.key()))
+                errors.add(child_pointer(ptr, item.key()), "unknown key; allowed keys here: board, field, values, from, to, steps, fit");
+        solver::SweepParams& w = s.sweep;
+        const auto table = board_fields();
+        const auto field = doc.contains("field") && doc["field"].is_string()
+                               ? std::find_if(table.begin(), table.end(),
+                                              [&](const auto& f) { return f.rule.key == doc["field"].get<std::string>(); })
+                               : table.end();
+        if (field == table.end() ||
+            (field->rule.type != FieldType::number && field->rule.type != FieldType::number_or_null)) {
+            std::string numeric;
+            for (const auto& f : table)
+                if (f.rule.type == FieldType::number || f.rule.type == FieldType::number_or_null)
+                    numeric += (numeric.empty() ? "" : ", ") + std::string(f.rule.key);
+            return errors.add(ptr + "/field", "is required: a numeric board key (" + numeric + ")");
+        }
+        w.field = std::string(field->rule.key);
+        if (doc.contains("fit")) {
+            if (doc["fit"] == "inverse") w.fit_inverse = true;
+            else if (doc["fit"] != "linear") errors.add(ptr + "/fit", "must be \"linear\" or \"inverse\" (against 1 / value)");
+        }
+        if (doc.contains("values") == (doc.contains("from") || doc.contains("to") || doc.contains("steps")))
+            return errors.add(ptr, "needs either values or from, to and steps");
+        if (doc.contains("values")) {
+            const json& list = doc["values"];
+            if (!expect_array(list, ptr + "/values")) return;
+            for (std::size_t k = 0; k < list.size(); ++k)
+                if (const auto x = number(list[k], child_pointer(ptr + "/values", k), field->rule)) w.values.push_back(*x);
+        } else {
+            const auto from = doc.contains("from") ? number(doc["from"], ptr + "/from", field->rule) : std::nullopt;
+            const auto to = doc.contains("to") ? number(doc["to"], ptr + "/to", field->rule) : std::nullopt;
+            const FieldRule steps_rule{"steps", FieldType::integer, 2, double(kMaxBoards)};
+            const auto steps = doc.contains("steps") ? number(doc["steps"], ptr + "/steps", steps_rule) : std::nullopt;
+            if (!from || !to || !steps) return errors.add(ptr, "needs from, to and steps (2 to 64)");
+            for (int k = 0; k < int(*steps); ++k) w.values.push_back(*from + (*to - *from) * k / (*steps - 1));
+        }
+        if (w.values.size() < 2 || w.values.size() > kMaxBoards)
+            return errors.add(ptr + "/values", "needs 2 to " + std::to_string(kMaxBoards) + " values");
+        if (w.fit_inverse)
+            for (double v : w.values)
+                if (!(std::isfinite(v) && v != 0)) return errors.add(ptr + "/fit", "inverse needs finite, non-zero values");
+        if (!doc.contains("board")) {  // the boards given must be the sweep's
+            if (s.boards.size() != w.values.size())
+                return errors.add(ptr + "/values", "has " + std::to_string(w.values.size()) + " values for " +
+                                                      std::to_string(s.boards.size()) + " boards");
+            for (std::size_t k = 0; k < s.boards.size(); ++k)
+                if (encode_field(*field, s.boards[k]) != json(w.values[k]))
+                    errors.add(child_pointer("/boards", k) + "/" + w.field, "differs from the sweep's value " + format_number(w.values[k]));
+            return;
+        }
+        json base = doc["board"];
+        if (!expect_object(base, ptr + "/board")) return;
+        const std::string name = base.value("name", std::string("board"));
+        s.boards.clear();
+        for (std::size_t k = 0; k < w.values.size(); ++k) {
+            json one = base;
+            one[w.field] = w.values[k];
+            one["name"] = name + format_number(w.values[k]);
+            BoardDesign b;
+            if (!board(one, ptr + "/board", b)) return;
+            s.boards.push_back(b);
+        }
+    }
+
+    void compare(const json& doc, solver::CompareParams& c) {
+        const std::string ptr = "/compare";
+        if (!expect_object(doc, ptr)) return;
+        leaves(doc, ptr, compare_fields(), c, {"margins", "pairs"});
+        if (doc.contains("margins") && expect_object(doc["margins"], ptr + "/margins"))
+            leaves(doc["margins"], ptr + "/margins", margin_fields(), c.margins, {});
+        if (!doc.contains("pairs")) return;
+        const json& list = doc["pairs"];
+        const std::string list_ptr = ptr + "/pairs";
+        if (!expect_array(list, list_ptr)) return;
+        if (list.size() > kMaxComparedPairs)
+            return errors.add(list_ptr, "has " + std::to_string(list.size()) + " pairs; at most " +
+                                            std::to_string(kMaxComparedPairs) + " are allowed");
+        c.pairs.assign(list.size(), solver::BoardPair{});
+        for (std::size_t k = 0; k < list.size(); ++k) {
+            const std::string p = child_pointer(list_ptr, k);
+            if (!expect_object(list[k], p)) continue;
+            leaves(list[k], p, pair_fields(), c.pairs[k], {});
+            for (const char* key : {"a", "b"})
+                if (!list[k].contains(key)) errors.add(child_pointer(p, key), "is required: the name of a board of the study");
+        }
+    }
+
     void boards(const json& doc, Study& s) {
         if (!doc.contains("boards"))
             return errors.add("/boards", "is required: a list of 1 to " + std::to_string(kMaxBoards) + " boards");
@@ -274,6 +375,7 @@ void check_study(const Study& s, const Layout& at, ErrorList& errors) {
     };
     Study shared = s;
     shared.boards = {BoardDesign{}};  // a valid board: only the shared settings can fail
+    shared.compare.pairs.clear();     // they name boards: checked with the whole study
     if (const std::string m = solver::check(shared); !m.empty()) report(m, 0);
     for (std::size_t k = 0; k < s.boards.size(); ++k) {
         Study one;  // valid shared settings: only this board can fail
@@ -378,6 +480,14 @@ json encode_study(const Study& study) {
     doc["run"] = std::move(run);
     doc["boards"] = json::array();
     for (const auto& b : study.boards) doc["boards"].push_back(encode_board(b));
+    json compare = encode_object(compare_fields(), study.compare);
+    compare["margins"] = encode_object(margin_fields(), study.compare.margins);
+    compare["pairs"] = json::array();
+    for (const auto& p : study.compare.pairs) compare["pairs"].push_back(encode_object(pair_fields(), p));
+    doc["compare"] = std::move(compare);
+    if (!study.sweep.field.empty())
+        doc["sweep"] = {{"field", study.sweep.field}, {"values", study.sweep.values},
+                        {"fit", study.sweep.fit_inverse ? "inverse" : "linear"}};
     return doc;
 }
 

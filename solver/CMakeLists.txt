@@ -1,4 +1,5 @@
 # The physics: pure C++ over Eigen + OpenMP. No I/O but its own checkpoint.
+add_subdirectory(stats)
 add_library(snowdem_solver STATIC
   scenario.cpp
   particles.cpp
@@ -21,10 +22,13 @@ add_library(snowdem_solver STATIC
   board_run.cpp
   recorder.cpp
   study.cpp
+  study_comparison.cpp
+  study_metrics.cpp
+  sweep_response.cpp
   bench_bed.cpp
 )
 target_include_directories(snowdem_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(snowdem_solver PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+target_link_libraries(snowdem_solver PUBLIC snowdem_stats Eigen3::Eigen OpenMP::OpenMP_CXX)
 # sqrt without errno: the same IEEE results, but the pair loop's sqrt and
 # division can vectorise (errno made each sqrt a branch and a call)
 target_compile_options(snowdem_solver PRIVATE -fno-math-errno)

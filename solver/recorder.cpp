@@ -1,5 +1,7 @@
 #include "recorder.h"
 
+#include <Eigen/Dense>
+
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -80,16 +82,30 @@ std::vector<AverageBin> bin_averages(const std::vector<Sample>& samples, double 
     return bins;
 }
 
+namespace {
+
+/// Arc length s (m) and unwrapped velocity heading psi (rad) along a path.
+struct HeadingProfile {
+    std::vector<double> s, psi;
+};
+
+HeadingProfile heading_profile(const std::vector<PathPoint>& path) {
+    HeadingProfile h{std::vector<double>(path.size(), 0.0), std::vector<double>(path.size(), 0.0)};
+    if (path.empty()) return h;
+    h.psi[0] = std::atan2(path[0].velocity_m_s.y(), path[0].velocity_m_s.x());
+    for (std::size_t k = 1; k < path.size(); ++k) {
+        h.s[k] = h.s[k - 1] + (path[k].position_m - path[k - 1].position_m).norm();
+        const double heading = std::atan2(path[k].velocity_m_s.y(), path[k].velocity_m_s.x());
+        h.psi[k] = h.psi[k - 1] + wrap_angle(heading - h.psi[k - 1]);
+    }
+    return h;
+}
+
+}  // namespace
+
 double mean_path_curvature(const std::vector<PathPoint>& path) {
     if (path.size() < 3) return 0;
-    // arc length s and unwrapped heading psi along the path
-    std::vector<double> s(path.size(), 0.0), psi(path.size(), 0.0);
-    psi[0] = std::atan2(path[0].velocity_m_s.y(), path[0].velocity_m_s.x());
-    for (std::size_t k = 1; k < path.size(); ++k) {
-        s[k] = s[k - 1] + (path[k].position_m - path[k - 1].position_m).norm();
-        const double h = std::atan2(path[k].velocity_m_s.y(), path[k].velocity_m_s.x());
-        psi[k] = psi[k - 1] + wrap_angle(h - psi[k - 1]);
-    }
+    const auto [s, psi] = heading_profile(path);
     // least-squares slope d psi / d s
     const double n = static_cast<double>(path.size());
     double s_mean = 0, psi_mean = 0;
@@ -108,6 +124,30 @@ double turn_radius_from_curvature(double curvature_1_m) {
     constexpr double kStraight_1_m = 1e-3;  // below this (R > 1 km) the path counts as straight
     if (!(std::abs(curvature_1_m) >= kStraight_1_m)) return std::numeric_limits<double>::infinity();
     return 1.0 / curvature_1_m;
+}
+
+double steady_turn_radius(const std::vector<PathPoint>& path) {
+    constexpr double kAbsent = std::numeric_limits<double>::quiet_NaN();
+    if (path.size() < kSteadyMinPoints) return kAbsent;
+    const double mean_1_m = mean_path_curvature(path);
+    const auto [s, psi] = heading_profile(path);
+    // psi = c0 + c1 u + c2 u^2 in u = s - s_mid (centred for conditioning):
+    // the curvature d psi / d s = c1 + 2 c2 u runs from c1 - c2 S to c1 + c2 S
+    const double s_mid = 0.5 * (s.front() + s.back()), span_m = s.back() - s.front();
+    if (!(span_m > 0)) return kAbsent;
+    Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+    for (std::size_t k = 0; k < s.size(); ++k) {
+        const double u = s[k] - s_mid;
+        const Vector3d basis(1, u, u * u);
+        normal += basis * basis.transpose();
+        rhs += basis * psi[k];
+    }
+    const Vector3d c = normal.ldlt().solve(rhs);
+    const double change_1_m = std::abs(2 * c(2) * span_m);
+    const double radius_m = turn_radius_from_curvature(mean_1_m);
+    if (std::isinf(radius_m)) return change_1_m < 1e-3 ? radius_m : kAbsent;  // straight, unless it bends both ways
+    return change_1_m <= kSteadyCurvatureChange * std::abs(mean_1_m) ? radius_m : kAbsent;
 }
 
 RunSummary summarize(const std::vector<Sample>& samples, const std::vector<AverageBin>& averages, const RunParams& run,
@@ -137,7 +177,7 @@ RunSummary summarize(const std::vector<Sample>& samples, const std::vector<Avera
         sum.mean_edge_angle_rad = edge * inv;
         sum.sink_m = sink * inv;
     }
-    sum.turn_radius_m = turn_radius_from_curvature(mean_path_curvature(path));
+    sum.turn_radius_m = steady_turn_radius(path);
     sum.skid = std::abs(sum.mean_attack_angle_rad) > run.skid_threshold_deg * std::numbers::pi / 180;
     return sum;
 }

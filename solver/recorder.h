@@ -36,6 +36,16 @@ double mean_path_curvature(const std::vector<PathPoint>& path);
 /// is straight (|curvature| < 1e-3 1/m, a radius above 1 km).
 double turn_radius_from_curvature(double curvature_1_m);
 
+/// Turn radius of a steady turn (m, + toward +y): 1 / mean curvature where
+/// the curvature is steady over the path (a quadratic fit of heading against
+/// arc length changes its slope by at most kSteadyCurvatureChange of the
+/// mean from end to end); infinity for a straight path; nan (absent) for an
+/// unsteady one or fewer than kSteadyMinPoints points: a radius is then no
+/// property of the path.
+double steady_turn_radius(const std::vector<PathPoint>& path);
+inline constexpr double kSteadyCurvatureChange = 0.5;
+inline constexpr std::size_t kSteadyMinPoints = 20;
+
 /// Summary metrics from the samples (wall time and counts filled by the caller).
 RunSummary summarize(const std::vector<Sample>& samples, const std::vector<AverageBin>& averages,
                      const RunParams& run, double slope_angle_rad, double surface_height_m, double thickness_m);

@@ -1,5 +1,6 @@
 #include "scenario.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -70,6 +71,18 @@ std::string check(const Study& s) {
         require(e, seg.torque_Nm.allFinite(), f + ".torque_Nm", "must be finite");
     }
     require(e, s.bed_count >= 1, "bed_count", "must be >= 1");
+    const CompareParams& c = s.compare;
+    require(e, c.max_bed_count == 0 || (c.max_bed_count >= s.bed_count && s.bed_count >= 2), "compare.max_bed_count",
+            "must be 0 (no beds added) or >= bed_count, with bed_count >= 2 (a first look needs a spread)");
+    require(e, c.bed_step >= 1, "compare.bed_step", "must be >= 1");
+    for (std::size_t k = 0; k < c.pairs.size(); ++k) {
+        const auto named = [&](const std::string& n) {
+            return std::any_of(s.boards.begin(), s.boards.end(), [&](const BoardDesign& b) { return b.name == n; });
+        };
+        const std::string f = "compare.pairs[" + std::to_string(k) + "]";
+        require(e, named(c.pairs[k].a) && named(c.pairs[k].b), f, "must name two of the study's boards");
+        require(e, c.pairs[k].a != c.pairs[k].b, f, "must name two different boards");
+    }
     require(e, !s.boards.empty(), "boards", "needs at least one board");
     for (std::size_t k = 0; k < s.boards.size(); ++k) {
         const auto& b = s.boards[k];

@@ -93,13 +93,54 @@ struct RunParams {
     };
 };
 
+/// Differences inside these margins read `equivalent`: too small to matter
+/// to a design, in each metric's own unit (docs/model.md, Comparisons).
+struct ComparisonMargins {
+    double final_lateral_m = 0.005;        ///< a quarter of a particle diameter (m)
+    double max_lateral_m = 0.005;          ///< (m)
+    double max_abs_force_Y_N = 1.0;        ///< about 2 % of the peak lateral force (N)
+    double mean_attack_angle_deg = 0.2;    ///< (deg)
+    double mean_edge_angle_deg = 0.2;      ///< (deg)
+    double sink_m = 0.001;                 ///< (m)
+    double turn_radius_m = 0.5;            ///< (m)
+};
+
+/// Board a against board b, by name.
+struct BoardPair {
+    std::string a, b;
+};
+
+/// How the study compares its boards. Each bed is a member: every board runs
+/// on it, and a comparison pairs the two boards' values bed by bed.
+struct CompareParams {
+    /// The pairs compared; empty: each board against the one before it in
+    /// the list (a = boards[i], b = boards[i - 1]).
+    std::vector<BoardPair> pairs;
+    ComparisonMargins margins;
+    /// Members until resolved: beds are added bed_step at a time, up to
+    /// max_bed_count, until the decision metrics (final Y, peak |F_Y|, attack
+    /// angle) of every pair are resolved or equivalent. 0: bed_count beds, no more.
+    int max_bed_count = 0;
+    int bed_step = 1;  ///< beds added at each look
+};
+
+/// A board parameter swept over values: the study's boards are one base
+/// board at each value, and each metric's response to the value is fitted.
+struct SweepParams {
+    std::string field;           ///< a numeric board key ("sidecut_radius_m"); empty: no sweep
+    std::vector<double> values;  ///< the field's value on each board, in board order
+    bool fit_inverse = false;    ///< fit the metrics against 1 / value (final Y against 1/R)
+};
+
 /// A study: several boards, each run on the same K beds.
 struct Study {
     std::string name = "study";
     SnowParams snow;
     BedParams bed;
     RunParams run;
-    int bed_count = 1;                 ///< K beds built from seeds seed, seed+1, ...
+    int bed_count = 1;                 ///< K beds built from seeds seed, seed+1, ... (the first look's members when comparing until resolved)
+    CompareParams compare;
+    SweepParams sweep;
     std::vector<BoardDesign> boards = {BoardDesign{}};
 };
 

@@ -1,27 +1,21 @@
 #include "study.h"
 
+#include "stats/interval.h"
+
 #include <cmath>
 #include <numbers>
 
 namespace snowdem::solver {
 
-Stat make_stat(const std::vector<double>& v) {
-    Stat s;
-    s.n = static_cast<int>(v.size());
-    if (v.empty()) return s;
-    for (double x : v) s.mean += x;
-    s.mean /= s.n;
-    if (s.n > 1) {
-        double ss = 0;
-        for (double x : v) ss += (x - s.mean) * (x - s.mean);
-        s.stddev = std::sqrt(ss / (s.n - 1));  // sample standard deviation
-    }
-    return s;
+Stat make_stat(const std::vector<double>& v, double level) {
+    const stats::MeanInterval m = stats::mean_interval(v, level);
+    return {m.n ? m.mean : 0.0, m.stddev, m.n, m.ci_low, m.ci_high};
 }
 
 std::vector<BoardStats> study_table(const Study& study, const std::vector<RunRecord>& runs) {
     std::vector<BoardStats> table;
     const double deg = 180 / std::numbers::pi;
+    const double level = comparison_level(study);
     for (const BoardDesign& b : study.boards) {
         std::vector<double> fin, mx, fy, att, edge, sink, radius;
         BoardStats row;
@@ -38,24 +32,28 @@ std::vector<BoardStats> study_table(const Study& study, const std::vector<RunRec
             if (std::isfinite(s.turn_radius_m)) radius.push_back(s.turn_radius_m);
             row.left_slope_count += s.left_slope;
         }
-        row.final_lateral_m = make_stat(fin);
-        row.max_lateral_m = make_stat(mx);
-        row.max_abs_force_Y_N = make_stat(fy);
-        row.mean_attack_angle_deg = make_stat(att);
-        row.mean_edge_angle_deg = make_stat(edge);
-        row.sink_m = make_stat(sink);
-        row.turn_radius_m = make_stat(radius);
+        row.final_lateral_m = make_stat(fin, level);
+        row.max_lateral_m = make_stat(mx, level);
+        row.max_abs_force_Y_N = make_stat(fy, level);
+        row.mean_attack_angle_deg = make_stat(att, level);
+        row.mean_edge_angle_deg = make_stat(edge, level);
+        row.sink_m = make_stat(sink, level);
+        row.turn_radius_m = make_stat(radius, level);
         table.push_back(row);
     }
     return table;
 }
 
 StudyResult run_study(const Study& study, const BedCache& cache, const Observer& observer) {
-    std::vector<SnowBed> beds;
-    for (int k = 0; k < study.bed_count; ++k) beds.push_back(cache.get(study.snow, study.bed, study.bed.seed + k, observer));
     StudyResult result;
-    for (const BoardDesign& b : study.boards)
-        for (int k = 0; k < study.bed_count; ++k) result.runs.push_back(run_board(study, b, beds[k], k, observer));
+    int beds = 0;
+    for (int look = study.bed_count; look > 0; look = next_bed_count(study, beds, result.comparisons)) {
+        for (; beds < look; ++beds) {
+            const SnowBed bed = cache.get(study.snow, study.bed, study.bed.seed + beds, observer);
+            for (const BoardDesign& b : study.boards) result.runs.push_back(run_board(study, b, bed, beds, observer));
+        }
+        result.comparisons = compare_boards(study, result.runs);
+    }
     result.table = study_table(study, result.runs);
     return result;
 }

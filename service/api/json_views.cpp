@@ -77,7 +77,7 @@ json study_view(Store& store, const StudyRow& s, std::string* table_text) {
                          : cancelled ? "cancelled"
                                      : "succeeded";
     // The table over the succeeded runs, in board-major order.
-    json table = nullptr;
+    json table = nullptr, comparisons = nullptr, sweep = nullptr;
     if (succeeded > 0) {
         const auto decoded = schema::decode_study(json::parse(s.scenario_json));
         std::vector<solver::RunRecord> records;
@@ -87,7 +87,10 @@ json study_view(Store& store, const StudyRow& s, std::string* table_text) {
         if (decoded.ok()) {
             const auto stats = solver::study_table(*decoded.value, records);
             table = schema::encode_table(stats);
-            if (table_text) *table_text = schema::format_table(stats);
+            const auto compared = solver::compare_boards(*decoded.value, records);
+            comparisons = schema::encode_comparisons(compared);
+            sweep = schema::encode_sweep(*decoded.value, solver::sweep_responses(*decoded.value, records));
+            if (table_text) *table_text = schema::format_table(stats) + "\n" + schema::format_comparisons(compared);
         }
     }
     const std::string self = "/v1/studies/" + std::to_string(s.id);
@@ -102,6 +105,8 @@ json study_view(Store& store, const StudyRow& s, std::string* table_text) {
         {"complete", active == 0},
         {"succeeded", succeeded},
         {"table", table},
+        {"comparisons", comparisons},
+        {"sweep", sweep},
         {"scenario", parse_or_null(s.scenario_json)},
         {"links", {{"self", self}, {"runs", "/v1/runs?study_id=" + std::to_string(s.id)}}},
     };

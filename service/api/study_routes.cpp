@@ -6,6 +6,8 @@
 #include "service/store/run_result_rows.h"
 
 #include "render/charts.h"
+#include "schema/scenario_codec.h"
+#include "solver/study.h"
 
 #include <unistd.h>
 
@@ -54,12 +56,15 @@ ApiResponse get_chart(ServiceContext& ctx, const ApiRequest& req) {
     const auto id = parse_id(req.path_params.at(0));
     if (!id) return not_found("study '" + req.path_params.at(0) + "'");
     const std::string& name = req.path_params.at(1);
-    if (name != "trajectory" && name != "lateral_force" && name != "attack_angle")
-        return not_found("chart '" + name + "' (trajectory, lateral_force or attack_angle)");
+    if (name != "trajectory" && name != "lateral_force" && name != "attack_angle" && name != "metrics")
+        return not_found("chart '" + name + "' (trajectory, lateral_force, attack_angle or metrics)");
     std::vector<solver::RunRecord> records;
+    std::string scenario_json;
     {
         auto store = ctx.stores->acquire();
-        if (!store->get_study(*id)) return not_found("study " + std::to_string(*id));
+        const auto study = store->get_study(*id);
+        if (!study) return not_found("study " + std::to_string(*id));
+        scenario_json = study->scenario_json;
         for (const RunRow& r : store->study_runs(*id))
             if (auto rec = read_record(store->db(), r.id, /*with_samples=*/true)) records.push_back(std::move(*rec));
     }
@@ -71,7 +76,13 @@ ApiResponse get_chart(ServiceContext& ctx, const ApiRequest& req) {
     std::filesystem::remove_all(dir, ec);
     ApiResponse r;
     try {
-        render::write_study_charts(records, dir);
+        if (name == "metrics") {
+            const auto decoded = schema::decode_study(nlohmann::json::parse(scenario_json));
+            if (!decoded.ok()) throw std::runtime_error("the stored study does not decode");
+            render::write_metrics_chart(solver::study_table(*decoded.value, records), dir);
+        } else {
+            render::write_study_charts(records, dir);
+        }
         std::ifstream in(dir / (name + ".png"), std::ios::binary);
         std::ostringstream bytes;
         bytes << in.rdbuf();

@@ -1,6 +1,7 @@
 #include "service/api/submission.h"
 
 #include "service/api/problem.h"
+#include "service/store/study_looks.h"
 #include "schema/scenario_codec.h"
 #include "solver/snow_bed.h"
 
@@ -78,21 +79,7 @@ PreparedSubmission prepare(const std::string& body, const Limits& limits, bool s
     out.request_json = parsed.dump();
     if (!single_run)
         out.study = NewStudy{study.name, out.request_json, schema::encode_study(study).dump(), study.bed_count};
-    for (std::size_t b = 0; b < study.boards.size(); ++b) {
-        solver::Study one = study;
-        one.boards = {study.boards[b]};
-        const std::string scenario = schema::encode_study(one).dump();
-        for (int k = 0; k < study.bed_count; ++k) {
-            NewRun r;
-            r.board_index = static_cast<int>(b);
-            r.bed_index = k;
-            r.board_name = study.boards[b].name;
-            r.bed_key = solver::bed_key(study.snow, study.bed, study.bed.seed + static_cast<std::uint64_t>(k));
-            r.request_json = single_run ? out.request_json : schema::encode_board(study.boards[b]).dump();
-            r.scenario_json = scenario;
-            out.runs.push_back(std::move(r));
-        }
-    }
+    out.runs = runs_for_beds(study, 0, study.bed_count, single_run ? out.request_json : "");
     return out;
 }
 

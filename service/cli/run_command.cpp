@@ -104,7 +104,7 @@ solver::RunRecord run_with_extras(const solver::Study& study, const solver::Boar
 // not finish on one core while the other idles. Results go to `outputs` in
 // study order, each as soon as those before it are in. The first failure
 // stops the other runs and is rethrown.
-void run_concurrently(const solver::Study& study, const std::vector<solver::SnowBed>& beds, int jobs,
+void run_concurrently(const solver::Study& study, const std::vector<solver::SnowBed>& beds, int first_bed, int jobs,
                       int threads_each, int spare, const RunExtras& extras, ProgressPrinter& printer,
                       StudyFiles& outputs) {
     struct Task {
@@ -113,7 +113,7 @@ void run_concurrently(const solver::Study& study, const std::vector<solver::Snow
     };
     std::vector<Task> tasks;
     for (const auto& board : study.boards)
-        for (int k = 0; k < study.bed_count; ++k) tasks.push_back({&board, k});
+        for (int k = first_bed; k < static_cast<int>(beds.size()); ++k) tasks.push_back({&board, k});
     std::mutex mutex;  // guards everything below, the printer and the outputs
     std::vector<std::optional<solver::RunRecord>> finished(tasks.size());
     std::vector<std::optional<solver::Progress>> running(tasks.size());
@@ -263,36 +263,45 @@ int cmd_run(const Args& argv) {
 
     StudyFiles outputs(out_dir, study);
     try {
-        std::vector<solver::SnowBed> beds;
-        for (int k = 0; k < study.bed_count; ++k) {
-            const auto bed_start = std::chrono::steady_clock::now();
-            beds.push_back(cache.get(study.snow, study.bed, study.bed.seed + k, observer));
-            printer.finish();
-            // built, or loaded from the cache: how long the runs waited for it
-            const double bed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - bed_start).count();
-            std::fprintf(stderr, "bed %d: %zu mobile + %zu fixed particles, surface %.1f mm, key %s, ready in %.0f s\n",
-                         k + 1, beds.back().particles.count(solver::kMobile),
-                         beds.back().particles.count(solver::kFixed), 1e3 * beds.back().surface_height_m,
-                         beds.back().key.c_str(), bed_s);
-        }
         const int threads_each = std::max(1, static_cast<int>(threads / jobs));
         RunExtras extras;
         extras.frames = frames;
         extras.top_view = args->has("top-view");
         extras.frame_interval_s = frame_interval_s;
         extras.vtk_every_s = vtk_every_s;
-        if (jobs > 1)
-            run_concurrently(study, beds, static_cast<int>(jobs), threads_each,
-                             std::max(0, static_cast<int>(threads) - static_cast<int>(jobs) * threads_each), extras,
-                             printer, outputs);
-        else
-            for (const auto& board : study.boards)
-                for (int k = 0; k < study.bed_count; ++k) {
-                    const std::string board_dir = outputs.run_directory(board.name, k);
-                    outputs.add(run_with_extras(study, board, beds[k], k, observer, extras, board_dir));
-                    printer.finish();
-                    print_run_line(outputs.runs().back());
-                }
+        // look by look: bed_count beds, then (comparing until resolved) more
+        // beds until every decision is made or the plan's last look
+        std::vector<solver::SnowBed> beds;
+        for (int look = study.bed_count; look > 0;
+             look = solver::next_bed_count(study, static_cast<int>(beds.size()),
+                                           solver::compare_boards(study, outputs.runs()))) {
+            const int first_bed = static_cast<int>(beds.size());
+            if (first_bed > 0)
+                std::fprintf(stderr, "unresolved after %d beds: adding beds %d to %d\n", first_bed, first_bed + 1, look);
+            for (int k = first_bed; k < look; ++k) {
+                const auto bed_start = std::chrono::steady_clock::now();
+                beds.push_back(cache.get(study.snow, study.bed, study.bed.seed + k, observer));
+                printer.finish();
+                // built, or loaded from the cache: how long the runs waited for it
+                const double bed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - bed_start).count();
+                std::fprintf(stderr, "bed %d: %zu mobile + %zu fixed particles, surface %.1f mm, key %s, ready in %.0f s\n",
+                             k + 1, beds.back().particles.count(solver::kMobile),
+                             beds.back().particles.count(solver::kFixed), 1e3 * beds.back().surface_height_m,
+                             beds.back().key.c_str(), bed_s);
+            }
+            if (jobs > 1)
+                run_concurrently(study, beds, first_bed, static_cast<int>(jobs), threads_each,
+                                 std::max(0, static_cast<int>(threads) - static_cast<int>(jobs) * threads_each), extras,
+                                 printer, outputs);
+            else
+                for (const auto& board : study.boards)
+                    for (int k = first_bed; k < look; ++k) {
+                        const std::string board_dir = outputs.run_directory(board.name, k);
+                        outputs.add(run_with_extras(study, board, beds[k], k, observer, extras, board_dir));
+                        printer.finish();
+                        print_run_line(outputs.runs().back());
+                    }
+        }
     } catch (const solver::NumericalFailure& e) {
         printer.finish();
         outputs.fail(e.what());
@@ -307,12 +316,19 @@ int cmd_run(const Args& argv) {
     if (frames) {
         try {
             render::write_study_charts(outputs.runs(), out_dir + "/charts");
+            render::write_metrics_chart(solver::study_table(study, outputs.runs()), out_dir + "/charts");
         } catch (const std::exception& e) {
             std::fprintf(stderr, "snowdem run: no charts: %s\n", e.what());
         }
     }
     outputs.finish(wall_s);
-    std::printf("%s", schema::format_table(solver::study_table(study, outputs.runs())).c_str());
+    std::printf("%s\n", schema::format_table(solver::study_table(study, outputs.runs())).c_str());
+    std::printf("%s", schema::format_comparisons(solver::compare_boards(study, outputs.runs())).c_str());
+    if (const std::string fit = schema::format_sweep(study, solver::sweep_responses(study, outputs.runs())); !fit.empty())
+        std::printf("\n%s", fit.c_str());
+    std::printf("intervals: %.4g %% over %zu beds%s; members: the beds that would resolve an unresolved comparison\n",
+                100 * solver::comparison_level(study), outputs.runs().size() / std::max<std::size_t>(1, study.boards.size()),
+                study.compare.max_bed_count > study.bed_count ? " (each look's level, 95 % over all looks)" : "");
     std::printf("study wall time %.0f s; results in %s\n", wall_s, out_dir.c_str());
     return 0;
 }

@@ -69,6 +69,9 @@ void StudyFiles::write_summary(const std::string& status, const std::string& err
     }
     doc["runs"] = runs;
     doc["table"] = schema::encode_table(solver::study_table(study_, runs_));
+    doc["comparisons"] = schema::encode_comparisons(solver::compare_boards(study_, runs_));
+    doc["interval_level"] = solver::comparison_level(study_);
+    doc["sweep"] = schema::encode_sweep(study_, solver::sweep_responses(study_, runs_));
     write_text_file(directory_ + "/summary.json", doc.dump(2) + "\n");
 }
 

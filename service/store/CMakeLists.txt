@@ -17,6 +17,7 @@ add_library(snowdem_service_store STATIC
   row_readers.cpp
   store.cpp
   run_result_rows.cpp
+  study_looks.cpp
 )
 target_include_directories(snowdem_service_store PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(snowdem_service_store PUBLIC snowdem_service_common snowdem_solver SQLite::SQLite3)
+target_link_libraries(snowdem_service_store PUBLIC snowdem_service_common snowdem_solver snowdem_schema SQLite::SQLite3)

@@ -1,6 +1,7 @@
 #include "service/worker/job_queue.h"
 
 #include "service/common/clock.h"
+#include "service/store/study_looks.h"
 
 namespace snowdem::service {
 
@@ -108,6 +109,10 @@ bool JobQueue::succeed(const ClaimedJob& job, const std::string& owner, const Ru
     if (db_.changes() != 1) return false;
     write_results(db_, job.run_id, results);
     end_attempt(job, "succeeded", now);
+    // the look's last run decides whether a study run until resolved goes on
+    auto st_study = db_.prepare("SELECT study_id, max_attempts FROM runs WHERE id = ?1 AND study_id IS NOT NULL");
+    st_study.bind(1, job.run_id);
+    if (st_study.step()) add_next_look(db_, st_study.int64(0), static_cast<int>(st_study.int64(1)));
     tx.commit();
     return true;
 }

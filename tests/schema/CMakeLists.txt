@@ -11,6 +11,8 @@ add_executable(schema_tests
   run_request_test.cpp
   schema_agreement_test.cpp
   results_codec_test.cpp
+  compare_codec_test.cpp
+  sweep_codec_test.cpp
 )
 target_link_libraries(schema_tests PRIVATE snowdem_schema GTest::gtest_main)
 # The "schema." prefix lets `ctest -R schema` pick these out.

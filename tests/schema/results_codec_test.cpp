@@ -131,14 +131,14 @@ TEST(ResultsCodec, SummaryWritesNullForInfiniteTurnRadiusAndDegrees) {
 std::vector<solver::BoardStats> table() {
     solver::BoardStats a;
     a.board_name = "straight";
-    a.final_lateral_m = {0.2281, 0.0045, 3};
+    a.final_lateral_m = {0.2281, 0.0045, 3, 0.2169, 0.2393};
     a.turn_radius_m = {std::numeric_limits<double>::infinity(), 0, 3};
-    a.sink_m = {0.031, 0.002, 3};
+    a.sink_m = {0.031, 0.002, 3, 0.026, 0.036};
     solver::BoardStats b = a;
     b.board_name = "R5";
-    b.final_lateral_m = {0.2884, 0.0012, 3};
-    b.turn_radius_m = {6.25, 0.5, 3};
-    b.mean_attack_angle_deg = {-6.8, 0.4, 3};
+    b.final_lateral_m = {0.2884, 0.0012, 3, 0.2854, 0.2914};
+    b.turn_radius_m = {6.25, 0.5, 3, 5.01, 7.49};
+    b.mean_attack_angle_deg = {-6.8, 0.4, 3, -7.79, -5.81};
     b.left_slope_count = 1;
     return {a, b};
 }
@@ -151,6 +151,8 @@ TEST(ResultsCodec, TableEncodesStatsWithNullForInfinite) {
     EXPECT_EQ(j[1]["turn_radius_m"]["mean"].get<double>(), 6.25);
     EXPECT_EQ(j[1]["final_lateral_m"]["stddev"].get<double>(), 0.0012);
     EXPECT_EQ(j[1]["final_lateral_m"]["n"], 3);
+    EXPECT_EQ(j[1]["final_lateral_m"]["ci95"], json::array({0.2854, 0.2914}));
+    EXPECT_TRUE(j[0]["turn_radius_m"]["ci95"][0].is_null());  // no interval: null ends
     EXPECT_EQ(j[1]["left_slope_count"], 1);
     for (const char* key : {"max_lateral_m", "max_abs_force_Y_N", "mean_attack_angle_deg", "mean_edge_angle_deg", "sink_m"})
         EXPECT_TRUE(j[0].contains(key)) << key;
@@ -163,8 +165,9 @@ TEST(ResultsCodec, FormatTableAlignsOneLinePerBoard) {
     EXPECT_NE(l[0].find("final Y (m)"), std::string::npos) << text;
     EXPECT_NE(l[0].find("sink (mm)"), std::string::npos) << text;
     EXPECT_EQ(l[2].rfind("straight", 0), 0u) << text;
-    EXPECT_NE(l[3].find("0.288 \u00b1 0.001"), std::string::npos) << text;
-    EXPECT_NE(l[3].find("31.0 \u00b1 2.0"), std::string::npos) << text;  // sink in mm
+    // mean +- the half-width of its interval, not the spread
+    EXPECT_NE(l[3].find("0.288 \u00b1 0.003"), std::string::npos) << text;
+    EXPECT_NE(l[3].find("31.0 \u00b1 5.0"), std::string::npos) << text;  // sink in mm
     EXPECT_NE(l[2].find("inf"), std::string::npos) << text;
     EXPECT_NE(l[3].find("1/3"), std::string::npos) << text;
     // fixed width: every line as wide on screen (the ± is one column, two bytes)

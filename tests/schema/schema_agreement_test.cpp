@@ -110,10 +110,23 @@ TEST(SchemaAgreement, StudyRulesMatchTheCodecTable) {
     expect_agreement(defs()["settings"], study_fields(), {"snow", "bed", "run"}, "settings");
 }
 
+TEST(SchemaAgreement, CompareRulesMatchTheCodecTables) {
+    expect_agreement(defs()["compare"], compare_fields(), {"margins", "pairs"}, "compare");
+    expect_agreement(defs()["margins"], margin_fields(), {}, "margins");
+    expect_agreement(defs()["pair"], pair_fields(), {}, "pair");
+    const json schema = load_schema("scenario.schema.json");
+    EXPECT_EQ(schema["properties"]["compare"]["$ref"], "#/$defs/compare");
+    const json& pairs = defs()["compare"]["properties"]["pairs"];
+    EXPECT_EQ(pairs["maxItems"].get<std::size_t>(), kMaxComparedPairs);
+    EXPECT_EQ(pairs["items"]["$ref"], "#/$defs/pair");
+}
+
 TEST(SchemaAgreement, StructureAndListLimitsMatchTheCodec) {
     const json schema = load_schema("scenario.schema.json");
     EXPECT_EQ(schema["$schema"], "https://json-schema.org/draft/2020-12/schema");
-    EXPECT_EQ(schema["required"], json::array({"boards"}));
+    EXPECT_EQ(schema["anyOf"], json::parse(R"([{"required": ["boards"]}, {"required": ["sweep"]}])"));
+    EXPECT_EQ(schema["properties"]["sweep"]["$ref"], "#/$defs/sweep");
+    EXPECT_EQ(defs()["sweep"]["properties"]["steps"]["maximum"].get<std::size_t>(), kMaxBoards);
     EXPECT_EQ(schema["unevaluatedProperties"], false);
     EXPECT_EQ(schema["$ref"], "#/$defs/settings");
     const json& boards = schema["properties"]["boards"];
@@ -146,6 +159,7 @@ TEST(SchemaAgreement, EncodedStudyUsesOnlySchemaKeys) {
     };
     std::set<std::string> top = keys_of(defs()["settings"]);
     top.insert("boards");
+    top.insert("compare");  // "sweep" only when the study sweeps
     expect_keys(doc, top, "study");
     expect_keys(doc["snow"], keys_of(defs()["snow"]), "snow");
     expect_keys(doc["bed"], keys_of(defs()["bed"]), "bed");

@@ -102,5 +102,42 @@ TEST(Recorder, AnSCurveTurnsOnAverageByItsNetCurvature) {
     EXPECT_LT(std::abs(curvature_1_m), 0.02 * (1 / 5.0)) << curvature_1_m;
 }
 
+TEST(Recorder, SteadyTurnRadiusOfAnArcIsItsRadius) {
+    EXPECT_NEAR(solver::steady_turn_radius(arc(7.0, 1.2)), 7.0, 1e-5);
+    EXPECT_NEAR(solver::steady_turn_radius(arc(-12.0, 1.2)), -12.0, 1e-5);
+}
+
+TEST(Recorder, SteadyTurnRadiusIsAbsentWhereTheCurvatureIsNotSteady) {
+    // a clothoid: curvature rising linearly from 0 to 1/4 1/m over 1.2 m
+    std::vector<solver::PathPoint> spiral;
+    Eigen::Vector2d p(0, 0);
+    const double ds = 1.2 / 80, k_end = 0.25;
+    for (int k = 0; k <= 80; ++k) {
+        const double s = ds * k, heading = 0.5 * k_end * s * s / 1.2;
+        const Eigen::Vector2d dir(std::cos(heading), std::sin(heading));
+        spiral.push_back({p, 1.3 * dir});
+        p += ds * dir;
+    }
+    EXPECT_TRUE(std::isnan(solver::steady_turn_radius(spiral)));
+    // the S-curve of the test above: no radius at all, where the mean curvature would call it straight
+    auto s_curve = arc(5.0, 0.6);
+    const double a = 0.6 / 5.0;
+    const Eigen::Vector2d centre = s_curve.back().position_m + 5.0 * Eigen::Vector2d(std::sin(a), -std::cos(a));
+    for (int k = 1; k <= 80; ++k) {
+        const double s = 0.6 * k / 80.0, b = a - s / 5.0;
+        s_curve.push_back({centre + 5.0 * Eigen::Vector2d(-std::sin(b), std::cos(b)),
+                           1.3 * Eigen::Vector2d(std::cos(b), std::sin(b))});
+    }
+    EXPECT_TRUE(std::isnan(solver::steady_turn_radius(s_curve)));
+}
+
+TEST(Recorder, SteadyTurnRadiusOfALineIsInfiniteAndOfAFewPointsAbsent) {
+    std::vector<solver::PathPoint> line;
+    for (int k = 0; k < 40; ++k) line.push_back({Eigen::Vector2d(0.03 * k, 0.01 * k), Eigen::Vector2d(1.0, 1.0 / 3)});
+    EXPECT_TRUE(std::isinf(solver::steady_turn_radius(line)));
+    line.resize(solver::kSteadyMinPoints - 1);
+    EXPECT_TRUE(std::isnan(solver::steady_turn_radius(line)));
+}
+
 }  // namespace
 }  // namespace snowdem
