@@ -1,0 +1,100 @@
+// A study run until resolved on a real SQLite file: the look's last run to
+// succeed enqueues the next look's runs, in the same transaction.
+#include "service/store/store.h"
+#include "service/store/study_looks.h"
+#include "service/worker/job_queue.h"
+#include "schema/scenario_codec.h"
+#include "solver/snow_bed.h"
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+
+namespace snowdem::test {
+namespace {
+
+using service::JobQueue;
+using service::Store;
+
+solver::Study two_boards(int max_bed_count) {
+    auto d = schema::decode_study(nlohmann::json::parse(R"({"bed_count": 2, "boards": [{"name": "a"}, {"name": "b"}]})"));
+    EXPECT_TRUE(d.ok());
+    d.value->compare.max_bed_count = max_bed_count;
+    d.value->compare.bed_step = 2;
+    return *d.value;
+}
+
+void submit(Store& store, const solver::Study& study) {
+    service::Submission s;
+    s.route = "POST /v1/studies";
+    s.request_json = "{}";
+    s.study = service::NewStudy{study.name, "{}", schema::encode_study(study).dump(), study.bed_count};
+    s.runs = service::runs_for_beds(study, 0, study.bed_count);
+    s.respond = [](std::int64_t, const std::vector<std::int64_t>&) { return service::StoredResponse{}; };
+    store.submit(s);
+}
+
+/// Claims and succeeds every queued run, its final Y from `final_y(board, bed)`.
+int run_all(Store& store, const std::function<double(const std::string&, int)>& final_y) {
+    JobQueue q(store.db());
+    int n = 0;
+    while (auto job = q.claim("w", 60)) {
+        service::RunResults r;
+        r.record.board_name = job->board_name;
+        r.record.bed_index = job->bed_index;
+        r.record.summary.final_lateral_m = final_y(job->board_name, job->bed_index);
+        r.record.summary.max_abs_force_Y_N = 50;
+        r.record.summary.turn_radius_m = std::numeric_limits<double>::infinity();
+        EXPECT_TRUE(q.succeed(*job, "w", r));
+        ++n;
+    }
+    return n;
+}
+
+// noise larger than the difference: unresolved at every look
+double noisy(const std::string& board, int bed) { return 0.30 + (board == "b" ? 0.001 : 0.0) + 0.05 * ((bed * 7 + board[0]) % 5); }
+
+TEST(StudyLooks, AnUnresolvedLookEnqueuesTheNextUntilTheLastLook) {
+    TempDir dir;
+    Store store(dir.file("s.db"));
+    submit(store, two_boards(6));
+    EXPECT_EQ(run_all(store, noisy), 12);  // looks of 2, 4 and 6 beds, two boards each
+    const auto runs = store.study_runs(1);
+    ASSERT_EQ(runs.size(), 12u);
+    EXPECT_EQ(runs.back().bed_index, 5);
+    EXPECT_EQ(store.get_study(1)->bed_count, 6);
+}
+
+TEST(StudyLooks, ADecidedLookAddsNothing) {
+    TempDir dir;
+    Store store(dir.file("s.db"));
+    submit(store, two_boards(6));
+    // b turns 5 cm more on every bed, 1 mm of spread: greater at the first look
+    EXPECT_EQ(run_all(store, [](const std::string& b, int bed) { return b == "b" ? 0.35 + 0.001 * bed : 0.30; }), 4);
+    EXPECT_EQ(store.study_runs(1).size(), 4u);
+    EXPECT_EQ(store.get_study(1)->bed_count, 2);
+}
+
+TEST(StudyLooks, AFixedStudyAddsNothing) {
+    TempDir dir;
+    Store store(dir.file("s.db"));
+    submit(store, two_boards(0));
+    EXPECT_EQ(run_all(store, noisy), 4);
+    EXPECT_EQ(store.get_study(1)->bed_count, 2);
+}
+
+TEST(StudyLooks, RunsForBedsAreBoardMajorWithTheirBedKeys) {
+    const solver::Study s = two_boards(6);
+    const auto runs = service::runs_for_beds(s, 2, 4);
+    ASSERT_EQ(runs.size(), 4u);
+    EXPECT_EQ(runs[0].board_name, "a");
+    EXPECT_EQ(runs[0].bed_index, 2);
+    EXPECT_EQ(runs[1].bed_index, 3);
+    EXPECT_EQ(runs[2].board_name, "b");
+    EXPECT_EQ(runs[0].bed_key, solver::bed_key(s.snow, s.bed, s.bed.seed + 2));
+    EXPECT_NE(runs[0].bed_key, runs[1].bed_key);
+}
+
+}  // namespace
+}  // namespace snowdem::test
