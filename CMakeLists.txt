@@ -25,6 +25,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(SQLite3 REQUIRED)
+find_package(CLI11 2.1 CONFIG REQUIRED)  # the command line of `snowdem` (header-only)
 find_package(PkgConfig REQUIRED)
 include(GNUInstallDirs)  # install(): bin/snowdem, lib/snowdem/libsnowdem_gl.so
 

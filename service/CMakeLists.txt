@@ -21,6 +21,8 @@ add_subdirectory(cli)
 
 add_executable(snowdem cli/main.cpp)
 target_link_libraries(snowdem PRIVATE snowdem_service_cli)
+# `snowdem --version` prints the project's version.
+target_compile_definitions(snowdem PRIVATE SNOWDEM_VERSION="${PROJECT_VERSION}")
 # The GL module (render/CMakeLists.txt) is not linked but dlopen()ed on the
 # first frame; the loader looks beside the binary first, so build it here.
 set_target_properties(snowdem_gl PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

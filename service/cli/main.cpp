@@ -1,26 +1,30 @@
-// snowdem: the command-line entry point. Dispatches to a subcommand.
+// snowdem: the command-line entry point. Parses the command line with CLI11
+// and runs the chosen subcommand.
 #include "service/cli/commands.h"
+#include "service/cli/option_help.h"
+
+#include <CLI/CLI.hpp>
 
 #include <cstdio>
-#include <cstring>
 #include <exception>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include <malloc.h>
 
 namespace {
 
-constexpr const char* kUsage =
-    "usage: snowdem <command> [options]\n"
-    "commands:\n"
-    "  run STUDY.json --out DIR [--threads N] [--bed-cache DIR] [--frames] [--vtk-every S]\n"
-    "                          run a study (several boards on the same snow bed)\n"
-    "  bench [--particles N] [--steps S] [--threads T]\n"
-    "                          time stepping of a settled bed\n"
-    "  serve [--listen 127.0.0.1:8080] [--db snowdem.db] [--workers N] [--bed-cache DIR] [--token-file F]\n"
-    "                          HTTP API and in-process workers\n"
-    "  worker --db snowdem.db [--bed-cache DIR] [--id NAME] [--threads N]\n"
-    "                          a worker process on the same store\n";
+// A parse error on stderr: what was wrong, the failing command's usage line
+// and where its options are listed.
+std::string usage_failure(const CLI::App* app, const CLI::Error& e) {
+    const CLI::App* failed = app;
+    std::string name = app->get_name();
+    for (const CLI::App* sub : app->get_subcommands()) failed = sub, name += " " + sub->get_name();
+    const auto formatter = std::dynamic_pointer_cast<CLI::Formatter>(failed->get_formatter());
+    const std::string usage = formatter ? formatter->make_usage(failed, name) : "";
+    return name + ": " + e.what() + "\n" + usage + "Run '" + name + " --help' for every option.\n";
+}
 
 }  // namespace
 
@@ -31,24 +35,43 @@ int main(int argc, char** argv) {
     // raises this threshold after the first such free, after which a freed
     // list of a rebuild stays in the heap and the peak memory grows by it.
     mallopt(M_MMAP_THRESHOLD, 1 << 20);
-    if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
-        std::fputs(kUsage, argc < 2 ? stderr : stdout);
-        return argc < 2 ? 2 : 0;
+
+    CLI::App app("snowdem: a DEM simulation of snowboards carving on a snow bed, and its batch HTTP service",
+                 "snowdem");
+    app.set_version_flag("--version", std::string("snowdem ") + SNOWDEM_VERSION);
+    app.require_subcommand(1);
+    app.option_defaults()->always_capture_default();  // every option's help shows its default
+    const auto formatter = std::make_shared<HelpFormatter>();
+    formatter->label("SUBCOMMAND", "COMMAND");
+    formatter->column_width(26);
+    app.formatter(formatter);  // the commands added below inherit it
+    app.failure_message(usage_failure);
+    const std::vector<Command> commands = {add_run_command(app), add_validate_command(app), add_bench_command(app),
+                                           add_serve_command(app), add_worker_command(app)};
+    for (const Command& command : commands) command.app->group("Commands");
+    const auto is_command = [&](const CLI::App* sub) { return sub->get_name() == argv[1]; };
+    if (argc > 1 && argv[1][0] != '-' && app.get_subcommands(is_command).empty()) {
+        std::fprintf(stderr, "%s", usage_failure(&app, CLI::ExtrasError({argv[1]})).c_str());
+        return 2;
     }
-    const std::string command = argv[1];
-    const Args args(argv + 2, argv + argc);
     try {
-        if (command == "run") return cmd_run(args);
-        if (command == "bench") return cmd_bench(args);
-        if (command == "serve") return cmd_serve(args);
-        if (command == "worker") return cmd_worker(args);
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "snowdem %s: %s\n", command.c_str(), e.what());
-        return 1;
-    } catch (...) {
-        std::fprintf(stderr, "snowdem %s: unknown error\n", command.c_str());
-        return 1;
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int code = app.exit(e);  // --help and --version: 0, their text on stdout
+        return code == 0 ? 0 : 2;
     }
-    std::fprintf(stderr, "snowdem: unknown command '%s'\n%s", command.c_str(), kUsage);
-    return 2;
+    for (const Command& command : commands) {
+        if (!command.app->parsed()) continue;
+        const std::string name = command.app->get_name();
+        try {
+            return command.run();
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "snowdem %s: %s\n", name.c_str(), e.what());
+            return 1;
+        } catch (...) {
+            std::fprintf(stderr, "snowdem %s: unknown error\n", name.c_str());
+            return 1;
+        }
+    }
+    return 2;  // (require_subcommand: not reached)
 }

@@ -1,9 +1,10 @@
 // snowdem run STUDY.json --out DIR: one study, no server. Every board's
 // results are written as soon as the board finishes, so an interrupted study
 // keeps what it has done.
-#include "service/cli/cli_args.h"
 #include "service/cli/commands.h"
+#include "service/cli/option_help.h"
 #include "service/cli/progress_printer.h"
+#include "service/cli/shared_options.h"
 #include "service/export/study_files.h"
 #include "service/export/vtk_writer.h"
 
@@ -14,6 +15,7 @@
 #include "solver/errors.h"
 #include "solver/study.h"
 
+#include <CLI/CLI.hpp>
 #include <omp.h>
 
 #include <chrono>
@@ -30,18 +32,6 @@ namespace snowdem::service {
 
 namespace {
 
-constexpr const char* kRunUsage =
-    "usage: snowdem run STUDY.json --out DIR [--threads N] [--jobs J] [--bed-cache DIR]\n"
-    "                   [--frames [--frame-interval S] [--top-view]] [--vtk-every S]\n";
-
-std::string read_file(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw UsageError("cannot read " + path);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 // The line printed when a run ends.
 void print_run_line(const solver::RunRecord& r) {
     const auto& s = r.summary;
@@ -56,6 +46,14 @@ struct RunExtras {
     bool top_view = false;
     double frame_interval_s = 0.05;
     double vtk_every_s = 0;
+};
+
+// The options of `snowdem run`; the defaults are those its --help states.
+struct RunOptions {
+    std::string study_path, out_dir, bed_cache;
+    int threads = omp_get_max_threads();
+    int jobs = 1;
+    RunExtras extras;
 };
 
 // One (board, bed) run, its frames written into board_dir as it goes. Each
@@ -205,52 +203,20 @@ void run_concurrently(const solver::Study& study, const std::vector<solver::Snow
     if (failure) std::rethrow_exception(failure);
 }
 
-}  // namespace
-
-int cmd_run(const Args& argv) {
-    std::unique_ptr<CliArgs> args;
-    try {
-        args = std::make_unique<CliArgs>(argv, std::set<std::string>{"out", "threads", "jobs", "bed-cache", "vtk-every", "frame-interval"},
-                                         std::set<std::string>{"frames", "top-view"});
-        if (args->positionals().size() != 1 || !args->has("out")) throw UsageError("need STUDY.json and --out DIR");
-    } catch (const UsageError& e) {
-        std::fprintf(stderr, "snowdem run: %s\n%s", e.what(), kRunUsage);
-        return 2;
-    }
-    const std::string study_path = args->positionals()[0];
-    const std::string out_dir = args->get("out", "");
-    const auto decoded = [&] {
-        try {
-            return schema::decode_study_text(read_file(study_path));
-        } catch (const UsageError& e) {
-            schema::Decoded<solver::Study> d;
-            d.errors.push_back({"", e.what()});
-            return d;
-        }
-    }();
+int run_study(const RunOptions& o) {
+    const std::string& study_path = o.study_path;
+    const std::string& out_dir = o.out_dir;
+    const auto decoded = read_study_file(study_path);
     if (!decoded.ok()) {
         std::fprintf(stderr, "snowdem run: %s is not a valid study:\n", study_path.c_str());
-        for (const auto& e : decoded.errors)
-            std::fprintf(stderr, "  %s: %s\n", e.pointer.empty() ? "(document)" : e.pointer.c_str(), e.message.c_str());
+        print_study_errors(decoded.errors);
         return 2;
     }
     const solver::Study& study = *decoded.value;
-    long threads = 0, jobs = 1;
-    double vtk_every_s = 0, frame_interval_s = 0.05;
-    const bool frames = args->has("frames");
-    try {
-        threads = args->get_long("threads", omp_get_max_threads(), 1, 256);
-        jobs = args->get_long("jobs", 1, 1, 64);
-        vtk_every_s = args->get_double("vtk-every", 0, 0, 1e3);
-        frame_interval_s = args->get_double("frame-interval", 0.05, 1e-4, 1e3);
-    } catch (const UsageError& e) {
-        std::fprintf(stderr, "snowdem run: %s\n%s", e.what(), kRunUsage);
-        return 2;
-    }
-    jobs = std::min<long>(jobs, static_cast<long>(study.boards.size()) * study.bed_count);
+    const long threads = o.threads;
+    const long jobs = std::min<long>(o.jobs, static_cast<long>(study.boards.size()) * study.bed_count);
     omp_set_num_threads(static_cast<int>(threads));
-    const char* env_cache = std::getenv("SNOWDEM_BED_CACHE");
-    const solver::BedCache cache(args->get("bed-cache", env_cache ? env_cache : "bed-cache"));
+    const solver::BedCache cache(o.bed_cache);
     std::filesystem::create_directories(out_dir);
 
     ProgressPrinter printer;
@@ -276,11 +242,7 @@ int cmd_run(const Args& argv) {
                          beds.back().key.c_str(), bed_s);
         }
         const int threads_each = std::max(1, static_cast<int>(threads / jobs));
-        RunExtras extras;
-        extras.frames = frames;
-        extras.top_view = args->has("top-view");
-        extras.frame_interval_s = frame_interval_s;
-        extras.vtk_every_s = vtk_every_s;
+        const RunExtras& extras = o.extras;
         if (jobs > 1)
             run_concurrently(study, beds, static_cast<int>(jobs), threads_each,
                              std::max(0, static_cast<int>(threads) - static_cast<int>(jobs) * threads_each), extras,
@@ -304,7 +266,7 @@ int cmd_run(const Args& argv) {
         return 2;
     }
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (frames) {
+    if (o.extras.frames) {
         try {
             render::write_study_charts(outputs.runs(), out_dir + "/charts");
         } catch (const std::exception& e) {
@@ -315,6 +277,34 @@ int cmd_run(const Args& argv) {
     std::printf("%s", schema::format_table(solver::study_table(study, outputs.runs())).c_str());
     std::printf("study wall time %.0f s; results in %s\n", wall_s, out_dir.c_str());
     return 0;
+}
+
+}  // namespace
+
+Command add_run_command(CLI::App& app) {
+    auto o = std::make_shared<RunOptions>();
+    CLI::App* sub = app.add_subcommand("run", "run a study (several boards on the same snow beds), no server");
+    sub->add_option("STUDY", o->study_path, "the study (JSON, schema/scenario.schema.json)")
+        ->required()
+        ->check(existing_file());
+    sub->add_option("--out", o->out_dir, "output folder: summary.json, one folder a board")
+        ->required()
+        ->type_name("DIR");
+    sub->add_option("--threads", o->threads, "OpenMP threads in all")
+        ->type_name("N")
+        ->check(within(1, 256))
+        ->default_str("all cores (" + std::to_string(o->threads) + ")");
+    sub->add_option("--jobs", o->jobs, "(board, bed) runs at a time, sharing the threads")->type_name("N")->check(within(1, 64));
+    add_bed_cache_option(*sub, o->bed_cache);
+    sub->add_flag("--frames", o->extras.frames, "write PNG frames, board.stl and run.mp4 per run, and the study's charts");
+    sub->add_option("--frame-interval", o->extras.frame_interval_s, "simulated time between PNG frames (s)")
+        ->type_name("S")
+        ->check(within(1e-4, 1e3));
+    sub->add_flag("--top-view", o->extras.top_view, "frames from above instead of the side");
+    sub->add_option("--vtk-every", o->extras.vtk_every_s, "simulated time between ParaView (VTK) frames (s); 0: none")
+        ->type_name("S")
+        ->check(within(0, 1e3));
+    return {sub, [o] { return run_study(*o); }};
 }
 
 }  // namespace snowdem::service

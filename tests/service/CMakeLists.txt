@@ -14,6 +14,7 @@ add_executable(service_tests
   api_query_test.cpp
   api_guard_test.cpp
   process_test.cpp
+  cli_test.cpp
   disk_full_test.cpp
   route_match_test.cpp
 )

@@ -3,6 +3,7 @@
 #include "service/store/sqlite.h"
 #include "service/worker/solver_runner.h"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -10,6 +11,8 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <stdexcept>
 #include <thread>
 
@@ -84,7 +87,7 @@ service::ServeOptions test_serve_options(const std::string& db_path, int workers
     return o;
 }
 
-Child::Child(const std::vector<std::string>& args) {
+Child::Child(const std::vector<std::string>& args, const std::string& stdout_path, const std::string& stderr_path) {
     std::vector<std::string> all = {SNOWDEM_BINARY};
     all.insert(all.end(), args.begin(), args.end());
     std::vector<char*> argv;
@@ -97,7 +100,14 @@ Child::Child(const std::vector<std::string>& args) {
     sigemptyset(&none);
     posix_spawnattr_setsigmask(&attr, &none);
     posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK);
-    const int rc = posix_spawn(&pid_, all[0].c_str(), nullptr, &attr, argv.data(), environ);
+    posix_spawn_file_actions_t files;
+    posix_spawn_file_actions_init(&files);
+    if (!stdout_path.empty())
+        posix_spawn_file_actions_addopen(&files, 1, stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (!stderr_path.empty())
+        posix_spawn_file_actions_addopen(&files, 2, stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int rc = posix_spawn(&pid_, all[0].c_str(), &files, &attr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&files);
     posix_spawnattr_destroy(&attr);
     if (rc != 0) throw std::runtime_error("cannot start " + all[0]);
 }
@@ -137,6 +147,22 @@ bool Child::running() {
         return false;
     }
     return true;
+}
+
+Finished run_snowdem(const std::vector<std::string>& args, double timeout_s) {
+    const TempDir dir;
+    Finished f;
+    {
+        Child child(args, dir.file("stdout"), dir.file("stderr"));
+        f.exit_code = child.wait(timeout_s);
+    }
+    const auto read = [](const std::string& path) {
+        std::ifstream in(path, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    };
+    f.out = read(dir.file("stdout"));
+    f.err = read(dir.file("stderr"));
+    return f;
 }
 
 long count_rows(const std::string& db_path, const std::string& table, const std::string& where) {

@@ -48,7 +48,9 @@ service::ServeOptions test_serve_options(const std::string& db_path, int workers
 /// A `snowdem` child process; killed (SIGKILL) and reaped on destruction if still running.
 class Child {
 public:
-    explicit Child(const std::vector<std::string>& args);  ///< args after the binary
+    /// `args` after the binary; stdout and stderr go to the files named, when named.
+    explicit Child(const std::vector<std::string>& args, const std::string& stdout_path = "",
+                   const std::string& stderr_path = "");
     ~Child();
     Child(const Child&) = delete;
     Child& operator=(const Child&) = delete;
@@ -62,6 +64,14 @@ private:
     int pid_ = -1;
     bool reaped_ = false;
 };
+
+/// How a `snowdem` process ended and what it printed.
+struct Finished {
+    std::optional<int> exit_code;  ///< nothing on a timeout or a signal
+    std::string out, err;          ///< stdout, stderr
+};
+/// Runs `snowdem ARGS...` to its end.
+Finished run_snowdem(const std::vector<std::string>& args, double timeout_s = 60);
 
 /// Rows in a table of the database file (a fresh read-only connection).
 long count_rows(const std::string& db_path, const std::string& table, const std::string& where = "1");
