@@ -20,8 +20,8 @@ void reference_rows(const DemConfig& cfg, DemState& s, std::uint32_t begin, std:
                     std::uint32_t own_end, double* f, double* tq, std::vector<BoundaryForce>& out) {
     const Particles& p = s.particles;
     NeighborList& nl = s.neighbors;
-    const ContactParams& law = cfg.particle;
-    const double dt = cfg.dt_s;
+    const LawCoefficients<double> law = make_law_coefficients<double>(cfg.particle, cfg.dt_s);
+    const double mu_r = cfg.particle.rolling_friction;
     const double* x = p.position_m.data();
     const double* v = p.velocity_m_s.data();
     const double* w = p.angular_velocity_rad_s.data();
@@ -32,7 +32,7 @@ void reference_rows(const DemConfig& cfg, DemState& s, std::uint32_t begin, std:
     const std::uint32_t* row = nl.row_start.data();
     const std::uint32_t* nb = nl.neighbor.data();
     float* spring_all = nl.spring_m.data();
-    const bool rolling = law.rolling_friction > 0;
+    const bool rolling = mu_r > 0;
     for (std::uint32_t i = begin; i < end; ++i) {
         const bool check_awake = awake && !awake[i];
         const double xi0 = x[3 * i], xi1 = x[3 * i + 1], xi2 = x[3 * i + 2];
@@ -53,33 +53,31 @@ void reference_rows(const DemConfig& cfg, DemState& s, std::uint32_t begin, std:
             }
             const double dist = std::sqrt(dist2);
             const double inv_dist = 1.0 / dist;
-            const double n[3] = {dx0 * inv_dist, dx1 * inv_dist, dx2 * inv_dist};
-            // contact-point velocities: v_i + w_i x (-r_i n) minus v_j + w_j x (r_j n)
-            const double s0 = ri * wi0 + rj * w[3 * j], s1 = ri * wi1 + rj * w[3 * j + 1],
-                         s2 = ri * wi2 + rj * w[3 * j + 2];
-            const double vr[3] = {vi0 - v[3 * j] - (s1 * n[2] - s2 * n[1]),
-                                  vi1 - v[3 * j + 1] - (s2 * n[0] - s0 * n[2]),
-                                  vi2 - v[3 * j + 2] - (s0 * n[1] - s1 * n[0])};
+            const Real3<double> n{dx0 * inv_dist, dx1 * inv_dist, dx2 * inv_dist};
+            const Real3<double> q{ri * wi0 + rj * w[3 * j], ri * wi1 + rj * w[3 * j + 1], ri * wi2 + rj * w[3 * j + 2]};
+            const Real3<double> dv{vi0 - v[3 * j], vi1 - v[3 * j + 1], vi2 - v[3 * j + 2]};
+            const Real3<double> vr = pair_contact_velocity(dv, q, n);
             // m* = m_i m_j / (m_i + m_j) = 1 / (w_i + w_j), with w = 0 for a fixed sphere
             const double sqrt_m = 1.0 / std::sqrt(inv_mi + inv_m[j]);
-            double ft[3];
-            double xi[3] = {spring[0], spring[1], spring[2]};  // stored in float, stepped in double
-            const double fn = contact_force_fast(n, rsum - dist, vr, sqrt_m, law, dt, xi, ft);
-            spring[0] = static_cast<float>(xi[0]), spring[1] = static_cast<float>(xi[1]);
-            spring[2] = static_cast<float>(xi[2]);
-            const double f0 = fn * n[0] + ft[0], f1 = fn * n[1] + ft[1], f2 = fn * n[2] + ft[2];
-            // torque on each sphere from the tangential force at its contact point: -r (n x F_t)
-            const double c0 = n[1] * ft[2] - n[2] * ft[1], c1 = n[2] * ft[0] - n[0] * ft[2],
-                         c2 = n[0] * ft[1] - n[1] * ft[0];
-            double tqi0 = -ri * c0, tqi1 = -ri * c1, tqi2 = -ri * c2;
-            double tqj0 = -rj * c0, tqj1 = -rj * c1, tqj2 = -rj * c2;
+            Real3<double> xi{spring[0], spring[1], spring[2]};  // stored in float, stepped in double
+            const LawForce<double> lf =
+                contact_kernel<SlidingSpring::kTimesInverse>(n, rsum - dist, vr, sqrt_m, law, xi);
+            spring[0] = static_cast<float>(xi.x), spring[1] = static_cast<float>(xi.y);
+            spring[2] = static_cast<float>(xi.z);
+            const double fn = lf.normal_N;
+            const Real3<double>& ft = lf.tangential_N;
+            const double f0 = fn * n.x + ft.x, f1 = fn * n.y + ft.y, f2 = fn * n.z + ft.z;
+            const Real3<double> c = cross(n, ft);
+            const Real3<double> tqi_t = tangential_torque(ri, c), tqj_t = tangential_torque(rj, c);
+            double tqi0 = tqi_t.x, tqi1 = tqi_t.y, tqi2 = tqi_t.z;
+            double tqj0 = tqj_t.x, tqj1 = tqj_t.y, tqj2 = tqj_t.z;
             if (rolling) {
                 const double r0 = wi0 - w[3 * j], r1 = wi1 - w[3 * j + 1], r2 = wi2 - w[3 * j + 2];
                 const double w_len = std::sqrt(r0 * r0 + r1 * r1 + r2 * r2);
                 if (w_len > 0) {
-                    const double c = law.rolling_friction * (ri * rj / rsum) * fn / w_len;
-                    tqi0 -= c * r0, tqi1 -= c * r1, tqi2 -= c * r2;
-                    tqj0 += c * r0, tqj1 += c * r1, tqj2 += c * r2;
+                    const double cr = rolling_coefficient(mu_r, ri, rj, rsum, fn, w_len);
+                    tqi0 -= cr * r0, tqi1 -= cr * r1, tqi2 -= cr * r2;
+                    tqj0 += cr * r0, tqj1 += cr * r1, tqj2 += cr * r2;
                 }
             }
             // summed pair by pair in list order (the batched pass does the same)
@@ -171,98 +169,57 @@ std::uint32_t gather_pairs(DemState& s, std::uint32_t r0, std::uint32_t r1, Pair
     return rolling ? gather_pairs<false, true>(s, r0, r1, b) : gather_pairs<false, false>(s, r0, r1, b);
 }
 
-// The contact law on the batch's touching pairs: the arithmetic of
-// contact_force_fast() with its branches as selects, so the loop vectorises.
-// In double every result is the reference's bit for bit (IEEE +, *, /, sqrt).
-// In float (the mixed law) the same operations run on the batch's float
-// inputs, twice the lanes a vector, but for the overlap: r_i + r_j - |d| in
-// float would lose log2((r_i + r_j) / delta) of its 24 bits (about twelve at
-// a bed's 1 um overlaps), so it is (r_i + r_j)^2 - |d|^2, taken in double by
-// the filter, over r_i + r_j + |d|: the same quantity to a few float
-// roundings of itself.
+// The contact law (contact_kernel.h) on the batch's touching pairs: a loop
+// that vectorises. In double every result is the reference's bit for bit. In
+// float (the mixed law) the same operations run on the batch's float inputs,
+// twice the lanes a vector, but for the overlap: r_i + r_j - |d| in float
+// would lose log2((r_i + r_j) / delta) of its 24 bits (about twelve at a
+// bed's 1 um overlaps), so it is (r_i + r_j)^2 - |d|^2, taken in double by the
+// filter, over r_i + r_j + |d|: the same quantity to a few float roundings of
+// itself.
 template <bool kRolling, typename Real>
 [[gnu::always_inline]] inline void batch_law(const DemConfig& cfg, std::uint32_t m, PairBatch<Real>& b) {
-    const ContactParams& law = cfg.particle;
-    const Real dt = static_cast<Real>(cfg.dt_s);
-    const Real kn = static_cast<Real>(law.normal_stiffness_N_m), kt = static_cast<Real>(law.tangential_stiffness_N_m);
-    const Real mu = static_cast<Real>(law.friction);
-    const Real inv_kt = static_cast<Real>(1.0 / law.tangential_stiffness_N_m);
-    const Real cn = static_cast<Real>(law.normal_damping_per_sqrt_kg);
-    const Real ct = static_cast<Real>(law.tangential_damping_per_sqrt_kg);
-    const Real mu_r = static_cast<Real>(law.rolling_friction);
-    const Real one = 1, zero = 0;
+    const LawCoefficients<Real> law = make_law_coefficients<Real>(cfg.particle, cfg.dt_s);
+    const Real mu_r = static_cast<Real>(cfg.particle.rolling_friction);
+    const Real one = 1;
     // whole blocks of kLawLanes, the lanes past m padded: a count GCC knows
     // to be a multiple of the vector's lanes needs no remainder loop
     pad_law_inputs<kRolling>(b, m);
     const std::uint32_t lanes = (m + kLawLanes - 1) & ~(kLawLanes - 1);
-#pragma omp simd
+    // vectorised by GCC as it stands: under `omp simd` the kernel's locals
+    // passed by reference would become per-lane arrays (lowered before inlining)
     for (std::uint32_t e = 0; e < lanes; ++e) {
         const Real rsum = b.rsum[e];
         const Real dist = std::sqrt(b.dist2[e]);
         const Real inv_dist = one / dist;
         const Real overlap = kMixedLaw<Real> ? b.gap2[e] / (rsum + dist) : rsum - dist;
-        const Real n0 = b.dx0[e] * inv_dist, n1 = b.dx1[e] * inv_dist, n2 = b.dx2[e] * inv_dist;
-        // contact-point velocities: v_i + w_i x (-r_i n) minus v_j + w_j x (r_j n)
-        const Real q0 = b.q0[e], q1 = b.q1[e], q2 = b.q2[e];
-        const Real vr0 = b.dv0[e] - (q1 * n2 - q2 * n1);
-        const Real vr1 = b.dv1[e] - (q2 * n0 - q0 * n2);
-        const Real vr2 = b.dv2[e] - (q0 * n1 - q1 * n0);
-        // m* = 1 / (w_i + w_j), w = 0 for a fixed sphere; eta = 2 zeta sqrt(m* k)
+        const Real3<Real> n{b.dx0[e] * inv_dist, b.dx1[e] * inv_dist, b.dx2[e] * inv_dist};
+        const Real3<Real> vr = pair_contact_velocity<Real>({b.dv0[e], b.dv1[e], b.dv2[e]}, {b.q0[e], b.q1[e], b.q2[e]}, n);
+        // m* = 1 / (w_i + w_j), w = 0 for a fixed sphere
         const Real sqrt_m = one / std::sqrt(b.inv_m_sum[e]);
-        const Real vn = vr0 * n0 + vr1 * n1 + vr2 * n2;
-        const Real vt0 = vr0 - vn * n0, vt1 = vr1 - vn * n1, vt2 = vr2 - vn * n2;
-        const Real eta_n = cn * sqrt_m, eta_t = ct * sqrt_m;
-        // Voigt normal, no tension: F_n = max(k_n delta - eta_n v_n, 0)
-        Real fn = kn * overlap - eta_n * vn;
-        fn = fn > 0 ? fn : zero;
-        // Cundall-Strack: rotate xi into the tangent plane keeping its length
-        Real s0 = b.s0[e], s1 = b.s1[e], s2 = b.s2[e];
-        const Real xi_n = s0 * n0 + s1 * n1 + s2 * n2;
-        const Real len2_before = s0 * s0 + s1 * s1 + s2 * s2;
-        const Real p0 = s0 - xi_n * n0, p1 = s1 - xi_n * n1, p2 = s2 - xi_n * n2;
-        const Real len2_after = p0 * p0 + p1 * p1 + p2 * p2;
-        // (every operation runs on every lane, the branches become selects)
-        const bool rotate = xi_n != 0;
-        const Real keep_any = std::sqrt(len2_before / len2_after);
-        const Real keep = (rotate & (len2_after > 0)) ? keep_any : one;
-        s0 = rotate ? p0 * keep : s0;
-        s1 = rotate ? p1 * keep : s1;
-        s2 = rotate ? p2 * keep : s2;
-        s0 += vt0 * dt;
-        s1 += vt1 * dt;
-        s2 += vt2 * dt;
-        // F_t = -k_t xi - eta_t v_t, capped at mu F_n (sliding: xi shrinks to match)
-        Real f0 = -kt * s0 - eta_t * vt0, f1 = -kt * s1 - eta_t * vt1, f2 = -kt * s2 - eta_t * vt2;
-        const Real ft2 = f0 * f0 + f1 * f1 + f2 * f2;
-        const Real cap = mu * fn;
-        const bool slide = ft2 > cap * cap;
-        const Real cut = cap / std::sqrt(ft2);
-        f0 = slide ? f0 * cut : f0;
-        f1 = slide ? f1 * cut : f1;
-        f2 = slide ? f2 * cut : f2;
-        const Real sl0 = -(f0 + eta_t * vt0) * inv_kt, sl1 = -(f1 + eta_t * vt1) * inv_kt,
-                   sl2 = -(f2 + eta_t * vt2) * inv_kt;
-        b.s0[e] = slide ? sl0 : s0;
-        b.s1[e] = slide ? sl1 : s1;
-        b.s2[e] = slide ? sl2 : s2;
-        b.f0[e] = fn * n0 + f0;
-        b.f1[e] = fn * n1 + f1;
-        b.f2[e] = fn * n2 + f2;
-        // torque on each sphere from the tangential force at its contact point: -r (n x F_t)
+        Real3<Real> xi{b.s0[e], b.s1[e], b.s2[e]};
+        const LawForce<Real> lf = contact_kernel<SlidingSpring::kTimesInverse>(n, overlap, vr, sqrt_m, law, xi);
+        b.s0[e] = xi.x, b.s1[e] = xi.y, b.s2[e] = xi.z;
+        const Real fn = lf.normal_N;
+        const Real3<Real> ft{lf.tangential_N.x, lf.tangential_N.y, lf.tangential_N.z};
+        b.f0[e] = fn * n.x + ft.x;
+        b.f1[e] = fn * n.y + ft.y;
+        b.f2[e] = fn * n.z + ft.z;
         const Real ri = b.ri[e], rj = b.rj[e];
-        const Real c0 = n1 * f2 - n2 * f1, c1 = n2 * f0 - n0 * f2, c2 = n0 * f1 - n1 * f0;
-        Real ti0 = -ri * c0, ti1 = -ri * c1, ti2 = -ri * c2;
-        Real tj0 = -rj * c0, tj1 = -rj * c1, tj2 = -rj * c2;
+        const Real3<Real> c = cross(n, ft);
+        const Real3<Real> tqi = tangential_torque(ri, c), tqj = tangential_torque(rj, c);
+        Real ti0 = tqi.x, ti1 = tqi.y, ti2 = tqi.z;
+        Real tj0 = tqj.x, tj1 = tqj.y, tj2 = tqj.z;
         if constexpr (kRolling) {
             const Real r0 = b.dw0[e], r1 = b.dw1[e], r2 = b.dw2[e];
             const Real w_len = std::sqrt(r0 * r0 + r1 * r1 + r2 * r2);
-            const Real c = mu_r * (ri * rj / rsum) * fn / w_len;
-            ti0 = w_len > 0 ? ti0 - c * r0 : ti0;
-            ti1 = w_len > 0 ? ti1 - c * r1 : ti1;
-            ti2 = w_len > 0 ? ti2 - c * r2 : ti2;
-            tj0 = w_len > 0 ? tj0 + c * r0 : tj0;
-            tj1 = w_len > 0 ? tj1 + c * r1 : tj1;
-            tj2 = w_len > 0 ? tj2 + c * r2 : tj2;
+            const Real cr = rolling_coefficient(mu_r, ri, rj, rsum, fn, w_len);
+            ti0 = w_len > 0 ? ti0 - cr * r0 : ti0;
+            ti1 = w_len > 0 ? ti1 - cr * r1 : ti1;
+            ti2 = w_len > 0 ? ti2 - cr * r2 : ti2;
+            tj0 = w_len > 0 ? tj0 + cr * r0 : tj0;
+            tj1 = w_len > 0 ? tj1 + cr * r1 : tj1;
+            tj2 = w_len > 0 ? tj2 + cr * r2 : tj2;
         }
         b.ti0[e] = ti0, b.ti1[e] = ti1, b.ti2[e] = ti2;
         b.tj0[e] = tj0, b.tj1[e] = tj1, b.tj2[e] = tj2;

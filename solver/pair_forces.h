@@ -28,7 +28,7 @@ void pair_forces(const DemConfig& cfg, DemState& s, std::uint32_t begin, std::ui
 void pair_forces(const DemConfig& cfg, DemState& s, std::uint32_t begin, std::uint32_t end, std::uint32_t own_end,
                  double* f, double* tq, std::vector<BoundaryForce>& out);
 
-/// Reference implementation: one pair at a time with contact_force_fast().
+/// Reference implementation: one pair at a time with contact_kernel().
 void pair_forces_reference(const DemConfig& cfg, DemState& s, std::uint32_t begin, std::uint32_t end, double* f,
                            double* tq, std::vector<BoundaryForce>& out);
 

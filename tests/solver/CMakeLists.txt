@@ -23,3 +23,6 @@ add_executable(solver_tests
 target_link_libraries(solver_tests PRIVATE snowdem_solver GTest::gtest_main)
 # passive OpenMP waits: the tests must not crawl on a busy machine
 gtest_discover_tests(solver_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
+# the plain law it checks the kernel against bit for bit: no FMA contraction
+# of either (as in pair_forces.cpp), so that a -march=native build checks the same
+set_source_files_properties(contact_kernel_test.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
