@@ -66,13 +66,9 @@ RunRecord run_board(const Study& study, const BoardDesign& board, const SnowBed&
     cfg.dt_s = choose_time_step(bed.snow, board, run);
     cfg.skin_m = run.skin_m > 0 ? run.skin_m : 0.1 * bed.snow.particle_diameter_m;
     cfg.speed_limit_m_s = run.speed_limit_m_s;
-    cfg.active_region.enabled = run.active_region;
-    cfg.active_region.board_margin_m = run.active_region_margin_m;
-    cfg.active_region.start_margin_m = run.active_region_start_margin_m;
-    cfg.active_region.start_s = run.active_region_start_s;
-    cfg.active_region.wake_speed_m_s = run.active_region_wake_speed_m_s;
+    cfg.active_region = ActiveRegionParams(run);
     cfg.force_blocks = kRunForceBlocks;
-    cfg.pair_precision = run.mixed_precision ? PairPrecision::kMixed : PairPrecision::kDouble;
+    cfg.pair_precision = pair_precision_of(run);
 
     DemState s;
     s.particles = bed.particles;

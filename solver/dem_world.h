@@ -18,22 +18,27 @@
 
 namespace snowdem::solver {
 
-/// The active region (issue 5): snow far from the board and with no moving
-/// neighbour sleeps (is not integrated; contacts among sleepers are skipped)
-/// and wakes when the board or a moving neighbour comes near.
+/// The active region: snow far from the board and with no moving neighbour
+/// sleeps (is not integrated; contacts among sleepers are skipped) and wakes
+/// when the board or a moving neighbour comes near. Its physical settings
+/// come from a run's RunParams (solver/scenario.h), the one place their
+/// defaults, the validated ones, are set.
 struct ActiveRegionParams {
-    bool enabled = false;
-    double board_margin_m = 0.15;   ///< particles within this of the board's box stay awake (m)
+    explicit ActiveRegionParams(const RunParams& run = RunParams{})
+        : enabled(run.active_region),
+          board_margin_m(run.active_region_margin_m),
+          start_margin_m(run.active_region_start_margin_m),
+          start_s(run.active_region_start_s),
+          wake_speed_m_s(run.active_region_wake_speed_m_s) {}
+    bool enabled;
+    double board_margin_m;   ///< particles within this of the board's box stay awake (m)
     /// While the run's time is below start_s, start_margin_m replaces
     /// board_margin_m: the snow that takes the board's load as the turn starts
-    /// lies further out than the snow that matters later (README, Performance).
-    /// (A study's run sets all of these from its RunParams, solver/scenario.h,
-    /// whose defaults are the validated ones: 0.30 m for 0.4 s. Here, for the
-    /// solver's own tests, none.)
-    double start_margin_m = 0.15;  ///< (m)
-    double start_s = 0.0;          ///< (s) 0: board_margin_m throughout
-    double wake_speed_m_s = 0.02;   ///< an awake particle moving faster keeps itself and its neighbours awake (m/s)
-    int update_every = 10;          ///< steps between updates of who sleeps
+    /// lies further out than the snow that matters later.
+    double start_margin_m;   ///< (m)
+    double start_s;          ///< (s) 0: board_margin_m throughout
+    double wake_speed_m_s;   ///< an awake particle moving faster keeps itself and its neighbours awake (m/s)
+    int update_every = 10;   ///< steps between updates of who sleeps
     /// Step only the rows that hold an awake particle or pair (DemState::active_rows)
     /// and, at a rebuild, re-find only the rows near snow that moved. Off: every
     /// row is swept and skips its sleeping pairs (the reference the tests compare with).
@@ -47,13 +52,18 @@ enum class PairPrecision {
     /// in double; each touching pair's law in float, on differences taken in
     /// double and rounded once (the springs are kept in float either way).
     /// Twice the lanes a vector: the 100 k bench 1.18x on one thread and on
-    /// two. The default since session 26: per pass within float rounding of
+    /// two. The default (RunParams::mixed_precision): per pass within float rounding of
     /// kDouble (PairForces.MixedLaw*), and on the paper's study no result
     /// moves further than a 1 nm shift of the board's start moves it
     /// (tests/bench/active_region_validation --compare precision and
     /// --compare nudge; README, Validation, *Mixed precision*).
     kMixed,
 };
+
+/// The pairs' law a run asks for (RunParams::mixed_precision).
+inline PairPrecision pair_precision_of(const RunParams& run) {
+    return run.mixed_precision ? PairPrecision::kMixed : PairPrecision::kDouble;
+}
 
 struct DemConfig {
     ContactParams particle;           ///< particle-particle law
@@ -83,7 +93,7 @@ struct DemConfig {
     /// give the same bits as apart (solver/streamed_step.h):
     /// no board, nobody asleep, and no list rebuild possible this step.
     bool streamed_steps = true;
-    PairPrecision pair_precision = PairPrecision::kMixed;  ///< the particle pairs' law (RunParams::mixed_precision)
+    PairPrecision pair_precision = pair_precision_of(RunParams{});  ///< the particle pairs' law
     ActiveRegionParams active_region;     ///< sleeping of resting snow far from the board
 };
 

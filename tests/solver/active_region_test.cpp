@@ -27,6 +27,7 @@ solver::DemConfig config(bool compact) {
     cfg.active_region.enabled = true;
     cfg.active_region.compact = compact;
     cfg.active_region.board_margin_m = 0.05;  // a small bed: keep most of it asleep
+    cfg.active_region.start_s = 0;  // that margin from the start
     return cfg;
 }
 

@@ -76,6 +76,7 @@ inline solver::DemConfig board_scene_sleeping_config() {
     solver::DemConfig cfg = board_scene_config();
     cfg.active_region.enabled = true;
     cfg.active_region.board_margin_m = 0.05;
+    cfg.active_region.start_s = 0;  // that margin from the start
     return cfg;
 }
 
