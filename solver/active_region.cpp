@@ -68,7 +68,7 @@ std::vector<std::uint32_t> rows_listing_new(const DemState& s, const std::vector
 void dilate(const DemState& s, std::vector<std::uint8_t>& active) {
     const NeighborList& nl = s.neighbors;
     const Particles& p = s.particles;
-    const std::vector<std::uint32_t> rows = merge_intervals(s.active_rows, rows_listing_new(s, active));
+    const std::vector<std::uint32_t> rows = merge_intervals(s.work.active_rows, rows_listing_new(s, active));
     std::vector<std::uint8_t> grown = active;
     // without branches: whether a partner is marked is a coin toss near the region's edge
     for (std::size_t r = 0; r < rows.size(); r += 2)
@@ -109,7 +109,7 @@ void update_active_region(const DemConfig& cfg, DemState& s) {
     std::uint8_t* marked = active.data();
     // the awake are all in the stepped rows (every row before the first update)
     const std::vector<std::uint32_t> all_rows = {0, static_cast<std::uint32_t>(n)};
-    const std::vector<std::uint32_t>& rows = first || s.active_rows.empty() ? all_rows : s.active_rows;
+    const std::vector<std::uint32_t>& rows = first || s.work.active_rows.empty() ? all_rows : s.work.active_rows;
     for (std::size_t r = 0; r < rows.size(); r += 2)
         for (std::size_t i = rows[r]; i < rows[r + 1]; ++i) {
             if (flag[i] != kMobile || awake[i] == kAsleep) continue;
@@ -146,13 +146,13 @@ std::vector<std::uint32_t> awake_rows(const DemState& s, bool same_list) {
     const auto n = static_cast<std::uint32_t>(s.particles.size());
     // candidates: rows [i - reach, i] of each awake i (the only rows that can list it)
     std::vector<std::uint32_t> candidates;
-    const bool since_stepped = same_list && !s.active_rows.empty();
+    const bool since_stepped = same_list && !s.work.active_rows.empty();
     for (std::uint32_t i = 0; i < n; ++i)
         if (since_stepped ? s.awake[i] == kWaking : s.awake[i] != kAsleep)
             add_interval(candidates, i >= nl.reach ? i - nl.reach : 0, i + 1, 0);
     // on the list the stepped rows were found with, a row that holds a particle
     // awake then, or a pair with one, is among them: only the woken add rows
-    if (since_stepped) candidates = merge_intervals(s.active_rows, candidates);
+    if (since_stepped) candidates = merge_intervals(s.work.active_rows, candidates);
     std::vector<std::uint32_t> runs;
     for (std::size_t r = 0; r < candidates.size(); r += 2)
         for (std::uint32_t i = candidates[r]; i < candidates[r + 1]; ++i) {

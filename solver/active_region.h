@@ -28,7 +28,7 @@ void update_active_region(const DemConfig& cfg, DemState& s);
 /// waking) particles and those holding a pair with one, as ascending
 /// intervals [lo, hi) flattened; intervals less than a few rows apart are
 /// merged (a sleeping row costs its filter only). `same_list`: the list is the
-/// one DemState::active_rows were found with (an update of who sleeps, no
+/// one StepWorkspace::active_rows were found with (an update of who sleeps, no
 /// rebuild since), so only the rows that can list a particle woken since
 /// (kWaking) are searched besides them; the result is the same.
 std::vector<std::uint32_t> awake_rows(const DemState& s, bool same_list);

@@ -110,11 +110,12 @@ double board_displacement(const BoardBody& b) {
 
 void set_inverse_masses(DemState& s) {
     const Particles& p = s.particles;
-    s.inverse_mass_per_kg.resize(p.size());
-    s.largest_inverse_mass_per_kg = 0;
+    s.work.inverse_mass_per_kg.resize(p.size());
+    s.work.largest_inverse_mass_per_kg = 0;
     for (std::size_t i = 0; i < p.size(); ++i) {
-        s.inverse_mass_per_kg[i] = p.flag[i] == kFixed ? 0.0 : 1.0 / p.mass_kg[i];
-        s.largest_inverse_mass_per_kg = std::max(s.largest_inverse_mass_per_kg, s.inverse_mass_per_kg[i]);
+        s.work.inverse_mass_per_kg[i] = p.flag[i] == kFixed ? 0.0 : 1.0 / p.mass_kg[i];
+        s.work.largest_inverse_mass_per_kg =
+            std::max(s.work.largest_inverse_mass_per_kg, s.work.inverse_mass_per_kg[i]);
     }
 }
 
@@ -130,11 +131,11 @@ void update_neighbors(const DemConfig& cfg, DemState& s, bool force, double move
         // with sleeping snow, most rows are where they were: copy those
         const bool keep_still = !force && !s.awake.empty() && cfg.active_region.compact;
         rebuild_neighbor_list(s.particles, cfg.skin_m, s.neighbors, keep_still);
-        s.lost_may_be_listed = any_lost(s.particles);
+        s.work.lost_may_be_listed = any_lost(s.particles);
         set_active_rows(cfg, s, /*same_list=*/false);
         // 1/m changes with the masses and fixed flags only: set at a forced
         // rebuild (the first) or when particles were added
-        if (force || s.inverse_mass_per_kg.size() != s.particles.size()) set_inverse_masses(s);
+        if (force || s.work.inverse_mass_per_kg.size() != s.particles.size()) set_inverse_masses(s);
     }
     if (!s.board) return;
     const BoardBody& b = *s.board;
@@ -200,23 +201,23 @@ void board_forces(const DemConfig& cfg, DemState& s) {
 // Forces at t + dt, then (with `kick`) the second half kick. Each block of
 // rows (and its particles) is taken by one thread (block_claims.h), which
 // writes the block's pair forces straight into the particle arrays, except
-// those on particles of a later block, which it leaves in s.boundary; the
+// those on particles of a later block, which it leaves in s.work.boundary; the
 // first thread done also does the board. After one barrier the blocks are
 // taken again: what was left for each is added, in block order, and it is
 // kicked. No full-size per-thread buffers (memory, and a pass over them, saved).
 // Returns the largest squared speed of an integrated particle (for the check).
 double forces_and_kick(const DemConfig& cfg, DemState& s, bool kick) {
-    const int blocks = static_cast<int>(s.row_split.size()) - 1;
-    s.boundary.resize(blocks);
+    const int blocks = static_cast<int>(s.work.row_split.size()) - 1;
+    s.work.boundary.resize(blocks);
     double worst2 = 0;
     BlockClaims claims(blocks), collect_claims(blocks);
 #pragma omp parallel num_threads(std::min(blocks, omp_get_max_threads())) reduction(max : worst2)
     {
         for_claimed_blocks(claims, [&](int t) {
-            s.boundary[t].clear();
-            for_active_rows(s, s.row_split[t], s.row_split[t + 1], [&](std::uint32_t lo, std::uint32_t hi) {
-                pair_forces(cfg, s, lo, hi, s.row_split[t + 1], s.particles.force_N.data(),
-                            s.particles.torque_Nm.data(), s.boundary[t]);
+            s.work.boundary[t].clear();
+            for_active_rows(s, s.work.row_split[t], s.work.row_split[t + 1], [&](std::uint32_t lo, std::uint32_t hi) {
+                pair_forces(cfg, s, lo, hi, s.work.row_split[t + 1], s.particles.force_N.data(),
+                            s.particles.torque_Nm.data(), s.work.boundary[t]);
             });
         });
         // the board's contacts (their loads are added after the barrier, so
@@ -225,9 +226,10 @@ double forces_and_kick(const DemConfig& cfg, DemState& s, bool kick) {
         if (s.board) board_forces(cfg, s);
 #pragma omp barrier
         for_claimed_blocks(collect_claims, [&](int t) {
-            collect_forces(s, t, s.row_split[t], s.row_split[t + 1]);
+            collect_forces(s, t, s.work.row_split[t], s.work.row_split[t + 1]);
             if (kick)
-                for_active_rows(s, s.row_split[t], s.row_split[t + 1], [&](std::uint32_t lo, std::uint32_t hi) {
+                for_active_rows(s, s.work.row_split[t], s.work.row_split[t + 1],
+                    [&](std::uint32_t lo, std::uint32_t hi) {
                     worst2 = std::max(worst2, kick_particles(cfg, s, lo, hi));
                 });
         });
@@ -261,8 +263,8 @@ void step_once(const DemConfig& cfg, DemState& s, bool kick_pending, bool leave_
     if (streamable(cfg, s)) return step_once_streamed(cfg, s, kick_pending, leave_kick);
     const double h = 0.5 * cfg.dt_s;
     // the forces at t become the old ones; predict and drift with them
-    s.particles.force_N.swap(s.force_old_N);
-    s.particles.torque_Nm.swap(s.torque_old_Nm);
+    s.particles.force_N.swap(s.work.force_old_N);
+    s.particles.torque_Nm.swap(s.work.torque_old_Nm);
     const PredictResult predicted = predict_particles(cfg, s, kick_pending);
     if (kick_pending) check_particles(cfg, s, predicted.kick_speed2);  // (the last step's)
     if (s.board) {
@@ -277,7 +279,7 @@ void step_once(const DemConfig& cfg, DemState& s, bool kick_pending, bool leave_
     ++s.step;
     const long builds = s.neighbors.builds;
     update_neighbors(cfg, s, false, predicted.moved_m);
-    s.moved_bound_m = s.neighbors.builds != builds ? 0.0 : predicted.moved_m;
+    s.work.moved_bound_m = s.neighbors.builds != builds ? 0.0 : predicted.moved_m;
     // forces at t + dt, then kick with them
     const double worst_speed2 = forces_and_kick(cfg, s, !leave_kick);
     bound_next_move(cfg, s, predicted);
@@ -307,8 +309,8 @@ void collect_forces(DemState& s, int t, std::uint32_t lo, std::uint32_t hi) {
     double* tq = s.particles.torque_Nm.data();
     const std::uint64_t reach = s.neighbors.reach;  // a block's partners lie within reach of its last row
     for (int u = 0; u < t; ++u) {
-        if (s.row_split[u + 1] + reach <= lo) continue;  // block u ends too far before this one
-        for (const BoundaryForce& r : s.boundary[u]) {
+        if (s.work.row_split[u + 1] + reach <= lo) continue;  // block u ends too far before this one
+        for (const BoundaryForce& r : s.work.boundary[u]) {
             if (r.j < lo || r.j >= hi) continue;
             for (int d = 0; d < 3; ++d) {
                 f[3 * r.j + d] += r.force_N[d];
@@ -354,7 +356,7 @@ void dem_initialize(const DemConfig& cfg, DemState& s) {
     s.awake.clear();
     s.awake_count = static_cast<long>(p.count(kMobile));
     // the state may have been set from outside: no step is streamed before one has bounded the next
-    s.moved_bound_m = s.next_move_bound_m = std::numeric_limits<double>::infinity();
+    s.work.moved_bound_m = s.work.next_move_bound_m = std::numeric_limits<double>::infinity();
     update_neighbors(cfg, s, true, 0.0);
     for (std::size_t i = 0; i < n; ++i)
         for (int d = 0; d < 3; ++d) {
@@ -362,8 +364,8 @@ void dem_initialize(const DemConfig& cfg, DemState& s) {
             p.torque_Nm[3 * i + d] = 0;
         }
     forces_and_kick(cfg, s, false);
-    s.force_old_N.resize(3 * n);
-    s.torque_old_Nm.resize(3 * n);
+    s.work.force_old_N.resize(3 * n);
+    s.work.torque_old_Nm.resize(3 * n);
     if (cfg.active_region.enabled) {
         update_active_region(cfg, s);
         set_active_rows(cfg, s, /*same_list=*/true);
@@ -373,9 +375,9 @@ void dem_initialize(const DemConfig& cfg, DemState& s) {
 long dem_steps(const DemConfig& cfg, DemState& s, long count, const std::function<bool(const DemState&)>& stop) {
     // the caller may have moved particles or changed dt since the last call:
     // the first step measures the moves again (it is not streamed)
-    s.moved_bound_m = std::numeric_limits<double>::infinity();
+    s.work.moved_bound_m = std::numeric_limits<double>::infinity();
     // and it may have flagged particles lost that the list still holds
-    s.lost_may_be_listed = any_lost(s.particles);
+    s.work.lost_may_be_listed = any_lost(s.particles);
     bool kick_pending = false;
     for (long k = 0; k < count; ++k) {
         // the update of who sleeps reads the kicked velocities: no kick left over it

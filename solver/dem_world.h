@@ -39,7 +39,7 @@ struct ActiveRegionParams {
     double start_s;          ///< (s) 0: board_margin_m throughout
     double wake_speed_m_s;   ///< an awake particle moving faster keeps itself and its neighbours awake (m/s)
     int update_every = 10;   ///< steps between updates of who sleeps
-    /// Step only the rows that hold an awake particle or pair (DemState::active_rows)
+    /// Step only the rows that hold an awake particle or pair (StepWorkspace::active_rows)
     /// and, at a rebuild, re-find only the rows near snow that moved. Off: every
     /// row is swept and skips its sleeping pairs (the reference the tests compare with).
     bool compact = true;
@@ -74,7 +74,7 @@ struct DemConfig {
     double speed_limit_m_s = 30;      ///< faster is a numerical failure (m/s)
     double lost_below_z_m = -0.3;     ///< particles below this have left the slope (m)
     double background_damping_per_s = 0;  ///< v, omega decay as exp(-c t); settling only (1/s)
-    /// Blocks of rows the force pass is split into (DemState::row_split); 0:
+    /// Blocks of rows the force pass is split into (StepWorkspace::row_split); 0:
     /// blocks for the threads (one a thread, or with two threads the twelve
     /// of two_ended_block_ends(), block_claims.h). The split fixes the order
     /// in which a particle's forces are summed, so a fixed count gives the
@@ -129,12 +129,12 @@ struct BoundaryForce {
     double torque_Nm[3];    ///< (N m)
 };
 
-struct DemState {
-    Particles particles;
-    NeighborList neighbors;
-    std::optional<BoardBody> board;
-    double t_s = 0;
-    long step = 0;
+/// What a step computes from the state and keeps for the next one: the
+/// blocks the passes are split into, the stepped rows, the forces left
+/// between blocks, the previous forces, derived per-particle constants and
+/// the bounds that decide whether a step may be streamed. Rebuilt from the
+/// state (dem_initialize(), the list's rebuilds, dem_steps()).
+struct StepWorkspace {
     /// (blocks + 1) the force pass's blocks of rows, by stepped pairs
     /// (DemConfig::force_blocks); the thread that takes a block
     /// (block_claims.h) writes its rows' particles
@@ -159,8 +159,6 @@ struct DemState {
     std::vector<double> force_old_N, torque_old_Nm;  ///< (n x 3) forces of the previous step
     std::vector<double> inverse_mass_per_kg;     ///< (n) 1/m, 0 for fixed: m* = 1 / (w_i + w_j) without branches
     double largest_inverse_mass_per_kg = 0;      ///< the largest of them (1/kg)
-    std::vector<std::uint8_t> awake;             ///< (n) 1 = integrated; empty when the active region is off
-    long awake_count = 0;                        ///< awake mobile particles (all mobile when off)
     /// At least the largest displacement of an integrated particle since the
     /// list's build, as of the last step (m; infinite: not known): measured by
     /// a step apart, the sum of the steps' bounds since by streamed steps
@@ -168,13 +166,25 @@ struct DemState {
     /// The most the next step can move a particle (m; infinite: not known):
     /// with moved_bound_m, whether it may need a rebuild of the list
     double next_move_bound_m = std::numeric_limits<double>::infinity();
-    long streamed_steps = 0;                     ///< steps done as one sweep (DemConfig::streamed_steps)
     /// Whether some particle flagged kLost may still be in the neighbour
     /// list, so the pair pass must look at each listed pair's flags. A
     /// rebuild lists no lost particle, but code between dem_steps() calls may
     /// flag some (a bed's settling drops the fallen ones): dem_steps() and
     /// each rebuild set it from the flags (true: some particle is lost).
     bool lost_may_be_listed = true;
+};
+
+/// The physical state of the DEM world, with its step's workspace apart.
+struct DemState {
+    Particles particles;
+    NeighborList neighbors;
+    std::optional<BoardBody> board;
+    double t_s = 0;
+    long step = 0;
+    std::vector<std::uint8_t> awake;             ///< (n) 1 = integrated; empty when the active region is off
+    long awake_count = 0;                        ///< awake mobile particles (all mobile when off)
+    StepWorkspace work;                          ///< not state: recomputed from it
+    long streamed_steps = 0;                     ///< steps done as one sweep (DemConfig::streamed_steps)
 };
 
 /// Board-frame load torque at time t: the sum of the active segments (N m).

@@ -163,7 +163,7 @@ SNOWDEM_AVX512_INLINE void prefetch_leading_edge(const DemState& s, std::uint32_
 
 // The touching pairs of the listed ones: their particles, list index,
 // geometry and springs; every listed spring cleared but a sleeping pair's.
-// kLostListed: some listed particle may be lost (DemState::lost_may_be_listed),
+// kLostListed: some listed particle may be lost (StepWorkspace::lost_may_be_listed),
 // so each block's flags are read; without it they are not (sixteen byte
 // loads a block of eight pairs fewer: the 100 k bench about 2.5 % sooner).
 template <bool kSleepers, bool kLostListed, typename Real>
@@ -246,7 +246,7 @@ template <bool kRolling, typename Real>
 SNOWDEM_AVX512 void load_motion(const DemState& s, std::uint32_t m, PairBatch<Real>& b) {
     const double* v = s.particles.velocity_m_s.data();
     const double* w = s.particles.angular_velocity_rad_s.data();
-    const double* inv_m = s.inverse_mass_per_kg.data();
+    const double* inv_m = s.work.inverse_mass_per_kg.data();
     for (std::uint32_t e = 0; e < m; e += 8) {
         __m256d dv[8], wi[8], wj[8];
         alignas(64) double inv_m_l[8];
@@ -280,7 +280,7 @@ bool vector_pair_filter_available() {
 template <typename Real>
 std::uint32_t filter_pairs_vector(DemState& s, std::uint32_t r0, std::uint32_t r1, PairBatch<Real>& b, bool sleepers,
                                   bool rolling) {
-    const bool lost = s.lost_may_be_listed;
+    const bool lost = s.work.lost_may_be_listed;
     std::uint32_t m;
     if (sleepers)
         m = lost ? keep_touching<true, true>(s, r0, r1, b) : keep_touching<true, false>(s, r0, r1, b);

@@ -26,7 +26,7 @@ void reference_rows(const DemConfig& cfg, DemState& s, std::uint32_t begin, std:
     const double* v = p.velocity_m_s.data();
     const double* w = p.angular_velocity_rad_s.data();
     const double* rad = p.radius_m.data();
-    const double* inv_m = s.inverse_mass_per_kg.data();
+    const double* inv_m = s.work.inverse_mass_per_kg.data();
     const std::uint8_t* flag = p.flag.data();
     const std::uint8_t* awake = s.awake.empty() ? nullptr : s.awake.data();
     const std::uint32_t* row = nl.row_start.data();
@@ -109,7 +109,7 @@ std::uint32_t gather_pairs(DemState& s, std::uint32_t r0, std::uint32_t r1, Pair
     const double* __restrict x = p.position_m.data();
     const double* __restrict v = p.velocity_m_s.data();
     const double* __restrict w = p.angular_velocity_rad_s.data();
-    const double* __restrict inv_m = s.inverse_mass_per_kg.data();
+    const double* __restrict inv_m = s.work.inverse_mass_per_kg.data();
     const double* __restrict rad = p.radius_m.data();
     const std::uint8_t* __restrict flag = p.flag.data();
     const std::uint8_t* __restrict awake = s.awake.data();

@@ -17,7 +17,7 @@ namespace snowdem::solver {
 /// on the touching pairs as one vectorisable loop, and the sums are made in list
 /// order, so the result equals pair_forces_reference() bit for bit.
 /// A listed particle flagged kLost is left out; the vector filter looks for
-/// one only where s.lost_may_be_listed says there may be one (dem_steps()
+/// one only where s.work.lost_may_be_listed says there may be one (dem_steps()
 /// keeps it; a caller that flags particles lost and calls this directly sets it).
 void pair_forces(const DemConfig& cfg, DemState& s, std::uint32_t begin, std::uint32_t end, double* f,
                  double* tq, std::vector<BoundaryForce>& out);

@@ -64,10 +64,10 @@ RowPredict predict_rows(const DemConfig& cfg, DemState& s, std::size_t lo, std::
     const double dt = cfg.dt_s;
     const KickCoefficients c = kick_coefficients(cfg);
     const double g0 = cfg.gravity_m_s2.x(), g1 = cfg.gravity_m_s2.y(), g2 = cfg.gravity_m_s2.z();
-    const double* __restrict f_old = s.force_old_N.data();  // forces at t (at t for the kick: its a_new)
-    const double* __restrict t_old = s.torque_old_Nm.data();
+    const double* __restrict f_old = s.work.force_old_N.data();  // forces at t (at t for the kick: its a_new)
+    const double* __restrict t_old = s.work.torque_old_Nm.data();
     const double* __restrict ref = s.neighbors.reference_position_m.data();
-    const double* __restrict inv_mass = s.inverse_mass_per_kg.data();
+    const double* __restrict inv_mass = s.work.inverse_mass_per_kg.data();
     const double* __restrict mass = p.mass_kg.data();
     const double* __restrict rad = p.radius_m.data();
     const std::uint8_t* __restrict flag = p.flag.data();
@@ -135,9 +135,9 @@ double kick_rows(const DemConfig& cfg, DemState& s, std::uint32_t lo, std::uint3
     const KickCoefficients c = kick_coefficients(cfg);
     const double* __restrict fp = p.force_N.data();
     const double* __restrict tp = p.torque_Nm.data();
-    const double* __restrict f_old = s.force_old_N.data();
-    const double* __restrict t_old = s.torque_old_Nm.data();
-    const double* __restrict inv_mass = s.inverse_mass_per_kg.data();
+    const double* __restrict f_old = s.work.force_old_N.data();
+    const double* __restrict t_old = s.work.torque_old_Nm.data();
+    const double* __restrict inv_mass = s.work.inverse_mass_per_kg.data();
     const double* __restrict rad = p.radius_m.data();
     const std::uint8_t* __restrict flag = p.flag.data();
     std::uint8_t* __restrict awake = s.awake.data();
@@ -180,15 +180,15 @@ RowPredict predict_row_range(const DemConfig& cfg, DemState& s, std::size_t lo, 
 
 PredictResult predict_particles(const DemConfig& cfg, DemState& s, bool pending_kick) {
     const bool have_ref = s.neighbors.reference_position_m.size() == 3 * s.particles.size();
-    const int blocks = static_cast<int>(s.particle_split.size()) - 1;
+    const int blocks = static_cast<int>(s.work.particle_split.size()) - 1;
     double moved2 = 0, speed2 = 0, speed = 0, old_force = 0;
     BlockClaims claims(blocks);
-    // the blocks of stepped rows (DemState::particle_split), taken as
+    // the blocks of stepped rows (StepWorkspace::particle_split), taken as
     // block_claims.h says: a particle's predict does not depend on its block
 #pragma omp parallel num_threads(std::min(blocks, omp_get_max_threads())) \
     reduction(max : moved2, speed2, speed, old_force)
     for_claimed_blocks(claims, [&](int t) {
-        for_active_rows(s, s.particle_split[t], s.particle_split[t + 1], [&](std::size_t lo, std::size_t hi) {
+        for_active_rows(s, s.work.particle_split[t], s.work.particle_split[t + 1], [&](std::size_t lo, std::size_t hi) {
             const RowPredict r = predict_row_range(cfg, s, lo, hi, pending_kick, true);
             moved2 = std::max(moved2, r.moved2_m2);
             speed2 = std::max(speed2, r.kick_speed2_m2_s2);
@@ -217,12 +217,13 @@ double kick_particles(const DemConfig& cfg, DemState& s, std::uint32_t lo, std::
 }
 
 double kick_all_particles(const DemConfig& cfg, DemState& s) {
-    const int blocks = static_cast<int>(s.particle_split.size()) - 1;
+    const int blocks = static_cast<int>(s.work.particle_split.size()) - 1;
     double worst2 = 0;
     BlockClaims claims(blocks);
 #pragma omp parallel num_threads(std::min(blocks, omp_get_max_threads())) reduction(max : worst2)
     for_claimed_blocks(claims, [&](int t) {
-        for_active_rows(s, s.particle_split[t], s.particle_split[t + 1], [&](std::uint32_t lo, std::uint32_t hi) {
+        for_active_rows(s, s.work.particle_split[t], s.work.particle_split[t + 1],
+            [&](std::uint32_t lo, std::uint32_t hi) {
             worst2 = std::max(worst2, kick_particles(cfg, s, lo, hi));
         });
     });

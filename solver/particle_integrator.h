@@ -42,7 +42,7 @@ RowPredict predict_row_range(const DemConfig& cfg, DemState& s, std::size_t lo, 
                              bool measure_moved);
 
 /// Predicts every stepped particle from the forces at t, which are in
-/// s.force_old_N / s.torque_old_Nm (the caller swapped them in), and starts
+/// s.work.force_old_N / s.work.torque_old_Nm (the caller swapped them in), and starts
 /// s.particles.force_N / torque_Nm at gravity (mobile) or zero. With
 /// `pending_kick`, first does the previous step's kick, which needs the forces
 /// before t: they are still in s.particles.force_N / torque_Nm on entry.
@@ -52,7 +52,7 @@ PredictResult predict_particles(const DemConfig& cfg, DemState& s, bool pending_
 /// What bounds how far the next step can move a particle (streamed steps,
 /// streamed_step.h): the largest |component| of the velocities, of the forces
 /// at t (s.particles.force_N: the next kick's a_new) and of those before
-/// (s.force_old_N), and the largest 1/m. Combined by max.
+/// (s.work.force_old_N), and the largest 1/m. Combined by max.
 struct MoveBoundTerms {
     double speed_m_s = 0;
     double force_N = 0;
@@ -73,7 +73,7 @@ double next_move_bound_m(const DemConfig& cfg, const MoveBoundTerms& terms);
 
 /// The kick v += (a_new - a_old) dt/2 (and the settling's background damping)
 /// of the integrated particles among rows [lo, hi), with a_new in
-/// s.particles.force_N and a_old in s.force_old_N. A particle that woke at the
+/// s.particles.force_N and a_old in s.work.force_old_N. A particle that woke at the
 /// last update becomes integrated here (from the next step on). Returns the
 /// largest squared speed among them (NaN counts as infinite).
 double kick_particles(const DemConfig& cfg, DemState& s, std::uint32_t lo, std::uint32_t hi);

@@ -100,10 +100,10 @@ template <bool kSleepers, bool kRef, bool kKick>
     const __m512d gravity[3] = {_mm512_setr_pd(g0, g1, g2, g0, g1, g2, g0, g1),
                                 _mm512_setr_pd(g2, g0, g1, g2, g0, g1, g2, g0),
                                 _mm512_setr_pd(g1, g2, g0, g1, g2, g0, g1, g2)};
-    const double* __restrict f_old = s.force_old_N.data();  // forces at t (the kick's a_new)
-    const double* __restrict t_old = s.torque_old_Nm.data();
+    const double* __restrict f_old = s.work.force_old_N.data();  // forces at t (the kick's a_new)
+    const double* __restrict t_old = s.work.torque_old_Nm.data();
     const double* __restrict ref = s.neighbors.reference_position_m.data();
-    const double* __restrict inv_mass = s.inverse_mass_per_kg.data();
+    const double* __restrict inv_mass = s.work.inverse_mass_per_kg.data();
     const double* __restrict mass = p.mass_kg.data();
     const double* __restrict rad = p.radius_m.data();
     const std::uint8_t* __restrict flag = p.flag.data();

@@ -11,7 +11,7 @@ namespace snowdem::solver {
 
 namespace {
 
-// Splits the stepped rows (DemState::active_rows) into contiguous blocks,
+// Splits the stepped rows (StepWorkspace::active_rows) into contiguous blocks,
 // block t ending where the weight before it reaches ends[t] of the total
 // (ascending, the last 1); weight_before(i) is the weight of rows [0, i),
 // non-decreasing. Returns (blocks + 1) bounds.
@@ -19,7 +19,7 @@ template <class WeightBefore>
 std::vector<std::uint32_t> split_stepped_rows(const DemState& s, const std::vector<BlockEnd>& ends,
                                               WeightBefore weight_before) {
     const int blocks = static_cast<int>(ends.size());
-    const auto& runs = s.active_rows;
+    const auto& runs = s.work.active_rows;
     std::vector<std::uint32_t> split(blocks + 1, static_cast<std::uint32_t>(s.particles.size()));
     split[0] = 0;
     auto weight = [&](std::size_t r) { return double(weight_before(runs[r + 1])) - double(weight_before(runs[r])); };
@@ -55,9 +55,9 @@ std::vector<std::uint32_t> split_stepped_rows(const DemState& s, const std::vect
 void set_active_rows(const DemConfig& cfg, DemState& s, bool same_list) {
     const auto n = static_cast<std::uint32_t>(s.particles.size());
     if (!s.awake.empty() && cfg.active_region.compact)
-        s.active_rows = awake_rows(s, same_list);
+        s.work.active_rows = awake_rows(s, same_list);
     else
-        s.active_rows = {0, n};
+        s.work.active_rows = {0, n};
     const bool parallel = n >= kParallelMin;
     const int threads = parallel ? omp_get_max_threads() : 1;
     // the force pass by stepped pairs: a fixed count of equal blocks
@@ -66,19 +66,19 @@ void set_active_rows(const DemConfig& cfg, DemState& s, bool same_list) {
     const auto& rs = s.neighbors.row_start;
     const std::vector<BlockEnd> force_ends = cfg.force_blocks > 0 && parallel ? equal_block_ends(cfg.force_blocks)
                                                                               : thread_block_ends(threads);
-    s.row_split = split_stepped_rows(s, force_ends, [&](std::uint32_t i) { return rs[i]; });
+    s.work.row_split = split_stepped_rows(s, force_ends, [&](std::uint32_t i) { return rs[i]; });
     // the per-particle passes by the particles they integrate: they skip
     // sleepers, and the awake snow is not spread evenly over the stepped rows
     // (the rows before awake ones that list them sleep). Any blocks will do:
     // a particle's predict and kick do not depend on the block that does them.
     const std::vector<BlockEnd> particle_ends = thread_block_ends(threads);
     if (s.awake.empty() || threads == 1) {
-        s.particle_split = split_stepped_rows(s, particle_ends, [](std::uint32_t i) { return i; });
+        s.work.particle_split = split_stepped_rows(s, particle_ends, [](std::uint32_t i) { return i; });
         return;
     }
     std::vector<std::uint32_t> awake_before(n + 1, 0);
     for (std::uint32_t i = 0; i < n; ++i) awake_before[i + 1] = awake_before[i] + (s.awake[i] != kAsleep);
-    s.particle_split = split_stepped_rows(s, particle_ends, [&](std::uint32_t i) { return awake_before[i]; });
+    s.work.particle_split = split_stepped_rows(s, particle_ends, [&](std::uint32_t i) { return awake_before[i]; });
 }
 
 }  // namespace snowdem::solver

@@ -1,11 +1,11 @@
 #pragma once
-// The rows a step visits (DemState::active_rows) and how they are shared
+// The rows a step visits (StepWorkspace::active_rows) and how they are shared
 // between threads: every row with full stepping, only the rows of awake snow
 // while some sleeps. In the force pass a block of rows writes its rows'
 // particles, the blocks cut by the pairs they step
-// (DemState::row_split); the per-particle passes split the same rows by
+// (StepWorkspace::row_split); the per-particle passes split the same rows by
 // row counts, or by awake counts while some snow sleeps
-// (DemState::particle_split). With two threads the per-particle split, and
+// (StepWorkspace::particle_split). With two threads the per-particle split, and
 // the force split unless DemConfig::force_blocks fixes its count, are made of
 // the blocks of two_ended_block_ends(), shared as block_claims.h says.
 #include "dem_world.h"
@@ -20,10 +20,10 @@ namespace snowdem::solver {
 inline constexpr std::size_t kParallelMin = 4096;
 
 /// Calls visit(lo, hi) for each stepped interval of rows inside [begin, end)
-/// (a block of a split; DemState::active_rows).
+/// (a block of a split; StepWorkspace::active_rows).
 template <class Visit>
 void for_active_rows(const DemState& s, std::uint32_t begin, std::uint32_t end, Visit&& visit) {
-    const auto& runs = s.active_rows;
+    const auto& runs = s.work.active_rows;
     // the first interval that ends after begin (binary search over the ends)
     std::size_t lo = 0, hi = runs.size() / 2;
     while (lo < hi) {

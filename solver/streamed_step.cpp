@@ -22,7 +22,7 @@ constexpr std::uint32_t kStreamChunkRows = 256;  ///< rows of forces between two
 // is ~1e-16 of them) and 1e-9 skins (the positions' rounding, ~1e-17 m a
 // step, for a bed so still that its bound is near zero) (m).
 double padded_move_bound_m(const DemConfig& cfg, const DemState& s) {
-    return 1.01 * s.next_move_bound_m + 1e-9 * cfg.skin_m;
+    return 1.01 * s.work.next_move_bound_m + 1e-9 * cfg.skin_m;
 }
 
 // A world whose steps may be streamed at all: nothing but particle pairs
@@ -48,9 +48,9 @@ struct StreamedStep {
 // once its chunk is done, but for the first `reach` rows of a block, which
 // the earlier blocks add to after the barrier.
 StreamedStep streamed_predict_forces(const DemConfig& cfg, DemState& s, bool pending_kick, bool kick) {
-    const int blocks = static_cast<int>(s.row_split.size()) - 1;
+    const int blocks = static_cast<int>(s.work.row_split.size()) - 1;
     const std::uint64_t reach = s.neighbors.reach;
-    s.boundary.resize(blocks);
+    s.work.boundary.resize(blocks);
     std::vector<std::uint32_t> predicted_to(blocks);
     double speed2 = 0, worst2 = 0, v = 0, f = 0, f_old = 0;
     const auto reached = [&](std::uint32_t row, std::uint32_t end) {  // min(end, row + reach)
@@ -70,14 +70,14 @@ StreamedStep streamed_predict_forces(const DemConfig& cfg, DemState& s, bool pen
             v = std::max(v, r.speed_m_s), f_old = std::max(f_old, r.old_force_N);
         };
         for_claimed_blocks(lead_claims, [&](int t) {
-            const std::uint32_t a = s.row_split[t], b = s.row_split[t + 1];
+            const std::uint32_t a = s.work.row_split[t], b = s.work.row_split[t + 1];
             predicted_to[t] = std::min(b, reached(a, b) + kStreamChunkRows);
             predict(a, predicted_to[t]);
         });
 #pragma omp barrier
         for_claimed_blocks(claims, [&](int t) {
-            const std::uint32_t a = s.row_split[t], b = s.row_split[t + 1];
-            s.boundary[t].clear();
+            const std::uint32_t a = s.work.row_split[t], b = s.work.row_split[t + 1];
+            s.work.boundary[t].clear();
             std::uint32_t done = predicted_to[t];
             for (std::uint32_t r = a; r < b; r += kStreamChunkRows) {
                 const std::uint32_t e = std::min(b, r + kStreamChunkRows);
@@ -86,19 +86,19 @@ StreamedStep streamed_predict_forces(const DemConfig& cfg, DemState& s, bool pen
                     done = want;
                 }
                 pair_forces(cfg, s, r, e, b, s.particles.force_N.data(), s.particles.torque_Nm.data(),
-                            s.boundary[t]);
+                            s.work.boundary[t]);
                 if (e > reached(a, b)) bound(std::max(r, reached(a, b)), e);
             }
         });
 #pragma omp barrier
         for_claimed_blocks(collect_claims, [&](int t) {
-            const std::uint32_t a = s.row_split[t], b = s.row_split[t + 1];
+            const std::uint32_t a = s.work.row_split[t], b = s.work.row_split[t + 1];
             collect_forces(s, t, a, b);
             bound(a, reached(a, b));
             if (kick) worst2 = std::max(worst2, kick_particles(cfg, s, a, b));
         });
     }
-    return {speed2, worst2, {v, f, f_old, s.largest_inverse_mass_per_kg}};
+    return {speed2, worst2, {v, f, f_old, s.work.largest_inverse_mass_per_kg}};
 }
 
 }  // namespace
@@ -108,21 +108,22 @@ StreamedStep streamed_predict_forces(const DemConfig& cfg, DemState& s, bool pen
 // the last step bounded it (a rebuild needs the predict of every particle
 // before any force).
 bool streamable(const DemConfig& cfg, const DemState& s) {
-    return streams_at_all(cfg, s) && s.moved_bound_m + padded_move_bound_m(cfg, s) < 0.5 * cfg.skin_m;
+    return streams_at_all(cfg, s) && s.work.moved_bound_m + padded_move_bound_m(cfg, s) < 0.5 * cfg.skin_m;
 }
 
 // Whether the steps after this one may be streamed, with the forces at t
 // complete: the bound of the next step's moves, from the predict's maxima
 // and those of the new forces over every stepped row.
 void bound_next_move(const DemConfig& cfg, DemState& s, const PredictResult& predicted) {
-    s.next_move_bound_m = std::numeric_limits<double>::infinity();
+    s.work.next_move_bound_m = std::numeric_limits<double>::infinity();
     if (!streams_at_all(cfg, s)) return;
-    const int blocks = static_cast<int>(s.row_split.size()) - 1;
+    const int blocks = static_cast<int>(s.work.row_split.size()) - 1;
     double f = 0;
 #pragma omp parallel for num_threads(std::min(blocks, omp_get_max_threads())) reduction(max : f)
-    for (int t = 0; t < blocks; ++t) f = std::max(f, largest_force_component_N(s, s.row_split[t], s.row_split[t + 1]));
-    s.next_move_bound_m =
-        next_move_bound_m(cfg, {predicted.speed_m_s, f, predicted.old_force_N, s.largest_inverse_mass_per_kg});
+    for (int t =
+        0; t < blocks; ++t) f = std::max(f, largest_force_component_N(s, s.work.row_split[t], s.work.row_split[t + 1]));
+    s.work.next_move_bound_m =
+        next_move_bound_m(cfg, {predicted.speed_m_s, f, predicted.old_force_N, s.work.largest_inverse_mass_per_kg});
 }
 
 // One step as one sweep (streamable() said so): the same bits as
@@ -132,15 +133,15 @@ void bound_next_move(const DemConfig& cfg, DemState& s, const PredictResult& pre
 // forces done, and with this step's own kick done too the fastest particle
 // it names is looked for among the kicked velocities.
 void step_once_streamed(const DemConfig& cfg, DemState& s, bool kick_pending, bool leave_kick) {
-    s.particles.force_N.swap(s.force_old_N);
-    s.particles.torque_Nm.swap(s.torque_old_Nm);
+    s.particles.force_N.swap(s.work.force_old_N);
+    s.particles.torque_Nm.swap(s.work.torque_old_Nm);
     const StreamedStep r = streamed_predict_forces(cfg, s, kick_pending, !leave_kick);
     if (kick_pending) check_particles(cfg, s, r.pending_kick_speed2);  // (the last step's)
     s.t_s += cfg.dt_s;
     ++s.step;
     ++s.streamed_steps;
-    s.moved_bound_m += padded_move_bound_m(cfg, s);  // (its moves are not measured: no reference read)
-    s.next_move_bound_m = next_move_bound_m(cfg, r.next);
+    s.work.moved_bound_m += padded_move_bound_m(cfg, s);  // (its moves are not measured: no reference read)
+    s.work.next_move_bound_m = next_move_bound_m(cfg, r.next);
     if (!leave_kick) check_particles(cfg, s, r.worst_speed2);
 }
 

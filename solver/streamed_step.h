@@ -10,12 +10,12 @@
 namespace snowdem::solver {
 
 /// Whether the coming step may be streamed: nothing but particle pairs, and
-/// the moves since the list's build (DemState::moved_bound_m) plus the most
-/// the step can move a particle (DemState::next_move_bound_m) under skin/2.
+/// the moves since the list's build (StepWorkspace::moved_bound_m) plus the most
+/// the step can move a particle (StepWorkspace::next_move_bound_m) under skin/2.
 bool streamable(const DemConfig& cfg, const DemState& s);
 
 /// After a step done apart, with the forces at t complete: the bound of the
-/// next step's moves (DemState::next_move_bound_m; infinite where no step
+/// next step's moves (StepWorkspace::next_move_bound_m; infinite where no step
 /// may be streamed), from the predict's maxima and those of the new forces.
 void bound_next_move(const DemConfig& cfg, DemState& s, const PredictResult& predicted);
 

@@ -41,8 +41,8 @@ TEST(ActiveRegion, CompactSteppingMovesEverythingAsTheFullSweepBitForBit) {
         solver::dem_step(full_cfg, full);
         solver::dem_step(compact_cfg, compact);
         long rows = 0;
-        for (std::size_t r = 0; r < compact.active_rows.size(); r += 2)
-            rows += compact.active_rows[r + 1] - compact.active_rows[r];
+        for (std::size_t r = 0; r < compact.work.active_rows.size(); r += 2)
+            rows += compact.work.active_rows[r + 1] - compact.work.active_rows[r];
         stepped_rows_min = std::min(stepped_rows_min, rows);
     }
     // the scene sleeps most snow, rebuilds the list, and the board carves
@@ -66,7 +66,7 @@ TEST(ActiveRegion, SteppedRowsHoldEveryPairOfAnAwakeParticle) {
     const solver::DemConfig cfg = config(true);
     solver::DemState s = board_on_bed(cfg);
     for (int k = 0; k < 100; ++k) solver::dem_step(cfg, s);
-    const auto& runs = s.active_rows;
+    const auto& runs = s.work.active_rows;
     ASSERT_FALSE(runs.empty());
     std::vector<std::uint8_t> stepped(s.particles.size(), 0);
     for (std::size_t r = 0; r < runs.size(); r += 2) {
@@ -102,7 +102,7 @@ TEST(ActiveRegion, RowsFoundAtAnUpdateEqualThoseFoundFromScratch) {
         if (s.step % cfg.active_region.update_every != 0) continue;
         ++updates;
         woken += std::count(s.awake.begin(), s.awake.end(), solver::kWaking);
-        ASSERT_EQ(s.active_rows, solver::awake_rows(s, /*same_list=*/false)) << "step " << s.step;
+        ASSERT_EQ(s.work.active_rows, solver::awake_rows(s, /*same_list=*/false)) << "step " << s.step;
     }
     EXPECT_EQ(updates, 60);
     EXPECT_GT(woken, 100);  // the board wakes snow as it goes

@@ -79,7 +79,7 @@ TEST(Determinism, WhoTakesWhichBlockChangesNoBit) {
         s.neighbors = solver::neighbor_list_from_contacts(s.particles.size(), b.contacts);
         omp_set_num_threads(2);
         solver::dem_initialize(cfg, s);  // the split for two threads
-        ASSERT_GT(s.row_split.size(), 3u);
+        ASSERT_GT(s.work.row_split.size(), 3u);
         const long builds = s.neighbors.builds;
         omp_set_num_threads(threads);
         for (int k = 0; k < 40; ++k) solver::dem_step(cfg, s);

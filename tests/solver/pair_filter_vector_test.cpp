@@ -54,7 +54,7 @@ void expect_same_as_scalar(const solver::DemConfig& cfg, int layers, bool sleepe
     solver::DemState a = column(cfg, snow, layers, 5 + static_cast<unsigned>(layers));
     const std::size_t n = a.particles.size();
     a.particles.flag[n - 1 - lost_from_end] = solver::kLost;  // lost between rebuilds
-    a.lost_may_be_listed = true;  // (as dem_steps() finds at its next call)
+    a.work.lost_may_be_listed = true;  // (as dem_steps() finds at its next call)
     if (sleepers) {
         a.awake.assign(n, solver::kAwake);
         for (std::size_t i = 0; i < n; i += 2) a.awake[i] = solver::kAsleep;
@@ -121,7 +121,7 @@ TEST_F(PairFilterVector, DemStepsFindsParticlesFlaggedLostBetweenCalls) {
     solver::DemConfig cfg = test::config(test::snow());
     cfg.pair_precision = solver::PairPrecision::kDouble;  // (the mixed law's batch: EqualsTheScalarFilter...)
     solver::DemState a = column(cfg, test::snow(), 6, 11);
-    EXPECT_FALSE(a.lost_may_be_listed) << "a list just built holds no lost particle";
+    EXPECT_FALSE(a.work.lost_may_be_listed) << "a list just built holds no lost particle";
     const std::size_t q = a.particles.size() - 2;  // a mobile sphere of the top layer
     ASSERT_EQ(a.particles.flag[q], solver::kMobile);
     a.particles.flag[q] = solver::kLost;
@@ -131,7 +131,7 @@ TEST_F(PairFilterVector, DemStepsFindsParticlesFlaggedLostBetweenCalls) {
     scalar.vector_pair_filter = false;
     solver::dem_steps(vector, a, 3);
     solver::dem_steps(scalar, b, 3);
-    EXPECT_TRUE(a.lost_may_be_listed);
+    EXPECT_TRUE(a.work.lost_may_be_listed);
     EXPECT_EQ(a.particles.position_m, b.particles.position_m);
     EXPECT_EQ(a.particles.velocity_m_s, b.particles.velocity_m_s);
     EXPECT_EQ(a.particles.angular_velocity_rad_s, b.particles.angular_velocity_rad_s);

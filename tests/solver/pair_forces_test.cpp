@@ -41,7 +41,7 @@ void expect_same_forces(solver::DemConfig cfg, bool sleepers) {
     const solver::SnowParams snow = test::snow();
     solver::DemState a = random_packing(cfg, snow);
     a.particles.flag[37] = solver::kLost;  // lost between rebuilds
-    a.lost_may_be_listed = true;           // (as dem_steps() finds at its next call)
+    a.work.lost_may_be_listed = true;           // (as dem_steps() finds at its next call)
     if (sleepers) {
         a.awake.assign(a.particles.size(), solver::kAwake);
         for (std::size_t i = 0; i < a.awake.size(); i += 3) a.awake[i] = solver::kAsleep;

@@ -77,17 +77,17 @@ solver::DemState mixed_state(const solver::DemConfig& cfg, bool sleepers, bool n
         const bool fixed = s.particles.flag[i] == solver::kFixed;
         const bool asleep = sleepers && s.awake[i] == solver::kAsleep;
         for (int c = 0; c < 3; ++c) {
-            s.particles.force_N[3 * i + c] = force(rng), s.force_old_N[3 * i + c] = force(rng);
-            s.particles.torque_Nm[3 * i + c] = 1e-3 * force(rng), s.torque_old_Nm[3 * i + c] = 1e-3 * force(rng);
+            s.particles.force_N[3 * i + c] = force(rng), s.work.force_old_N[3 * i + c] = force(rng);
+            s.particles.torque_Nm[3 * i + c] = 1e-3 * force(rng), s.work.torque_old_Nm[3 * i + c] = 1e-3 * force(rng);
             ref[3 * i + c] += (fixed || asleep) ? 1.0 : offset_m(rng);
         }
         if (fixed || (sleepers && s.awake[i] == solver::kWaking)) s.particles.velocity_m_s[3 * i] = 10.0;
     }
     if (sleepers) solver::set_active_rows(cfg, s, true);
     if (nan) {
-        std::size_t at = s.active_rows[0] + 100;
+        std::size_t at = s.work.active_rows[0] + 100;
         while (at < n && ((sleepers && s.awake[at] != solver::kAwake) || s.particles.flag[at] != solver::kMobile)) ++at;
-        EXPECT_LT(at, s.active_rows[1] / 8 * 8);  // in a stepped row of a block of eight
+        EXPECT_LT(at, s.work.active_rows[1] / 8 * 8);  // in a stepped row of a block of eight
         s.particles.velocity_m_s[3 * at + 1] = std::numeric_limits<double>::quiet_NaN();
     }
     return s;
@@ -117,8 +117,8 @@ TEST(PredictVector, GivesTheScalarBitsOnEveryKindOfParticle) {
                         ASSERT_EQ(s.awake.size(), sleepers ? n : 0u);
                         // nearly every row is stepped (few sleepers lack an awake neighbour)
                         std::size_t stepped = 0;
-                        for (std::size_t k = 0; k + 1 < s.active_rows.size(); k += 2)
-                            stepped += s.active_rows[k + 1] - s.active_rows[k];
+                        for (std::size_t k = 0; k + 1 < s.work.active_rows.size(); k += 2)
+                            stepped += s.work.active_rows[k + 1] - s.work.active_rows[k];
                         ASSERT_GT(stepped, n * 9 / 10);
                         if (!ref) s.neighbors.reference_position_m.clear();
                         solver::DemState reference = s;

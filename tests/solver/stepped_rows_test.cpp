@@ -41,22 +41,22 @@ TEST(SteppedRows, ForcePassSplitByPairsParticlePassesByRows) {
     // two threads: the blocks of two_ended_block_ends(), by pairs and by rows
     std::vector<double> ends;
     for (const solver::BlockEnd& e : solver::two_ended_block_ends()) ends.push_back(double(e.num) / double(e.den));
-    ASSERT_EQ(s.row_split.size(), ends.size() + 1);
-    ASSERT_EQ(s.particle_split.size(), ends.size() + 1);
-    EXPECT_EQ(s.row_split.front(), 0u);
-    EXPECT_EQ(s.row_split.back(), n);
-    EXPECT_EQ(s.particle_split.front(), 0u);
-    EXPECT_EQ(s.particle_split.back(), n);
+    ASSERT_EQ(s.work.row_split.size(), ends.size() + 1);
+    ASSERT_EQ(s.work.particle_split.size(), ends.size() + 1);
+    EXPECT_EQ(s.work.row_split.front(), 0u);
+    EXPECT_EQ(s.work.row_split.back(), n);
+    EXPECT_EQ(s.work.particle_split.front(), 0u);
+    EXPECT_EQ(s.work.particle_split.back(), n);
     // the pairs are all in the first 2048 rows: the force pass's blocks share them
     const auto& rs = s.neighbors.row_start;
     ASSERT_GT(rs[2048], 1000u);
     EXPECT_EQ(rs[n], rs[2048]);
     for (std::size_t t = 0; t + 1 < ends.size(); ++t) {
-        const std::uint32_t end = s.row_split[t + 1];
+        const std::uint32_t end = s.work.row_split[t + 1];
         EXPECT_LT(end, 2048u) << t;
         EXPECT_NEAR(static_cast<double>(rs[end]), rs[n] * ends[t], 10.0) << t;
         // the per-particle passes share the rows
-        EXPECT_NEAR(static_cast<double>(s.particle_split[t + 1]), n * ends[t], 1.0) << t;
+        EXPECT_NEAR(static_cast<double>(s.work.particle_split[t + 1]), n * ends[t], 1.0) << t;
     }
 }
 

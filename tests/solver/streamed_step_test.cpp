@@ -96,7 +96,7 @@ TEST(StreamedSteps, AreNotTakenWithABoard) {
     solver::DemState s = test::board_on_bed(cfg);
     solver::dem_steps(cfg, s, 100);
     EXPECT_EQ(s.streamed_steps, 0);
-    EXPECT_EQ(s.next_move_bound_m, std::numeric_limits<double>::infinity());
+    EXPECT_EQ(s.work.next_move_bound_m, std::numeric_limits<double>::infinity());
 }
 
 // One free sphere under a force: the bound of its next step, made from the
@@ -111,9 +111,9 @@ TEST(StreamedSteps, BoundTheNextMoveOfAFreeParticle) {
     solver::dem_initialize(cfg, s);
     for (int k = 0; k < 30; ++k) {
         solver::dem_step(cfg, s);
-        ASSERT_TRUE(std::isfinite(s.next_move_bound_m));
+        ASSERT_TRUE(std::isfinite(s.work.next_move_bound_m));
         const Eigen::Vector3d before = test::position(s.particles, 0);
-        const double bound = s.next_move_bound_m;
+        const double bound = s.work.next_move_bound_m;
         solver::dem_step(cfg, s);
         const double moved = (test::position(s.particles, 0) - before).norm();
         EXPECT_GE(bound, moved);
