@@ -18,23 +18,28 @@
 
 namespace snowdem::solver {
 
-/// The active region (issue 5): snow far from the board and with no moving
-/// neighbour sleeps (is not integrated; contacts among sleepers are skipped)
-/// and wakes when the board or a moving neighbour comes near.
+/// The active region: snow far from the board and with no moving neighbour
+/// sleeps (is not integrated; contacts among sleepers are skipped) and wakes
+/// when the board or a moving neighbour comes near. Its physical settings
+/// come from a run's RunParams (solver/scenario.h), the one place their
+/// defaults, the validated ones, are set.
 struct ActiveRegionParams {
-    bool enabled = false;
-    double board_margin_m = 0.15;   ///< particles within this of the board's box stay awake (m)
+    explicit ActiveRegionParams(const RunParams& run = RunParams{})
+        : enabled(run.active_region),
+          board_margin_m(run.active_region_margin_m),
+          start_margin_m(run.active_region_start_margin_m),
+          start_s(run.active_region_start_s),
+          wake_speed_m_s(run.active_region_wake_speed_m_s) {}
+    bool enabled;
+    double board_margin_m;   ///< particles within this of the board's box stay awake (m)
     /// While the run's time is below start_s, start_margin_m replaces
     /// board_margin_m: the snow that takes the board's load as the turn starts
-    /// lies further out than the snow that matters later (README, Performance).
-    /// (A study's run sets all of these from its RunParams, solver/scenario.h,
-    /// whose defaults are the validated ones: 0.30 m for 0.4 s. Here, for the
-    /// solver's own tests, none.)
-    double start_margin_m = 0.15;  ///< (m)
-    double start_s = 0.0;          ///< (s) 0: board_margin_m throughout
-    double wake_speed_m_s = 0.02;   ///< an awake particle moving faster keeps itself and its neighbours awake (m/s)
-    int update_every = 10;          ///< steps between updates of who sleeps
-    /// Step only the rows that hold an awake particle or pair (DemState::active_rows)
+    /// lies further out than the snow that matters later.
+    double start_margin_m;   ///< (m)
+    double start_s;          ///< (s) 0: board_margin_m throughout
+    double wake_speed_m_s;   ///< an awake particle moving faster keeps itself and its neighbours awake (m/s)
+    int update_every = 10;   ///< steps between updates of who sleeps
+    /// Step only the rows that hold an awake particle or pair (StepWorkspace::active_rows)
     /// and, at a rebuild, re-find only the rows near snow that moved. Off: every
     /// row is swept and skips its sleeping pairs (the reference the tests compare with).
     bool compact = true;
@@ -47,13 +52,18 @@ enum class PairPrecision {
     /// in double; each touching pair's law in float, on differences taken in
     /// double and rounded once (the springs are kept in float either way).
     /// Twice the lanes a vector: the 100 k bench 1.18x on one thread and on
-    /// two. The default since session 26: per pass within float rounding of
+    /// two. The default (RunParams::mixed_precision): per pass within float rounding of
     /// kDouble (PairForces.MixedLaw*), and on the paper's study no result
     /// moves further than a 1 nm shift of the board's start moves it
     /// (tests/bench/active_region_validation --compare precision and
     /// --compare nudge; README, Validation, *Mixed precision*).
     kMixed,
 };
+
+/// The pairs' law a run asks for (RunParams::mixed_precision).
+inline PairPrecision pair_precision_of(const RunParams& run) {
+    return run.mixed_precision ? PairPrecision::kMixed : PairPrecision::kDouble;
+}
 
 struct DemConfig {
     ContactParams particle;           ///< particle-particle law
@@ -64,7 +74,7 @@ struct DemConfig {
     double speed_limit_m_s = 30;      ///< faster is a numerical failure (m/s)
     double lost_below_z_m = -0.3;     ///< particles below this have left the slope (m)
     double background_damping_per_s = 0;  ///< v, omega decay as exp(-c t); settling only (1/s)
-    /// Blocks of rows the force pass is split into (DemState::row_split); 0:
+    /// Blocks of rows the force pass is split into (StepWorkspace::row_split); 0:
     /// blocks for the threads (one a thread, or with two threads the twelve
     /// of two_ended_block_ends(), block_claims.h). The split fixes the order
     /// in which a particle's forces are summed, so a fixed count gives the
@@ -83,7 +93,7 @@ struct DemConfig {
     /// give the same bits as apart (solver/streamed_step.h):
     /// no board, nobody asleep, and no list rebuild possible this step.
     bool streamed_steps = true;
-    PairPrecision pair_precision = PairPrecision::kMixed;  ///< the particle pairs' law (RunParams::mixed_precision)
+    PairPrecision pair_precision = pair_precision_of(RunParams{});  ///< the particle pairs' law
     ActiveRegionParams active_region;     ///< sleeping of resting snow far from the board
 };
 
@@ -119,12 +129,12 @@ struct BoundaryForce {
     double torque_Nm[3];    ///< (N m)
 };
 
-struct DemState {
-    Particles particles;
-    NeighborList neighbors;
-    std::optional<BoardBody> board;
-    double t_s = 0;
-    long step = 0;
+/// What a step computes from the state and keeps for the next one: the
+/// blocks the passes are split into, the stepped rows, the forces left
+/// between blocks, the previous forces, derived per-particle constants and
+/// the bounds that decide whether a step may be streamed. Rebuilt from the
+/// state (dem_initialize(), the list's rebuilds, dem_steps()).
+struct StepWorkspace {
     /// (blocks + 1) the force pass's blocks of rows, by stepped pairs
     /// (DemConfig::force_blocks); the thread that takes a block
     /// (block_claims.h) writes its rows' particles
@@ -149,8 +159,6 @@ struct DemState {
     std::vector<double> force_old_N, torque_old_Nm;  ///< (n x 3) forces of the previous step
     std::vector<double> inverse_mass_per_kg;     ///< (n) 1/m, 0 for fixed: m* = 1 / (w_i + w_j) without branches
     double largest_inverse_mass_per_kg = 0;      ///< the largest of them (1/kg)
-    std::vector<std::uint8_t> awake;             ///< (n) 1 = integrated; empty when the active region is off
-    long awake_count = 0;                        ///< awake mobile particles (all mobile when off)
     /// At least the largest displacement of an integrated particle since the
     /// list's build, as of the last step (m; infinite: not known): measured by
     /// a step apart, the sum of the steps' bounds since by streamed steps
@@ -158,13 +166,25 @@ struct DemState {
     /// The most the next step can move a particle (m; infinite: not known):
     /// with moved_bound_m, whether it may need a rebuild of the list
     double next_move_bound_m = std::numeric_limits<double>::infinity();
-    long streamed_steps = 0;                     ///< steps done as one sweep (DemConfig::streamed_steps)
     /// Whether some particle flagged kLost may still be in the neighbour
     /// list, so the pair pass must look at each listed pair's flags. A
     /// rebuild lists no lost particle, but code between dem_steps() calls may
     /// flag some (a bed's settling drops the fallen ones): dem_steps() and
     /// each rebuild set it from the flags (true: some particle is lost).
     bool lost_may_be_listed = true;
+};
+
+/// The physical state of the DEM world, with its step's workspace apart.
+struct DemState {
+    Particles particles;
+    NeighborList neighbors;
+    std::optional<BoardBody> board;
+    double t_s = 0;
+    long step = 0;
+    std::vector<std::uint8_t> awake;             ///< (n) 1 = integrated; empty when the active region is off
+    long awake_count = 0;                        ///< awake mobile particles (all mobile when off)
+    StepWorkspace work;                          ///< not state: recomputed from it
+    long streamed_steps = 0;                     ///< steps done as one sweep (DemConfig::streamed_steps)
 };
 
 /// Board-frame load torque at time t: the sum of the active segments (N m).
