@@ -22,6 +22,13 @@ add_library(snowdem_solver STATIC
   recorder.cpp
   study.cpp
   bench_bed.cpp
+  flex/profile_table.cpp
+  flex/beam_properties.cpp
+  flex/beam_system.cpp
+  flex/beam_static.cpp
+  flex/beam_stability.cpp
+  flex/beam_stepper.cpp
+  flex/beam_modes.cpp
 )
 target_include_directories(snowdem_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(snowdem_solver PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
