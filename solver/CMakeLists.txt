@@ -29,6 +29,7 @@ add_library(snowdem_solver STATIC
   flex/beam_stability.cpp
   flex/beam_stepper.cpp
   flex/beam_modes.cpp
+  flex/board_beam.cpp
 )
 target_include_directories(snowdem_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(snowdem_solver PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)

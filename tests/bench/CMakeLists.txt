@@ -18,3 +18,7 @@ if(SNOWDEM_VALIDATION_TESTS)
   set_tests_properties(active_region_validation_quick PROPERTIES
     LABELS validation TIMEOUT 1800 ENVIRONMENT "OMP_WAIT_POLICY=passive")
 endif()
+
+# The default board's beam modes against the measured board's, and its step.
+add_executable(flex_modes flex_modes.cpp)
+target_link_libraries(flex_modes PRIVATE snowdem_solver)

@@ -1,0 +1,77 @@
+// The default board's beam: its first modes against the measured board's,
+// its mass against the design's, its profiles' shape.
+#include "solver/flex/beam_modes.h"
+#include "solver/flex/board_beam.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace snowdem::solver::flex {
+namespace {
+
+// Fuss et al. 2010 measured 16 Hz (first bending) and 30 Hz (first torsion)
+// free-free on two boards, the second's torsion 10 % higher: +-10 % is the
+// spread between measured boards
+TEST(FlexBoard, DefaultFirstModesAreTheMeasuredBoardsWithinTenPercent) {
+    const BeamFrequencies f = free_free_frequencies(assemble_beam(board_beam(BoardDesign{})));
+    ASSERT_EQ(f.bending_Hz.size(), 3u);
+    ASSERT_EQ(f.torsion_Hz.size(), 3u);
+    EXPECT_NEAR(f.bending_Hz[0], 16.0, 1.6);
+    EXPECT_NEAR(f.torsion_Hz[0], 30.0, 3.0);
+}
+
+// the profiles integrate to board_mass_kg; the elements' quadrature of the
+// tabulated profile, whose stations fall inside elements, is exact to ~1e-4
+TEST(FlexBoard, AssembledMassIsTheDesignsMass) {
+    BoardDesign design;
+    design.board_mass_kg = 4.1;
+    const BeamSystem s = assemble_beam(board_beam(design));
+    Eigen::VectorXd translation = Eigen::VectorXd::Zero(s.dofs());
+    for (int i = 0; i < s.nodes(); ++i) translation[s.deflection_dof(i)] = 1;
+    EXPECT_NEAR(translation.dot(s.mass * translation), 4.1, 4.1e-3);
+}
+
+TEST(FlexBoard, ProfilesAreSymmetricAndTaperToTheTips) {
+    const BoardDesign design;
+    const BeamProperties b = board_beam(design);
+    double last_ei = INFINITY, last_gj = INFINITY, last_inertia = INFINITY;
+    for (double x = 0; x <= design.length_m / 2 + 1e-12; x += design.length_m / 40) {
+        EXPECT_DOUBLE_EQ(b.bending_stiffness_Nm2.at(x), b.bending_stiffness_Nm2.at(-x)) << x;
+        EXPECT_DOUBLE_EQ(b.torsional_stiffness_Nm2.at(x), b.torsional_stiffness_Nm2.at(-x)) << x;
+        EXPECT_LE(b.bending_stiffness_Nm2.at(x), last_ei) << x;
+        EXPECT_LE(b.torsional_stiffness_Nm2.at(x), last_gj) << x;
+        EXPECT_LE(b.torsional_inertia_kg_m.at(x), last_inertia) << x;
+        last_ei = b.bending_stiffness_Nm2.at(x);
+        last_gj = b.torsional_stiffness_Nm2.at(x);
+        last_inertia = b.torsional_inertia_kg_m.at(x);
+    }
+    EXPECT_LT(last_ei, 0.1 * b.bending_stiffness_Nm2.at(0));
+}
+
+// boards that differ only in their sidecut flex alike (as they share mass and inertia)
+TEST(FlexBoard, TheSidecutDoesNotChangeTheBeam) {
+    BoardDesign straight, r10;
+    r10.sidecut_radius_m = 10;
+    const BeamProperties a = board_beam(straight), b = board_beam(r10);
+    EXPECT_EQ(a.bending_stiffness_Nm2.value, b.bending_stiffness_Nm2.value);
+    EXPECT_EQ(a.torsional_stiffness_Nm2.value, b.torsional_stiffness_Nm2.value);
+    EXPECT_EQ(a.mass_per_length_kg_m.value, b.mass_per_length_kg_m.value);
+    EXPECT_EQ(a.torsional_inertia_kg_m.value, b.torsional_inertia_kg_m.value);
+}
+
+// frequencies go as sqrt(stiffness): ten times the stiffness, sqrt(10) the modes
+TEST(FlexBoard, TenTimesStifferRaisesTheModesBySqrtTen) {
+    BoardFlexShape stiff = default_flex_shape();
+    stiff.centre_bending_stiffness_Nm2 *= 10;
+    stiff.centre_torsional_stiffness_Nm2 *= 10;
+    const BeamFrequencies base = free_free_frequencies(assemble_beam(board_beam(BoardDesign{})));
+    const BeamFrequencies tenfold = free_free_frequencies(assemble_beam(board_beam(BoardDesign{}, stiff)));
+    for (int n = 0; n < 3; ++n) {
+        EXPECT_NEAR(tenfold.bending_Hz[n] / base.bending_Hz[n], std::sqrt(10.0), 1e-9);
+        EXPECT_NEAR(tenfold.torsion_Hz[n] / base.torsion_Hz[n], std::sqrt(10.0), 1e-9);
+    }
+}
+
+}  // namespace
+}  // namespace snowdem::solver::flex
