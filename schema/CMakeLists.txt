@@ -4,6 +4,8 @@ add_library(snowdem_schema STATIC
   field_rules.cpp
   error_list.cpp
   json_text.cpp
+  value_checks.cpp
+  profile_codec.cpp
   scenario_codec.cpp
   results_codec.cpp
 )

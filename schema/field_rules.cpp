@@ -10,6 +10,7 @@ namespace {
 
 using solver::BedParams;
 using solver::BoardDesign;
+using solver::BoardFlex;
 using solver::RunParams;
 using solver::SnowParams;
 using solver::Study;
@@ -117,6 +118,31 @@ std::span<const Field<BoardDesign>> board_fields() {
         field("board_mass_kg", kNum, &BoardDesign::board_mass_kg, closed(0.5, 20)),
         field("rider_mass_kg", kNum, &BoardDesign::rider_mass_kg, closed(0, 200)),
         field("inertia_kg_m2", FieldType::vector3, &BoardDesign::inertia_kg_m2, closed(0.001, 100)),
+    };
+    return fields;
+}
+
+std::span<const Field<BoardFlex>> flex_fields() {
+    static const Field<BoardFlex> fields[] = {
+        field("flexible", FieldType::boolean, &BoardFlex::flexible, closed(0, 0)),
+        // the beam's step falls as the elements' length squared: 100 is 1.5 cm
+        field("elements", kInt, &BoardFlex::elements, closed(4, 100)),
+        field("stiffness_scale", kNum, &BoardFlex::stiffness_scale, above(0, 1000)),
+        field("bending_damping_ratio", kNum, &BoardFlex::bending_damping_ratio, closed(0, 0.5)),
+        field("torsion_damping_ratio", kNum, &BoardFlex::torsion_damping_ratio, closed(0, 0.5)),
+    };
+    return fields;
+}
+
+std::span<const ProfileField> profile_fields() {
+    const auto profile = [](std::string_view key, Range r, solver::flex::ProfileTable BoardFlex::* member) {
+        return ProfileField{{key, kNum, r.minimum, r.maximum, r.exclusive_minimum, false, FieldUnit::same}, member};
+    };
+    static const ProfileField fields[] = {
+        profile("bending_stiffness_Nm2", above(0, 1e5), &BoardFlex::bending_stiffness_Nm2),
+        profile("torsional_stiffness_Nm2", above(0, 1e5), &BoardFlex::torsional_stiffness_Nm2),
+        profile("mass_distribution", above(0, 1e3), &BoardFlex::mass_distribution),
+        profile("camber_m", closed(-0.1, 0.1), &BoardFlex::camber_m),
     };
     return fields;
 }

@@ -68,7 +68,19 @@ std::span<const Field<solver::SnowParams>> snow_fields();
 std::span<const Field<solver::BedParams>> bed_fields();
 std::span<const Field<solver::RunParams>> run_fields();  // all but torques
 std::span<const Field<solver::TorqueSegment>> torque_fields();
-std::span<const Field<solver::BoardDesign>> board_fields();
+std::span<const Field<solver::BoardDesign>> board_fields();  // all but flex
+std::span<const Field<solver::BoardFlex>> flex_fields();     // all but the profiles
+
+/// A profile along the length in a board's flex. JSON: null (derived from
+/// the design) or {"x_m": [...], "value": [...]}, kMinProfileStations to
+/// kMaxProfileStations stations with |x_m| <= kProfileReach_m.
+struct ProfileField {
+    FieldRule values;  ///< the key, and the range of each value
+    solver::flex::ProfileTable solver::BoardFlex::* member;
+};
+inline constexpr std::size_t kMinProfileStations = 1, kMaxProfileStations = 101;
+inline constexpr double kProfileReach_m = 1.25;  ///< half the longest board (m)
+std::span<const ProfileField> profile_fields();
 
 /// True when `name` matches kNamePattern and is neither "." nor "..".
 bool valid_name(std::string_view name);

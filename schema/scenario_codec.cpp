@@ -3,6 +3,8 @@
 #include "error_list.h"
 #include "field_rules.h"
 #include "json_text.h"
+#include "profile_codec.h"
+#include "value_checks.h"
 
 #include <algorithm>
 #include <cmath>
@@ -31,28 +33,6 @@ struct Layout {
     std::string board(std::size_t k) const { return single_board ? "/board" : child_pointer("/boards", k); }
 };
 
-std::string allowed_range(const FieldRule& r) {
-    std::string s = (r.exclusive_minimum ? "(" : "[") + format_number(r.minimum) + ", " + format_number(r.maximum) +
-                    (r.exclusive_maximum ? ")" : "]");
-    if (r.type == FieldType::number_or_null) s += " or null (infinity)";
-    return s;
-}
-
-/// JSON type name with its article, for "expected a number, got a string".
-std::string a_type(const json& v) {
-    switch (v.type()) {
-        case json::value_t::object: return "an object";
-        case json::value_t::array: return "an array";
-        case json::value_t::null: return "null";
-        case json::value_t::boolean: return "a boolean";
-        case json::value_t::string: return "a string";
-        case json::value_t::number_integer:
-        case json::value_t::number_unsigned:
-        case json::value_t::number_float: return "a number";
-        default: return "something else";
-    }
-}
-
 /// Checks every field of the document against the tables and fills a Study.
 class Decoder {
 public:
@@ -75,6 +55,11 @@ public:
     template <class T>
     void leaves(const json& obj, const std::string& ptr, std::span<const Field<T>> table, T& out,
                 std::initializer_list<std::string_view> structural) {
+        leaves(obj, ptr, table, out, std::vector<std::string_view>(structural));
+    }
+    template <class T>
+    void leaves(const json& obj, const std::string& ptr, std::span<const Field<T>> table, T& out,
+                const std::vector<std::string_view>& structural) {
         for (const auto& [key, value] : obj.items()) {
             const std::string p = child_pointer(ptr, key);
             // a named copy: clang before 16 cannot capture a structured binding
@@ -105,7 +90,10 @@ public:
 
     bool board(const json& doc, const std::string& ptr, BoardDesign& b) {
         const std::size_t before = errors.size();
-        if (expect_object(doc, ptr)) leaves(doc, ptr, board_fields(), b, {});
+        if (expect_object(doc, ptr)) {
+            leaves(doc, ptr, board_fields(), b, {"flex"});
+            if (doc.contains("flex")) flex(doc["flex"], ptr + "/flex", b.flex);
+        }
         return errors.size() == before;
     }
 
@@ -152,29 +140,19 @@ private:
             field.member);
     }
 
-    /// The value as a finite number within the rule's range, or an error.
     std::optional<double> number(const json& v, const std::string& ptr, const FieldRule& r) {
-        if (!v.is_number()) {
-            const char* expected = r.type == FieldType::integer         ? "a whole number"
-                                   : r.type == FieldType::number_or_null ? "a number or null"
-                                                                         : "a number";
-            errors.add(ptr, std::string("expected ") + expected + ", got " + a_type(v));
-            return std::nullopt;
-        }
-        const double x = v.get<double>();
-        const std::string shown = describe_value(v);
-        const std::string range = " (allowed " + allowed_range(r) + ")";
-        if (!std::isfinite(x)) errors.add(ptr, shown + " is not a finite number" + range);
-        else if (r.exclusive_minimum && !(x > r.minimum))
-            errors.add(ptr, shown + " is not above the exclusive minimum " + format_number(r.minimum) + range);
-        else if (!r.exclusive_minimum && x < r.minimum)
-            errors.add(ptr, shown + " is below the minimum " + format_number(r.minimum) + range);
-        else if (r.exclusive_maximum && !(x < r.maximum))
-            errors.add(ptr, shown + " is not below the exclusive maximum " + format_number(r.maximum) + range);
-        else if (!r.exclusive_maximum && x > r.maximum)
-            errors.add(ptr, shown + " is above the maximum " + format_number(r.maximum) + range);
-        else return x;
-        return std::nullopt;
+        return checked_number(v, ptr, r, errors);
+    }
+
+    void flex(const json& doc, const std::string& ptr, solver::BoardFlex& out) {
+        if (!expect_object(doc, ptr)) return;
+        std::vector<std::string_view> profiles;
+        for (const auto& f : profile_fields()) profiles.push_back(f.values.key);
+        leaves(doc, ptr, flex_fields(), out, profiles);
+        for (const auto& f : profile_fields())
+            if (doc.contains(f.values.key))
+                if (auto table = decode_profile(doc[f.values.key], child_pointer(ptr, f.values.key), f.values, errors))
+                    out.*f.member = std::move(*table);
     }
 
     void run(const json& doc, const Layout& at, solver::RunParams& run) {
@@ -366,7 +344,13 @@ json encode_object(std::span<const Field<T>> table, const T& object) {
 
 }  // namespace
 
-json encode_board(const BoardDesign& board) { return encode_object(board_fields(), board); }
+json encode_board(const BoardDesign& board) {
+    json out = encode_object(board_fields(), board);
+    json flex = encode_object(flex_fields(), board.flex);
+    for (const auto& f : profile_fields()) flex[std::string(f.values.key)] = encode_profile(board.flex.*f.member);
+    out["flex"] = std::move(flex);
+    return out;
+}
 
 json encode_study(const Study& study) {
     json doc = encode_object(study_fields(), study);

@@ -1,6 +1,8 @@
 #include "scenario.h"
 
+#include <algorithm>
 #include <cmath>
+#include <tuple>
 #include <sstream>
 
 namespace snowdem::solver {
@@ -33,6 +35,30 @@ bool require(std::ostringstream& out, bool ok, const std::string& field, const s
 }
 
 bool positive(double v) { return std::isfinite(v) && v > 0; }
+
+void check_flex(std::ostringstream& e, const BoardFlex& flex, const std::string& f) {
+    // the run steps a rigid board only: a flexible one is refused at the edge
+    require(e, !flex.flexible, f + ".flexible", "the run does not take a flexible board yet (false only)");
+    require(e, flex.elements >= 2, f + ".elements", "must be >= 2");
+    require(e, positive(flex.stiffness_scale), f + ".stiffness_scale", "must be > 0");
+    require(e, flex.bending_damping_ratio >= 0 && flex.bending_damping_ratio < 1, f + ".bending_damping_ratio",
+            "must be in [0, 1)");
+    require(e, flex.torsion_damping_ratio >= 0 && flex.torsion_damping_ratio < 1, f + ".torsion_damping_ratio",
+            "must be in [0, 1)");
+    const std::tuple<const flex::ProfileTable*, const char*, bool> profiles[] = {
+        {&flex.bending_stiffness_Nm2, "bending_stiffness_Nm2", true},
+        {&flex.torsional_stiffness_Nm2, "torsional_stiffness_Nm2", true},
+        {&flex.mass_distribution, "mass_distribution", true},
+        {&flex.camber_m, "camber_m", false},
+    };
+    for (const auto& [table, name, must_be_positive] : profiles) {
+        if (table->x_m.empty() && table->value.empty()) continue;  // derived
+        const std::string why = flex::check(*table);
+        if (!require(e, why.empty(), f + "." + name, why)) continue;
+        require(e, !must_be_positive || std::all_of(table->value.begin(), table->value.end(), positive), f + "." + name,
+                "values must be > 0");
+    }
+}
 
 }  // namespace
 
@@ -91,6 +117,7 @@ std::string check(const Study& s) {
                 f + ".mass", "board and rider masses must be >= 0 with a positive total");
         require(e, b.inertia_kg_m2.allFinite() && (b.inertia_kg_m2.array() > 0).all(), f + ".inertia_kg_m2",
                 "must be > 0");
+        check_flex(e, b.flex, f + ".flex");
     }
     return e.str();
 }

@@ -2,6 +2,8 @@
 // Everything a user can set for one study, with the paper's values (or our
 // calibration proposal, DESIGN.md §3) as defaults. The JSON codec (schema/) and
 // the store speak this struct; the solver reads it as const.
+#include "flex/beam_properties.h"
+
 #include <Eigen/Core>
 
 #include <cstdint>
@@ -42,6 +44,21 @@ struct TorqueSegment {
     Eigen::Vector3d torque_Nm = Eigen::Vector3d::Zero();      ///< board frame (N m)
 };
 
+/// The board's flex: a beam along its length (solver/flex/). A profile left
+/// empty is derived from the design (solver/flex/board_beam.h, fitted to
+/// measured boards' modes). The rigid board is the default and the stiff limit.
+struct BoardFlex {
+    bool flexible = false;                 ///< false: the rigid board
+    int elements = flex::kDefaultBeamElements;  ///< beam elements along the length
+    double stiffness_scale = 1.0;          ///< multiplies EI(x) and GJ(x), given or derived (1)
+    double bending_damping_ratio = 0.0045; ///< zeta of the first free-free bending mode (1)
+    double torsion_damping_ratio = 0.008;  ///< zeta of the first free-free torsion mode (1)
+    flex::ProfileTable bending_stiffness_Nm2;    ///< EI(x) (N m^2); empty: derived
+    flex::ProfileTable torsional_stiffness_Nm2;  ///< GJ(x) (N m^2); empty: derived
+    flex::ProfileTable mass_distribution;        ///< relative mass per length (1), scaled to board_mass_kg; empty: derived
+    flex::ProfileTable camber_m;                 ///< unloaded base height z0(x), camber > 0 (m); empty: flat
+};
+
 /// One board design (DESIGN.md §5). sidecut_radius_m = infinity is straight.
 struct BoardDesign {
     std::string name = "board";
@@ -54,6 +71,7 @@ struct BoardDesign {
     double board_mass_kg = 3.3;      ///< (kg)
     double rider_mass_kg = 60.0;     ///< point mass at the board centre (kg)
     Eigen::Vector3d inertia_kg_m2{0.02, 0.62, 0.65};  ///< body-frame principal inertia (kg m^2)
+    BoardFlex flex;                  ///< rigid unless flex.flexible
 
     bool straight() const { return !(sidecut_radius_m < std::numeric_limits<double>::infinity()); }
 };

@@ -25,11 +25,12 @@ std::string check(const BeamProperties& b) {
         {&b.torsional_inertia_kg_m, "torsional_inertia_kg_m"},
     };
     for (const auto& [table, name] : positive) {
-        if (std::string why = check(*table, name); !why.empty()) return why;
+        if (std::string why = check(*table); !why.empty()) return name + (": " + why);
         if (!std::all_of(table->value.begin(), table->value.end(), [](double v) { return v > 0; }))
             return std::string(name) + ": values must be positive";
     }
-    return check(b.camber_m, "camber_m");
+    if (std::string why = check(b.camber_m); !why.empty()) return "camber_m: " + why;
+    return "";
 }
 
 }  // namespace snowdem::solver::flex

@@ -17,6 +17,9 @@ struct BeamProperties {
     ProfileTable camber_m;                   ///< unloaded base height z0(x): camber > 0, rocker < 0 (m)
 };
 
+/// The beam's default discretisation: 30 elements, 31 nodes (5 cm on 1.5 m).
+inline constexpr int kDefaultBeamElements = 30;
+
 /// A beam of uniform properties, flat (no camber).
 BeamProperties uniform_beam(double length_m, double bending_stiffness_Nm2, double torsional_stiffness_Nm2,
                             double mass_per_length_kg_m, double torsional_inertia_kg_m);

@@ -33,9 +33,6 @@ struct BeamSystem {
     double element_length_m() const { return node_x_m[1] - node_x_m[0]; }
 };
 
-/// The beam's default discretisation: 30 elements, 31 nodes (5 cm on 1.5 m).
-inline constexpr int kDefaultBeamElements = 30;
-
 /// Assembles K and M; each element's integrals by 4-point Gauss-Legendre
 /// quadrature of the interpolated tables (exact for properties linear over the
 /// element). Throws std::invalid_argument on invalid properties or elements < 2.

@@ -8,6 +8,7 @@
 // pp. 2863-2867). tests/bench/flex_modes prints the default's modes.
 #include "beam_properties.h"
 #include "beam_stepper.h"
+#include "beam_system.h"
 #include "solver/scenario.h"
 
 namespace snowdem::solver::flex {
@@ -37,17 +38,22 @@ struct BoardFlexShape {
 /// The shape whose default board's modes come near the measured ones.
 BoardFlexShape default_flex_shape();
 
-/// The measured boards' damping (Fuss et al. 2010: 0.3-0.6 % in bending,
-/// 0.6-1 % in torsion), the middle of each range at the first mode.
-inline BeamDamping default_board_damping() { return {0.0045, 16.0, 0.008, 30.0}; }
-
 /// Stations along the length the profiles are tabulated at: every L/40 (41).
 inline constexpr int kBoardProfileStations = 41;
 
-/// The beam of `design` with `shape`: its length, width, thickness and
-/// board_mass_kg (the profiles integrate to it), its contact points; flat
-/// (no camber). The sidecut does not enter: boards that differ only in it
-/// flex alike, as they have the same mass and inertia.
+/// The beam of `design`: the profiles design.flex gives, the others derived
+/// with `shape` from its length, width, thickness and contact points; EI and
+/// GJ times flex.stiffness_scale; the mass per length scaled to integrate to
+/// board_mass_kg, the polar inertia per length m' (w^2 + t^2) / 12 with the
+/// derived width; flat unless flex.camber_m is given. The sidecut does not
+/// enter: boards that differ only in it flex alike (as they share mass and inertia).
 BeamProperties board_beam(const BoardDesign& design, const BoardFlexShape& shape = default_flex_shape());
+
+/// The design's damping, flex's ratios at the first free-free bending and
+/// torsion modes of `system` (the defaults, 0.45 % and 0.8 %, are the middles
+/// of the measured ranges, 0.3-0.6 % and 0.6-1 %, Fuss et al. 2010; being
+/// stiffness-proportional, the ratio grows with frequency: the third
+/// bending mode's is ~4x the first's).
+BeamDamping board_damping(const BoardDesign& design, const BeamSystem& system);
 
 }  // namespace snowdem::solver::flex

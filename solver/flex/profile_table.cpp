@@ -16,12 +16,12 @@ double ProfileTable::at(double x) const {
 
 ProfileTable uniform_profile(double value) { return {{0.0}, {value}}; }
 
-std::string check(const ProfileTable& t, const std::string& name) {
-    if (t.x_m.empty()) return name + ": needs at least one station";
-    if (t.x_m.size() != t.value.size()) return name + ": x_m and value differ in length";
+std::string check(const ProfileTable& t) {
+    if (t.x_m.empty()) return "needs at least one station";
+    if (t.x_m.size() != t.value.size()) return "x_m and value differ in length";
     for (std::size_t k = 0; k < t.x_m.size(); ++k) {
-        if (!std::isfinite(t.x_m[k]) || !std::isfinite(t.value[k])) return name + ": not finite";
-        if (k > 0 && !(t.x_m[k] > t.x_m[k - 1])) return name + ": x_m must be strictly ascending";
+        if (!std::isfinite(t.x_m[k]) || !std::isfinite(t.value[k])) return "not finite";
+        if (k > 0 && !(t.x_m[k] > t.x_m[k - 1])) return "x_m must be strictly ascending";
     }
     return "";
 }

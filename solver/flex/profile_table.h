@@ -19,7 +19,7 @@ struct ProfileTable {
 ProfileTable uniform_profile(double value);
 
 /// "" when the table is usable (same sizes, at least one station, ascending,
-/// finite), else what is wrong, prefixed by `name`.
-std::string check(const ProfileTable& table, const std::string& name);
+/// finite), else what is wrong.
+std::string check(const ProfileTable& table);
 
 }  // namespace snowdem::solver::flex

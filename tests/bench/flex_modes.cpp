@@ -1,7 +1,8 @@
 // The default board's beam against the measured board (free-free modes:
 // bending 16 / 37 / 65 Hz, torsion 30 / 54 / 86 Hz; Fuss et al. 2010), at
 // three discretisations, with its profiles and the explicit step it needs
-// against the DEM's step on the default snow. A validation program, not a test:
+// against the DEM's step on the default snow, and each mode's damping ratio
+// (measured: 0.3-0.6 % bending, 0.6-1 % torsion). A validation program, not a test:
 //   flex_modes [elements...]      (default: 15 30 60)
 #include "solver/board_run.h"
 #include "solver/flex/beam_modes.h"
@@ -41,14 +42,19 @@ int main(int argc, char** argv) {
         // the rigid translation's kinetic energy: the assembled mass
         Eigen::VectorXd unit = Eigen::VectorXd::Zero(s.dofs());
         for (int i = 0; i < s.nodes(); ++i) unit[s.deflection_dof(i)] = 1;
-        std::printf("\n%d elements (assembled mass %.6f kg)\n%-9s %5s %12s %12s %9s\n", elements,
-                    unit.dot(s.mass * unit), "mode", "n", "model_Hz", "measured_Hz", "diff_%");
+        std::printf("\n%d elements (assembled mass %.6f kg)\n%-9s %5s %12s %12s %9s %10s\n", elements,
+                    unit.dot(s.mass * unit), "mode", "n", "model_Hz", "measured_Hz", "diff_%",
+                    "damping_%");
+        // stiffness-proportional damping: zeta(f) = zeta_1 f / f_1
+        const BeamDamping d = board_damping(design, s);
         for (int n = 0; n < 3; ++n)
-            std::printf("%-9s %5d %12.2f %12.1f %+9.1f\n", "bending", n + 1, f.bending_Hz[n], measured_bending_Hz[n],
-                        100 * (f.bending_Hz[n] / measured_bending_Hz[n] - 1));
+            std::printf("%-9s %5d %12.2f %12.1f %+9.1f %10.2f\n", "bending", n + 1, f.bending_Hz[n],
+                        measured_bending_Hz[n], 100 * (f.bending_Hz[n] / measured_bending_Hz[n] - 1),
+                        100 * d.bending_ratio * f.bending_Hz[n] / d.bending_reference_Hz);
         for (int n = 0; n < 3; ++n)
-            std::printf("%-9s %5d %12.2f %12.1f %+9.1f\n", "torsion", n + 1, f.torsion_Hz[n], measured_torsion_Hz[n],
-                        100 * (f.torsion_Hz[n] / measured_torsion_Hz[n] - 1));
+            std::printf("%-9s %5d %12.2f %12.1f %+9.1f %10.2f\n", "torsion", n + 1, f.torsion_Hz[n],
+                        measured_torsion_Hz[n], 100 * (f.torsion_Hz[n] / measured_torsion_Hz[n] - 1),
+                        100 * d.torsion_ratio * f.torsion_Hz[n] / d.torsion_reference_Hz);
         const double omega_rad_s = highest_frequency_rad_s(s);
         const double dem_dt_s = choose_time_step(SnowParams{}, design, RunParams{});
         std::printf("highest frequency %.4g rad/s (dense %.4g), critical step %.4g s; DEM step %.4g s: %d sub-steps\n",

@@ -7,6 +7,7 @@ include(GoogleTest)
 add_executable(schema_tests
   json_text_test.cpp
   scenario_codec_test.cpp
+  board_flex_codec_test.cpp
   scenario_examples_test.cpp
   run_request_test.cpp
   schema_agreement_test.cpp

@@ -15,8 +15,10 @@ namespace {
 using nlohmann::json;
 using test::differences;
 using test::error_at;
+using test::errors_of;
 using test::joined;
 using test::listed;
+using test::one_board;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 const solver::Study kDefaults;  // named, not a temporary: GCC 12 warns falsely on Study{} temporaries
@@ -28,16 +30,6 @@ std::string numbered(const char* prefix, int k) {
     return s;
 }
 
-/// A valid document of one board, for the bad-input tests to spoil.
-json one_board() { return json::parse(R"({"boards": [{"name": "R5", "sidecut_radius_m": 5}]})"); }
-
-/// Decodes `doc`, expecting it to fail; returns the errors.
-std::vector<FieldError> errors_of(const json& doc) {
-    const auto d = decode_study(doc);
-    EXPECT_FALSE(d.ok()) << "decoded although it should not: " << doc.dump();
-    EXPECT_FALSE(d.value.has_value());
-    return d.errors;
-}
 
 TEST(ScenarioCodec, OmittedKeysTakeTheSolverDefaults) {
     const auto d = decode_study(json::parse(R"({"boards": [{}]})"));
@@ -120,10 +112,19 @@ TEST(ScenarioCodec, RoundTripKeepsEveryFieldChangedFromItsDefault) {
     b.board_mass_kg = 2.9;
     b.rider_mass_kg = 75;
     b.inertia_kg_m2 = {0.03, 0.7, 0.72};
+    // every flex field but flexible, which the run refuses (FlexIsRigidByDefault*)
+    b.flex.elements = 24;
+    b.flex.stiffness_scale = 2.5;
+    b.flex.bending_damping_ratio = 0.005;
+    b.flex.torsion_damping_ratio = 0.007;
+    b.flex.bending_stiffness_Nm2 = {{-0.7, 0.0, 0.7}, {40.0, 210.0, 45.0}};
+    b.flex.torsional_stiffness_Nm2 = {{0.0}, {95.0}};
+    b.flex.mass_distribution = {{-0.75, 0.75}, {0.8, 1.2}};
+    b.flex.camber_m = {{-0.6, 0.0, 0.6}, {0.0, 0.006, 0.0}};
     s.boards = {b, solver::BoardDesign{}};
 
     // every field really differs from its default, so a dropped field would show
-    EXPECT_EQ(differences(s, kDefaults).size(), 52u) << joined(differences(s, kDefaults));
+    EXPECT_EQ(differences(s, kDefaults).size(), 60u) << joined(differences(s, kDefaults));
 
     const auto d = decode_study(encode_study(s));
     ASSERT_TRUE(d.ok()) << listed(d.errors);

@@ -104,7 +104,43 @@ TEST(SchemaAgreement, TorqueSegmentRulesMatchTheCodecTable) {
     expect_agreement(defs()["torque_segment"], torque_fields(), {}, "torque_segment");
 }
 TEST(SchemaAgreement, BoardRulesMatchTheCodecTable) {
-    expect_agreement(defs()["board"], board_fields(), {}, "board");
+    expect_agreement(defs()["board"], board_fields(), {"flex"}, "board");
+}
+TEST(SchemaAgreement, BoardFlexRulesMatchTheCodecTable) {
+    std::set<std::string> profiles;
+    for (const auto& f : profile_fields()) profiles.insert(std::string(f.values.key));
+    expect_agreement(defs()["board_flex"], flex_fields(), profiles, "board_flex");
+    const json& flex = defs()["board"]["properties"]["flex"];
+    EXPECT_EQ(flex["$ref"], "#/$defs/board_flex");
+    EXPECT_EQ(flex["default"], encode_board(kDefault<solver::BoardDesign>)["flex"]);
+}
+// each profile: null (derived) or {x_m, value} with the codec's station
+// limits and value range
+TEST(SchemaAgreement, FlexProfileRulesMatchTheCodec) {
+    const json& props = defs()["board_flex"]["properties"];
+    for (const auto& f : profile_fields()) {
+        const std::string key(f.values.key), at = "board_flex." + key;
+        ASSERT_TRUE(props.contains(key)) << at;
+        const json& p = props[key];
+        EXPECT_TRUE(p.contains("description")) << at;
+        EXPECT_EQ(p["type"], json::array({"object", "null"})) << at;
+        EXPECT_TRUE(p["default"].is_null()) << at;
+        EXPECT_EQ(p["additionalProperties"], false) << at;
+        EXPECT_EQ(p["required"], json::array({"x_m", "value"})) << at;
+        for (const char* list : {"x_m", "value"}) {
+            const json& a = p["properties"][list];
+            EXPECT_EQ(a["type"], "array") << at << "." << list;
+            EXPECT_EQ(a["minItems"].get<std::size_t>(), kMinProfileStations) << at << "." << list;
+            EXPECT_EQ(a["maxItems"].get<std::size_t>(), kMaxProfileStations) << at << "." << list;
+            EXPECT_EQ(a["items"]["type"], "number") << at << "." << list;
+        }
+        const json& x = p["properties"]["x_m"]["items"];
+        expect_bound(x, "minimum", "exclusiveMinimum", -kProfileReach_m, false, at + ".x_m");
+        expect_bound(x, "maximum", "exclusiveMaximum", kProfileReach_m, false, at + ".x_m");
+        const json& v = p["properties"]["value"]["items"];
+        expect_bound(v, "minimum", "exclusiveMinimum", f.values.minimum, f.values.exclusive_minimum, at + ".value");
+        expect_bound(v, "maximum", "exclusiveMaximum", f.values.maximum, f.values.exclusive_maximum, at + ".value");
+    }
 }
 TEST(SchemaAgreement, StudyRulesMatchTheCodecTable) {
     expect_agreement(defs()["settings"], study_fields(), {"snow", "bed", "run"}, "settings");
@@ -152,6 +188,7 @@ TEST(SchemaAgreement, EncodedStudyUsesOnlySchemaKeys) {
     expect_keys(doc["run"], keys_of(defs()["run"]), "run");
     expect_keys(doc["run"]["torques"][0], keys_of(defs()["torque_segment"]), "torque");
     expect_keys(doc["boards"][0], keys_of(defs()["board"]), "board");
+    expect_keys(doc["boards"][0]["flex"], keys_of(defs()["board_flex"]), "board_flex");
 }
 
 TEST(SchemaAgreement, RunRequestSchemaReusesTheStudyDefinitions) {

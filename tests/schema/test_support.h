@@ -4,6 +4,8 @@
 #include "schema/scenario_codec.h"
 #include "solver/scenario.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <fstream>
 #include <sstream>
@@ -25,6 +27,19 @@ inline const FieldError* error_at(const std::vector<FieldError>& errors, const s
     for (const auto& e : errors)
         if (e.pointer == pointer) return &e;
     return nullptr;
+}
+
+/// A valid document of one board, for the bad-input tests to spoil.
+inline nlohmann::json one_board() {
+    return nlohmann::json::parse(R"({"boards": [{"name": "R5", "sidecut_radius_m": 5}]})");
+}
+
+/// Decodes `doc`, expecting it to fail; returns the errors.
+inline std::vector<FieldError> errors_of(const nlohmann::json& doc) {
+    const auto d = decode_study(doc);
+    EXPECT_FALSE(d.ok()) << "decoded although it should not: " << doc.dump();
+    EXPECT_FALSE(d.value.has_value());
+    return d.errors;
 }
 
 /// All errors, for failure messages.
@@ -93,6 +108,18 @@ inline std::vector<std::string> differences(const solver::Study& a, const solver
         cmp(x.board_mass_kg == y.board_mass_kg, f + "board_mass_kg");
         cmp(x.rider_mass_kg == y.rider_mass_kg, f + "rider_mass_kg");
         cmp(x.inertia_kg_m2 == y.inertia_kg_m2, f + "inertia_kg_m2");
+        cmp(x.flex.flexible == y.flex.flexible, f + "flex.flexible");
+        cmp(x.flex.elements == y.flex.elements, f + "flex.elements");
+        cmp(x.flex.stiffness_scale == y.flex.stiffness_scale, f + "flex.stiffness_scale");
+        cmp(x.flex.bending_damping_ratio == y.flex.bending_damping_ratio, f + "flex.bending_damping_ratio");
+        cmp(x.flex.torsion_damping_ratio == y.flex.torsion_damping_ratio, f + "flex.torsion_damping_ratio");
+        const auto same_profile = [](const solver::flex::ProfileTable& p, const solver::flex::ProfileTable& q) {
+            return p.x_m == q.x_m && p.value == q.value;
+        };
+        cmp(same_profile(x.flex.bending_stiffness_Nm2, y.flex.bending_stiffness_Nm2), f + "flex.bending_stiffness_Nm2");
+        cmp(same_profile(x.flex.torsional_stiffness_Nm2, y.flex.torsional_stiffness_Nm2), f + "flex.torsional_stiffness_Nm2");
+        cmp(same_profile(x.flex.mass_distribution, y.flex.mass_distribution), f + "flex.mass_distribution");
+        cmp(same_profile(x.flex.camber_m, y.flex.camber_m), f + "flex.camber_m");
     }
     return d;
 }

@@ -73,5 +73,40 @@ TEST(FlexBoard, TenTimesStifferRaisesTheModesBySqrtTen) {
     }
 }
 
+// the design's own profiles replace the derived ones; the scale multiplies
+// both stiffnesses; a mass distribution is scaled to board_mass_kg
+TEST(FlexBoard, GivenProfilesReplaceTheDerivedOnes) {
+    BoardDesign design;
+    design.flex.bending_stiffness_Nm2 = {{-0.5, 0.5}, {100.0, 300.0}};
+    design.flex.mass_distribution = uniform_profile(7.0);
+    design.flex.camber_m = {{-0.6, 0.0, 0.6}, {0.0, 0.005, 0.0}};
+    design.flex.stiffness_scale = 2;
+    const BeamProperties derived = board_beam(BoardDesign{});
+    const BeamProperties b = board_beam(design);
+    EXPECT_DOUBLE_EQ(b.bending_stiffness_Nm2.at(0.0), 2 * 200.0);
+    EXPECT_DOUBLE_EQ(b.bending_stiffness_Nm2.at(0.7), 2 * 300.0);
+    EXPECT_DOUBLE_EQ(b.torsional_stiffness_Nm2.at(0.3), 2 * derived.torsional_stiffness_Nm2.at(0.3));
+    EXPECT_DOUBLE_EQ(b.mass_per_length_kg_m.at(0.2), design.board_mass_kg / design.length_m);
+    EXPECT_DOUBLE_EQ(b.camber_m.at(0.0), 0.005);
+    // the polar inertia follows the given mass: uniform mass, the derived width
+    EXPECT_NEAR(b.torsional_inertia_kg_m.at(0.0) / derived.torsional_inertia_kg_m.at(0.0),
+                b.mass_per_length_kg_m.at(0.0) / derived.mass_per_length_kg_m.at(0.0), 1e-12);
+}
+
+// zeta at the first modes is the design's: the damping's reference
+// frequencies are the beam's own first modes
+TEST(FlexBoard, DampingRatiosHoldAtTheBoardsFirstModes) {
+    BoardDesign design;
+    design.flex.bending_damping_ratio = 0.004;
+    design.flex.torsion_damping_ratio = 0.009;
+    const BeamSystem s = assemble_beam(board_beam(design));
+    const BeamDamping d = board_damping(design, s);
+    const BeamFrequencies f = free_free_frequencies(s, 1);
+    EXPECT_EQ(d.bending_ratio, 0.004);
+    EXPECT_EQ(d.torsion_ratio, 0.009);
+    EXPECT_DOUBLE_EQ(d.bending_reference_Hz, f.bending_Hz[0]);
+    EXPECT_DOUBLE_EQ(d.torsion_reference_Hz, f.torsion_Hz[0]);
+}
+
 }  // namespace
 }  // namespace snowdem::solver::flex
