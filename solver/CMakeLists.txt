@@ -27,6 +27,7 @@ add_library(snowdem_solver STATIC
   flex/beam_system.cpp
   flex/beam_static.cpp
   flex/beam_stability.cpp
+  flex/beam_damping.cpp
   flex/beam_stepper.cpp
   flex/beam_modes.cpp
   flex/board_beam.cpp

@@ -51,8 +51,8 @@ struct BoardFlex {
     bool flexible = false;                 ///< false: the rigid board
     int elements = flex::kDefaultBeamElements;  ///< beam elements along the length
     double stiffness_scale = 1.0;          ///< multiplies EI(x) and GJ(x), given or derived (1)
-    double bending_damping_ratio = 0.0045; ///< zeta of the first free-free bending mode (1)
-    double torsion_damping_ratio = 0.008;  ///< zeta of the first free-free torsion mode (1)
+    double bending_damping_ratio = 0.0045; ///< zeta of the first and third free-free bending modes (1)
+    double torsion_damping_ratio = 0.008;  ///< zeta of the first and third free-free torsion modes (1)
     flex::ProfileTable bending_stiffness_Nm2;    ///< EI(x) (N m^2); empty: derived
     flex::ProfileTable torsional_stiffness_Nm2;  ///< GJ(x) (N m^2); empty: derived
     flex::ProfileTable mass_distribution;        ///< relative mass per length (1), scaled to board_mass_kg; empty: derived

@@ -22,7 +22,26 @@ std::vector<double> elastic_Hz(const Eigen::VectorXd& omega2, int rigid, int cou
     return f;
 }
 
+std::vector<double> ratios(const Eigen::MatrixXd& k, const Eigen::MatrixXd& m, const Eigen::MatrixXd& c, int rigid,
+                           int count) {
+    const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> solver(k, m);
+    std::vector<double> zeta;
+    for (int i = rigid; i < k.rows() && static_cast<int>(zeta.size()) < count; ++i) {
+        const Eigen::VectorXd x = solver.eigenvectors().col(i);
+        const double omega = std::sqrt(std::max(solver.eigenvalues()[i], 0.0));
+        zeta.push_back(x.dot(c * x) / (2 * omega * x.dot(m * x)));
+    }
+    return zeta;
+}
+
 }  // namespace
+
+BeamModalDamping free_free_damping_ratios(const BeamSystem& s, const Eigen::MatrixXd& c, int count) {
+    const int nb = s.bending_dofs(), nt = s.nodes();
+    return {ratios(s.stiffness.topLeftCorner(nb, nb), s.mass.topLeftCorner(nb, nb), c.topLeftCorner(nb, nb), 2, count),
+            ratios(s.stiffness.bottomRightCorner(nt, nt), s.mass.bottomRightCorner(nt, nt), c.bottomRightCorner(nt, nt), 1,
+                   count)};
+}
 
 BeamFrequencies free_free_frequencies(const BeamSystem& s, int count) {
     const int nb = s.bending_dofs(), nt = s.nodes();

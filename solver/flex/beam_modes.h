@@ -18,6 +18,14 @@ struct BeamFrequencies {
 /// the lowest eigenvalues, at zero, and are left out.
 BeamFrequencies free_free_frequencies(const BeamSystem& system, int count = 3);
 
+/// Each free-free mode's damping ratio under `damping` (C, 3n x 3n):
+/// zeta_n = x^T C x / (2 omega_n x^T M x), the first `count` elastic modes.
+struct BeamModalDamping {
+    std::vector<double> bending;  ///< (1) in the order of BeamFrequencies::bending_Hz
+    std::vector<double> torsion;  ///< (1)
+};
+BeamModalDamping free_free_damping_ratios(const BeamSystem& system, const Eigen::MatrixXd& damping, int count = 3);
+
 /// Every eigenvalue omega^2 of M^-1 K ((rad/s)^2), ascending (the reference
 /// for the power iteration of beam_stability.h).
 Eigen::VectorXd beam_eigenvalues(const BeamSystem& system);

@@ -2,7 +2,6 @@
 
 #include <Eigen/Cholesky>
 
-#include <numbers>
 #include <stdexcept>
 
 namespace snowdem::solver::flex {
@@ -11,14 +10,7 @@ BeamState beam_at_rest(const BeamSystem& s) { return {Eigen::VectorXd::Zero(s.do
 
 BeamStepper::BeamStepper(const BeamSystem& s, const BeamDamping& d, double step_s) : step_s_(step_s) {
     if (!(step_s > 0)) throw std::invalid_argument("beam: the step must be positive");
-    // zeta = beta omega / 2 for C = beta K: beta = 2 zeta / omega_ref, each block its own
-    const double beta_bending = 2 * d.bending_ratio / (2 * std::numbers::pi * d.bending_reference_Hz);
-    const double beta_torsion = 2 * d.torsion_ratio / (2 * std::numbers::pi * d.torsion_reference_Hz);
-    // K is block diagonal: scaling its rows scales each block
-    damping_ = s.stiffness;
-    const int nb = s.bending_dofs();
-    damping_.topRows(nb) *= beta_bending;
-    damping_.bottomRows(s.dofs() - nb) *= beta_torsion;
+    damping_ = damping_matrix(s, d);
     const double h = 0.5 * step_s;
     const Eigen::LLT<Eigen::MatrixXd> mass(s.mass), closing(s.mass + h * damping_);
     if (mass.info() != Eigen::Success || closing.info() != Eigen::Success)

@@ -1,25 +1,17 @@
 #pragma once
 // The beam's free motion under nodal loads by the explicit central difference
 // (velocity Verlet: half kick, drift, half kick), with consistent mass and
-// stiffness-proportional damping C = beta K taken centrally: the first half
+// damping C (beam_damping.h) taken centrally: the first half
 // kick uses v at the step's start, the second solves for v at its end,
 // (M + h C) v' = M v_half + h (f - K u'), which together are the classical
 // central difference M a + C (v+ + v-)/2 + K u = f on the half-step
 // velocities: no step limit from the damping, omega_max dt <= 2 still.
+#include "beam_damping.h"
 #include "beam_system.h"
 
 #include <Eigen/Core>
 
 namespace snowdem::solver::flex {
-
-/// Damping ratios of the bending and the twist, each zeta at a frequency
-/// f_ref; stiffness-proportional, so zeta(f) = zeta f / f_ref.
-struct BeamDamping {
-    double bending_ratio = 0.0;            ///< zeta of the bending at bending_reference_Hz (1)
-    double bending_reference_Hz = 16.0;    ///< (Hz)
-    double torsion_ratio = 0.0;            ///< zeta of the twist at torsion_reference_Hz (1)
-    double torsion_reference_Hz = 30.0;    ///< (Hz)
-};
 
 /// The beam's state: coordinates and their rates (beam_system.h's layout).
 struct BeamState {

@@ -78,8 +78,9 @@ BeamProperties board_beam(const BoardDesign& design, const BoardFlexShape& shape
 }
 
 BeamDamping board_damping(const BoardDesign& design, const BeamSystem& system) {
-    const BeamFrequencies f = free_free_frequencies(system, 1);
-    return {design.flex.bending_damping_ratio, f.bending_Hz.at(0), design.flex.torsion_damping_ratio, f.torsion_Hz.at(0)};
+    const BeamFrequencies f = free_free_frequencies(system, 3);
+    return {design.flex.bending_damping_ratio, f.bending_Hz.at(0), design.flex.torsion_damping_ratio, f.torsion_Hz.at(0),
+            f.bending_Hz.at(2), f.torsion_Hz.at(2)};
 }
 
 }  // namespace snowdem::solver::flex

@@ -49,11 +49,11 @@ inline constexpr int kBoardProfileStations = 41;
 /// enter: boards that differ only in it flex alike (as they share mass and inertia).
 BeamProperties board_beam(const BoardDesign& design, const BoardFlexShape& shape = default_flex_shape());
 
-/// The design's damping, flex's ratios at the first free-free bending and
-/// torsion modes of `system` (the defaults, 0.45 % and 0.8 %, are the middles
-/// of the measured ranges, 0.3-0.6 % and 0.6-1 %, Fuss et al. 2010; being
-/// stiffness-proportional, the ratio grows with frequency: the third
-/// bending mode's is ~4x the first's).
+/// The design's damping: flex's ratios at the first and the third free-free
+/// bending and torsion modes of `system`, Rayleigh (rigid motion undamped),
+/// so the second mode's ratio is a little below and the higher modes' grow
+/// with frequency (the defaults, 0.45 % and 0.8 %, are the middles of the
+/// measured ranges, 0.3-0.6 % and 0.6-1 %, Fuss et al. 2010).
 BeamDamping board_damping(const BoardDesign& design, const BeamSystem& system);
 
 }  // namespace snowdem::solver::flex

@@ -45,16 +45,16 @@ int main(int argc, char** argv) {
         std::printf("\n%d elements (assembled mass %.6f kg)\n%-9s %5s %12s %12s %9s %10s\n", elements,
                     unit.dot(s.mass * unit), "mode", "n", "model_Hz", "measured_Hz", "diff_%",
                     "damping_%");
-        // stiffness-proportional damping: zeta(f) = zeta_1 f / f_1
-        const BeamDamping d = board_damping(design, s);
+        // each mode's ratio from the damping matrix the stepper uses
+        const BeamModalDamping zeta = free_free_damping_ratios(s, damping_matrix(s, board_damping(design, s)));
         for (int n = 0; n < 3; ++n)
             std::printf("%-9s %5d %12.2f %12.1f %+9.1f %10.2f\n", "bending", n + 1, f.bending_Hz[n],
                         measured_bending_Hz[n], 100 * (f.bending_Hz[n] / measured_bending_Hz[n] - 1),
-                        100 * d.bending_ratio * f.bending_Hz[n] / d.bending_reference_Hz);
+                        100 * zeta.bending[n]);
         for (int n = 0; n < 3; ++n)
             std::printf("%-9s %5d %12.2f %12.1f %+9.1f %10.2f\n", "torsion", n + 1, f.torsion_Hz[n],
                         measured_torsion_Hz[n], 100 * (f.torsion_Hz[n] / measured_torsion_Hz[n] - 1),
-                        100 * d.torsion_ratio * f.torsion_Hz[n] / d.torsion_reference_Hz);
+                        100 * zeta.torsion[n]);
         const double omega_rad_s = highest_frequency_rad_s(s);
         const double dem_dt_s = choose_time_step(SnowParams{}, design, RunParams{});
         std::printf("highest frequency %.4g rad/s (dense %.4g), critical step %.4g s; DEM step %.4g s: %d sub-steps\n",

@@ -208,6 +208,9 @@ TEST(FlexBeam, HeavyDampingLeavesTheStepLimitInPlace) {
     const double critical_s = critical_step_s(highest_frequency_rad_s(s));
     const BeamDamping heavy{0.5, 16.0, 0.5, 30.0};
     EXPECT_LE(largest_energy_ratio(s, random_shape(s), 0.99 * critical_s, 4000, heavy), 1 + 1e-9);
+    // and Rayleigh, its mass part as heavy
+    const BeamDamping heavy_rayleigh{0.5, 16.0, 0.5, 30.0, 100.0, 90.0};
+    EXPECT_LE(largest_energy_ratio(s, random_shape(s), 0.99 * critical_s, 4000, heavy_rayleigh), 1 + 1e-9);
 }
 
 // A smooth bend and twist that leave the free ends free of moment, shear and
@@ -299,6 +302,35 @@ TEST(FlexBeam, FirstModesDecayAtTheSetDampingRatio) {
         const double zeta = -std::log(e / e0) / (2 * c.omega_rad_s * steps * step_s);
         EXPECT_NEAR(zeta, c.zeta, 0.01 * c.zeta) << "omega " << c.omega_rad_s << " rad/s";
     }
+}
+
+// Rayleigh: zeta at both frequencies (the first and third modes here), below
+// it between them; a free beam's rigid motion (translation, pitch, roll)
+// keeps its speed while the elastic modes decay
+TEST(FlexBeam, RayleighDampingHoldsTheRatioAtBothModesAndSparesRigidMotion) {
+    const BeamSystem s = uniform();
+    const BeamFrequencies f = free_free_frequencies(s);
+    const BeamDamping d{0.005, f.bending_Hz[0], 0.008, f.torsion_Hz[0], f.bending_Hz[2], f.torsion_Hz[2]};
+    const BeamModalDamping zeta = free_free_damping_ratios(s, damping_matrix(s, d));
+    EXPECT_NEAR(zeta.bending[0], 0.005, 1e-9);
+    EXPECT_NEAR(zeta.bending[2], 0.005, 1e-9);
+    EXPECT_LT(zeta.bending[1], 0.005);
+    EXPECT_NEAR(zeta.torsion[0], 0.008, 1e-9);
+    EXPECT_NEAR(zeta.torsion[2], 0.008, 1e-9);
+    EXPECT_LT(zeta.torsion[1], 0.008);
+
+    Eigen::VectorXd rigid = Eigen::VectorXd::Zero(s.dofs());
+    for (int i = 0; i < s.nodes(); ++i) {
+        rigid[s.deflection_dof(i)] = 0.3 + 0.2 * s.node_x_m[i];  // m/s: rising and pitching
+        rigid[s.slope_dof(i)] = 0.2;                              // 1/s
+        rigid[s.twist_dof(i)] = 1.5;                              // rad/s: rolling
+    }
+    const double step_s = 1e-3 / beam_sub_steps(1e-3, critical_step_s(highest_frequency_rad_s(s)));
+    const BeamStepper stepper(s, d, step_s);
+    BeamState st{Eigen::VectorXd::Zero(s.dofs()), rigid};
+    stepper.step(st, Eigen::VectorXd::Zero(s.dofs()), 2000);
+    // rounding only: the damping force on a rigid motion is zero to ~1e-12 of M v
+    EXPECT_LT((st.v - rigid).norm(), 1e-9 * rigid.norm());
 }
 
 TEST(FlexBeam, CamberIsTheUnloadedBase) {

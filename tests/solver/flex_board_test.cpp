@@ -93,19 +93,31 @@ TEST(FlexBoard, GivenProfilesReplaceTheDerivedOnes) {
                 b.mass_per_length_kg_m.at(0.0) / derived.mass_per_length_kg_m.at(0.0), 1e-12);
 }
 
-// zeta at the first modes is the design's: the damping's reference
-// frequencies are the beam's own first modes
-TEST(FlexBoard, DampingRatiosHoldAtTheBoardsFirstModes) {
+// the design's ratios hold at the board's own first and third modes
+TEST(FlexBoard, DampingRatiosHoldAtTheBoardsFirstAndThirdModes) {
     BoardDesign design;
     design.flex.bending_damping_ratio = 0.004;
     design.flex.torsion_damping_ratio = 0.009;
     const BeamSystem s = assemble_beam(board_beam(design));
-    const BeamDamping d = board_damping(design, s);
-    const BeamFrequencies f = free_free_frequencies(s, 1);
-    EXPECT_EQ(d.bending_ratio, 0.004);
-    EXPECT_EQ(d.torsion_ratio, 0.009);
-    EXPECT_DOUBLE_EQ(d.bending_reference_Hz, f.bending_Hz[0]);
-    EXPECT_DOUBLE_EQ(d.torsion_reference_Hz, f.torsion_Hz[0]);
+    const BeamModalDamping zeta = free_free_damping_ratios(s, damping_matrix(s, board_damping(design, s)));
+    for (const int n : {0, 2}) {
+        EXPECT_NEAR(zeta.bending[n], 0.004, 1e-9) << "mode " << n + 1;
+        EXPECT_NEAR(zeta.torsion[n], 0.009, 1e-9) << "mode " << n + 1;
+    }
+}
+
+// the default damping keeps each of the first three modes in the measured
+// ranges (Fuss et al. 2010: 0.3-0.6 % bending, 0.6-1 % torsion)
+TEST(FlexBoard, DefaultDampingOfThreeModesIsInTheMeasuredRanges) {
+    const BoardDesign design;
+    const BeamSystem s = assemble_beam(board_beam(design));
+    const BeamModalDamping zeta = free_free_damping_ratios(s, damping_matrix(s, board_damping(design, s)));
+    for (int n = 0; n < 3; ++n) {
+        EXPECT_GE(zeta.bending[n], 0.003) << "bending mode " << n + 1;
+        EXPECT_LE(zeta.bending[n], 0.006) << "bending mode " << n + 1;
+        EXPECT_GE(zeta.torsion[n], 0.006) << "torsion mode " << n + 1;
+        EXPECT_LE(zeta.torsion[n], 0.010) << "torsion mode " << n + 1;
+    }
 }
 
 }  // namespace
