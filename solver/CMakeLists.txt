@@ -27,10 +27,12 @@ add_library(snowdem_solver STATIC
   flex/beam_system.cpp
   flex/beam_static.cpp
   flex/beam_stability.cpp
+  flex/rigid_modes.cpp
   flex/beam_damping.cpp
   flex/beam_stepper.cpp
   flex/beam_modes.cpp
   flex/board_beam.cpp
+  flex/bent_board.cpp
 )
 target_include_directories(snowdem_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(snowdem_solver PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)

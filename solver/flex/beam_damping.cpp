@@ -1,6 +1,6 @@
 #include "beam_damping.h"
 
-#include <Eigen/Cholesky>
+#include "rigid_modes.h"
 
 #include <numbers>
 
@@ -17,12 +17,6 @@ std::pair<double, double> rayleigh(double zeta, double f1_Hz, double f2_Hz) {
     return {w1 * w2 * beta, beta};
 }
 
-// M with the rigid motions `r` (columns) projected out: M - M R (R^T M R)^-1 R^T M
-Eigen::MatrixXd elastic_mass(const Eigen::MatrixXd& m, const Eigen::MatrixXd& r) {
-    const Eigen::MatrixXd mr = m * r;
-    return m - mr * (r.transpose() * mr).llt().solve(mr.transpose());
-}
-
 }  // namespace
 
 Eigen::MatrixXd damping_matrix(const BeamSystem& s, const BeamDamping& d) {
@@ -32,18 +26,12 @@ Eigen::MatrixXd damping_matrix(const BeamSystem& s, const BeamDamping& d) {
     const auto [alpha_t, beta_t] = rayleigh(d.torsion_ratio, d.torsion_reference_Hz, d.torsion_second_Hz);
     c.topLeftCorner(nb, nb) = beta_b * s.stiffness.topLeftCorner(nb, nb);
     c.bottomRightCorner(n, n) = beta_t * s.stiffness.bottomRightCorner(n, n);
-    if (alpha_b > 0) {
-        // translation w = 1 and pitch w = x, dw/dx = 1
-        Eigen::MatrixXd rigid = Eigen::MatrixXd::Zero(nb, 2);
-        for (int i = 0; i < n; ++i) {
-            rigid(s.deflection_dof(i), 0) = 1;
-            rigid(s.deflection_dof(i), 1) = s.node_x_m[i];
-            rigid(s.slope_dof(i), 1) = 1;
-        }
-        c.topLeftCorner(nb, nb) += alpha_b * elastic_mass(s.mass.topLeftCorner(nb, nb), rigid);
-    }
+    // each block's own rigid motions: translation and pitch, and roll
+    const Eigen::MatrixXd rigid = rigid_modes(s);
+    if (alpha_b > 0)
+        c.topLeftCorner(nb, nb) += alpha_b * elastic_mass(s.mass.topLeftCorner(nb, nb), rigid.topLeftCorner(nb, 2));
     if (alpha_t > 0)
-        c.bottomRightCorner(n, n) += alpha_t * elastic_mass(s.mass.bottomRightCorner(n, n), Eigen::MatrixXd::Ones(n, 1));
+        c.bottomRightCorner(n, n) += alpha_t * elastic_mass(s.mass.bottomRightCorner(n, n), rigid.bottomRightCorner(n, 1));
     return c;
 }
 
