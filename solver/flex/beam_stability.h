@@ -1,8 +1,8 @@
 #pragma once
 // The explicit step's limit: the central difference is stable for
 // omega_max dt <= 2, with omega_max^2 the largest eigenvalue of M^-1 K (with
-// stiffness-proportional damping taken centrally, as BeamStepper does, the
-// limit does not move). On the board it is the bending's zigzag mode over
+// any positive semi-definite damping taken centrally, as BeamStepper does,
+// the limit does not move). On the board it is the bending's zigzag mode over
 // the elements: omega_max = 59.9 sqrt(EI / (rho A l^4)) on a uniform beam of
 // elements l with consistent mass (the element bound, sqrt(8400), is 1.5x
 // looser), so the step falls as l^2; the twist's top mode, ~2 sqrt(3 GJ /
