@@ -12,7 +12,7 @@
 // tried first: on the development VM's Zen 5 they ran slower than the scalar
 // loads, 12.4 against 15.2 M particle-steps/s.) Measured gain: small at 100 k
 // (+1 to +2 % by the medians of interleaved rounds, within the host's noise),
-// +8 % at 20 k, and the quick study 5 % sooner (tests/bench/performance-log.md).
+// +8 % at 20 k, and the quick study 5 % sooner (docs/notes/performance-log.md).
 #include "dem_world.h"
 #include "pair_batch.h"
 

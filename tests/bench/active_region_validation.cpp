@@ -474,7 +474,7 @@ int main(int argc, char** argv) {
                 wall_active, wall_full / wall_active);
     if (active_only) {  // the members are for pool_members.py, against first-mode members run before
         std::printf("NOT JUDGED (--active-only: no %s members; pool the printed members with "
-                    "tests/bench/validation-runs/pool_members.py)\n",
+                    "docs/notes/validation-runs/pool_members.py)\n",
                     mode_name[0]);
         return 0;
     }
