@@ -1,4 +1,4 @@
-# libFuzzer targets (issue 6): the study / run-request JSON codec and the HTTP
+# libFuzzer targets: the study / run-request JSON codec and the HTTP
 # request handling (route dispatch, body parsing, page tokens) without sockets.
 # Configure with clang, both options on, in a build dir of its own:
 #   CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DSNOWDEM_FUZZ=ON -DSNOWDEM_SANITIZE=ON

@@ -1,5 +1,6 @@
-# OSMesa off-screen frames, the board's STL and PNG charts of a run (issue 4).
-# Only libOSMesa provides GL here: never add libGL / OpenGL::GL / GLU (DESIGN.md §11).
+# OSMesa off-screen frames, the board's STL and PNG charts of a run.
+# Only libOSMesa provides GL here: never add libGL / OpenGL::GL / GLU (the gl*
+# calls would resolve to libGL and every image come out black, with no error).
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(Threads REQUIRED)

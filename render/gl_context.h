@@ -1,7 +1,7 @@
 #pragma once
 // An off-screen OpenGL 3.3 core context on OSMesa (llvmpipe), current in the
 // thread that made it. No display, no libGL: every gl* call resolves to
-// libOSMesa (DESIGN.md §11 — linking libGL beside it gives black images).
+// libOSMesa (linking libGL beside it gives black images, with no error).
 // Part of libsnowdem_gl.so; the rest of snowdem reaches it through GlBackend.
 #include <cstdint>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// Results of runs as JSON and CSV, with unit-suffixed names (DESIGN.md §6).
+// Results of runs as JSON and CSV, with unit-suffixed names (README.md, "Where the results go").
 // The CLI writes these files and the service serves the same text.
 #include "solver/run_record.h"
 #include "solver/study.h"

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Command 2 of the README: install what is missing, build, run the whole
+# The README's second command: install what is missing, build, run the whole
 # test suite (fast tests, then the paper's study, label `paper`).
 # In CI (CI=true) or with SNOWDEM_SANITIZE_TESTS=1, once that suite passed:
 # the sanitizer stage, scripts/test-sanitize.sh (the fast tests under ASan +

@@ -29,9 +29,8 @@ target_link_libraries(snowdem_solver PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 # division can vectorise (errno made each sqrt a branch and a call)
 target_compile_options(snowdem_solver PRIVATE -fno-math-errno)
 # unrolled loops: the pair pass's flat loops and the predict run fewer
-# instructions a pair (callgrind, the bench: 652 -> 639 a particle-step) for
-# the same operations in the same order, so the same bits (the bench's
-# checksums); +3 to +5 % on the 100 k bench (docs/notes/performance-log.md)
+# instructions for the same operations in the same order, so the same bits
+# (the bench's checksums), and a few percent faster (docs/notes/performance-log.md)
 target_compile_options(snowdem_solver PRIVATE -funroll-loops)
 # the batched contact law computes both sides of its branches and selects: no
 # FP traps assumed, so GCC may do that (values are unchanged: no reassociation);

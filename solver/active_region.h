@@ -1,5 +1,5 @@
 #pragma once
-// The active region (issue 5): far from the board a settled bed is at rest.
+// The active region: far from the board a settled bed is at rest.
 // Mobile particles that are neither near the board nor next to a moving
 // particle sleep: they are not integrated, and contacts between two sleepers
 // are skipped (their springs are kept as they are). A particle wakes when the

@@ -1,5 +1,5 @@
 #pragma once
-// How the threads of a pass share its blocks of rows (DESIGN.md §4). A block
+// How the threads of a pass share its blocks of rows. A block
 // writes only its own particles (and its list of forces on later blocks'
 // particles, added after the barrier in block order), so which thread runs it
 // changes no bit: the split alone fixes the summation order.

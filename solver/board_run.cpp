@@ -1,4 +1,4 @@
-// One board on one bed (DESIGN.md §4-6): place the board on the settled
+// One board on one bed (docs/model.md): place the board on the settled
 // snow, step the DEM world, record, stop at the end or when it leaves the slope.
 #include "board_run.h"
 

@@ -1,5 +1,5 @@
 #pragma once
-// One board on one bed: the paper's run (DESIGN.md §4-6).
+// One board on one bed: the paper's run (docs/model.md).
 #include "observer.h"
 #include "run_record.h"
 #include "scenario.h"

@@ -1,6 +1,6 @@
 #pragma once
 // The board's shape as a signed distance function of a body-frame point
-// (DESIGN.md §5): planform = waist region bounded by two sidecut arcs through
+// (docs/model.md, the board): planform = waist region bounded by two sidecut arcs through
 // the contact points, plus round nose and tail discs; the base rises (kick)
 // beyond the contact points; thickness t.
 #include "scenario.h"

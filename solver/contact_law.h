@@ -1,5 +1,5 @@
 #pragma once
-// The Voigt (spring-dashpot) contact with Coulomb friction (DESIGN.md §3),
+// The Voigt (spring-dashpot) contact with Coulomb friction (docs/model.md),
 // as a pure function of the contact's geometry, its parameters and its
 // tangential spring history. Used for particle-particle and particle-board.
 #include <Eigen/Core>

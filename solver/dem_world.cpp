@@ -182,7 +182,7 @@ void board_forces(const DemConfig& cfg, DemState& s) {
                                     V3CMap(&p.angular_velocity_rad_s[3 * i]).cross(-ri * g.normal);
         const Vector3d v_board = velocity + omega.cross(arm);
         g.relative_velocity = v_particle - v_board;
-        // the board is a rigid wall for the particle: m* = the particle's mass (DESIGN.md §5)
+        // the board is a rigid wall for the particle: m* = the particle's mass
         g.effective_mass_kg = p.mass_kg[i];
         Vector3d xi_spring = spring;
         const ContactForce cf = contact_force(g, cfg.board, cfg.dt_s, xi_spring);
@@ -300,7 +300,7 @@ void step_once(const DemConfig& cfg, DemState& s, bool kick_pending, bool leave_
 // ---- phases shared with the streamed step (step_phases.h) -------------------
 
 // Adds to the particles [lo, hi) (block t) the forces the earlier blocks
-// left for them, in block order, then the board's (DESIGN.md §4: a fixed
+// left for them, in block order, then the board's (a fixed
 // summation order, so a rerun is bit-identical for a split of the rows).
 void collect_forces(DemState& s, int t, std::uint32_t lo, std::uint32_t hi) {
     double* f = s.particles.force_N.data();

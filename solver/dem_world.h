@@ -1,6 +1,6 @@
 #pragma once
 // The DEM engine: spheres, an optional rigid board, one time step as named
-// phases (DESIGN.md §3): kick-drift -> neighbours -> forces -> kick.
+// phases: kick-drift -> neighbours -> forces -> kick.
 // Configuration (DemConfig) is apart from state (DemState).
 #include "board_shape.h"
 #include "contact_law.h"
@@ -18,7 +18,7 @@
 
 namespace snowdem::solver {
 
-/// The active region (issue 5): snow far from the board and with no moving
+/// The active region: snow far from the board and with no moving
 /// neighbour sleeps (is not integrated; contacts among sleepers are skipped)
 /// and wakes when the board or a moving neighbour comes near.
 struct ActiveRegionParams {
@@ -26,7 +26,7 @@ struct ActiveRegionParams {
     double board_margin_m = 0.15;   ///< particles within this of the board's box stay awake (m)
     /// While the run's time is below start_s, start_margin_m replaces
     /// board_margin_m: the snow that takes the board's load as the turn starts
-    /// lies further out than the snow that matters later (README, Performance).
+    /// lies further out than the snow that matters later (docs/validation.md).
     /// (A study's run sets all of these from its RunParams, solver/scenario.h,
     /// whose defaults are the validated ones: 0.30 m for 0.4 s. Here, for the
     /// solver's own tests, none.)
@@ -47,11 +47,10 @@ enum class PairPrecision {
     /// in double; each touching pair's law in float, on differences taken in
     /// double and rounded once (the springs are kept in float either way).
     /// Twice the lanes a vector: the 100 k bench 1.18x on one thread and on
-    /// two. The default since session 26: per pass within float rounding of
-    /// kDouble (PairForces.MixedLaw*), and on the paper's study no result
-    /// moves further than a 1 nm shift of the board's start moves it
-    /// (tests/bench/active_region_validation --compare precision and
-    /// --compare nudge; README, Validation, *Mixed precision*).
+    /// two. The default: per pass within float rounding of kDouble
+    /// (PairForces.MixedLaw*), and on the paper's study no result moves
+    /// further than a 1 nm shift of the board's start moves it
+    /// (docs/validation.md, mixed precision).
     kMixed,
 };
 

@@ -1,5 +1,5 @@
 #pragma once
-// Verlet neighbour list built on a uniform cell grid (DESIGN.md §3): every
+// Verlet neighbour list built on a uniform cell grid: every
 // pair closer than r_i + r_j + skin, stored once under its lower index (a
 // half list, CSR rows sorted by neighbour). Each entry carries the pair's
 // tangential spring, handed over to the new list at every rebuild.

@@ -42,9 +42,8 @@ struct PairBatch {
 };
 
 /// Lanes [m, m + kLawLanes) of one array set to `value`: a count known at
-/// compile time, so a few vector stores (an unaligned start), where a loop
-/// over the lanes setting every array (the first version) was 336 scalar
-/// stores a batch, 5 % of the bench's samples.
+/// compile time, so each CPU's clone of the law writes it with a few vector
+/// stores (an unaligned start) rather than one scalar store a lane.
 template <typename Real>
 [[gnu::always_inline]] inline void pad_lanes(Real* __restrict a, std::uint32_t m, Real value) {
     Real* __restrict p = a + m;

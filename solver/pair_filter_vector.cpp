@@ -127,7 +127,7 @@ SNOWDEM_AVX512_INLINE __m512d load8(const float* src) { return _mm512_cvtps_pd(_
 // alone had 21 % of its samples. Fetched ahead by hand, the 100 k bench ran
 // about 1.4x as fast on one thread and 1.2x on two. The scalar filter's plain
 // loads need no help: the same prefetches gained it nothing
-// (docs/notes/performance-log.md, session 20). Both helpers stay here,
+// (docs/notes/performance-log.md). Both helpers stay here,
 // inlined with this file's AVX-512 target: moved to a header as plain inline
 // functions, the leading edge's loop vanished from the compiled filter
 // (objdump: 3 prefetches left of 51) and the bench lost ~10 %.

@@ -4,15 +4,14 @@
 //
 // Why: the scalar filter ran about 90 instructions a listed pair, copying each
 // pair's geometry and spring into the batch whether it touched or not; with
-// the touching pairs' velocities it was 46 % of the 100 k bench's samples
-// (perf, session 19). Here each pair's x_i - x_j is one subtraction of two
+// the touching pairs' velocities it took 46 % of the 100 k bench's samples
+// (perf). Here each pair's x_i - x_j is one subtraction of two
 // four-double loads, eight of them are transposed into x, y, z vectors, only
 // the touching pairs are compressed into the batch, and the springs' (pairs
-// x 3) floats are two loads and two stores a block. (AVX-512 gathers were
-// tried first: on the development VM's Zen 5 they ran slower than the scalar
-// loads, 12.4 against 15.2 M particle-steps/s.) Measured gain: small at 100 k
-// (+1 to +2 % by the medians of interleaved rounds, within the host's noise),
-// +8 % at 20 k, and the quick study 5 % sooner (docs/notes/performance-log.md).
+// x 3) floats are two loads and two stores a block. (AVX-512 gathers run
+// slower than the scalar loads on Zen 5.) Alone it gains 1-2 % at 100 k, as
+// its masked loads wait on memory; with its prefetches (pair_filter_vector.cpp)
+// the 100 k bench runs about 1.4x as fast on one thread and 1.2x on two.
 #include "dem_world.h"
 #include "pair_batch.h"
 

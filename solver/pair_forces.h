@@ -1,6 +1,6 @@
 #pragma once
 // Particle-particle forces of one block of half-list rows
-// (DESIGN.md §3): the step's hot loop.
+// (docs/model.md, the contact law): the step's hot loop.
 #include "dem_world.h"
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 #pragma once
-// The particles' time integration (DESIGN.md §3): velocity Verlet with a
+// The particles' time integration: velocity Verlet with a
 // predicted velocity for the dashpots, in two halves around the force pass.
 //
 // Before the force pass (predict): x += (v + a dt/2) dt and v += a dt, so the

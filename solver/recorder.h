@@ -1,5 +1,5 @@
 #pragma once
-// Turns the simulation-frame state into the recorded outputs (DESIGN.md §6):
+// Turns the simulation-frame state into the recorded outputs (docs/model.md):
 // samples in the global frame, 0.1 s averages, and the run's summary.
 #include "dem_world.h"
 #include "run_record.h"

@@ -1,5 +1,5 @@
 #pragma once
-// A rigid body with six degrees of freedom (DESIGN.md §5): translation by
+// A rigid body with six degrees of freedom: translation by
 // velocity Verlet, rotation by a leapfrog on the world-frame angular momentum
 // with a midpoint quaternion update (as Yade's leapfrogAsphericalRotate).
 #include <Eigen/Core>

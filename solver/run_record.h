@@ -1,5 +1,5 @@
 #pragma once
-// What a run records (DESIGN.md §6). All vectors in the global frame (X, Y
+// What a run records (docs/model.md). All vectors in the global frame (X, Y
 // horizontal, Z up, slope descending along +X) unless named board frame.
 #include <Eigen/Core>
 #include <Eigen/Geometry>

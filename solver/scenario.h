@@ -1,6 +1,7 @@
 #pragma once
 // Everything a user can set for one study, with the paper's values (or our
-// calibration proposal, DESIGN.md §3) as defaults. The JSON codec (schema/) and
+// calibration, where the paper published none) as defaults; docs/model.md
+// gives each default's source. The JSON codec (schema/) and
 // the store speak this struct; the solver reads it as const.
 #include <Eigen/Core>
 
@@ -11,7 +12,7 @@
 
 namespace snowdem::solver {
 
-/// Snow particle material and contact law (DESIGN.md §3).
+/// Snow particle material and contact law.
 struct SnowParams {
     double particle_diameter_m = 0.020;    ///< mean sphere diameter (m)
     double diameter_spread = 0.10;         ///< uniform relative spread: d in [d(1-s), d(1+s)]
@@ -24,7 +25,7 @@ struct SnowParams {
     double rolling_friction = 0.0;         ///< rolling resistance mu_r (dimensionless)
 };
 
-/// The slope and the snow bed laid on it (DESIGN.md §4).
+/// The slope and the snow bed laid on it.
 struct BedParams {
     double slope_angle_rad = 10.0 * 3.14159265358979323846 / 180.0;  ///< theta (rad)
     double length_m = 4.0;   ///< bed length along the fall line (m)
@@ -42,7 +43,7 @@ struct TorqueSegment {
     Eigen::Vector3d torque_Nm = Eigen::Vector3d::Zero();      ///< board frame (N m)
 };
 
-/// One board design (DESIGN.md §5). sidecut_radius_m = infinity is straight.
+/// One board design. sidecut_radius_m = infinity is straight.
 struct BoardDesign {
     std::string name = "board";
     double length_m = 1.5;           ///< tip to tail (m)
@@ -70,22 +71,20 @@ struct RunParams {
     double speed_limit_m_s = 30.0;        ///< any speed above this is a numerical failure (m/s)
     double steering_end_s = 0.4;          ///< summary means are taken over t >= this (s)
     double skid_threshold_deg = 3.0;      ///< |mean attack angle| above this reads as a skid (deg)
-    bool active_region = false;           ///< resting snow far from the board sleeps (issue 5; JSON run.active_region); its agreement with full stepping: tests/bench/active_region_validation, README Performance
+    bool active_region = false;           ///< resting snow far from the board sleeps (JSON run.active_region); its agreement with full stepping: docs/validation.md
     double active_region_margin_m = 0.15; ///< with the active region: snow within this of the board's box stays awake (m)
     /// While the turn starts (t < active_region_start_s) the margin is
     /// active_region_start_margin_m: the snow that takes the board's load then
-    /// lies further out (README, Performance: with 0.15 m from the start R10's
-    /// peak lateral force came out 2-3 % below full stepping's on both beds
-    /// validated; with 0.30 m for 0.4 s within 0.2 %, at ~1.35x the time).
+    /// lies further out: with 0.15 m from the start R10's peak lateral force
+    /// comes out 2-3 % below full stepping's on both beds validated, with
+    /// 0.30 m for 0.4 s within 0.2 %, at ~1.35x the time (docs/validation.md).
     double active_region_start_margin_m = 0.30; ///< the margin instead while t < active_region_start_s (m)
     double active_region_start_s = 0.4;   ///< how long the start margin holds (s); 0: none
     double active_region_wake_speed_m_s = 0.02; ///< with the active region: awake snow faster than this keeps itself and its neighbours awake (m/s)
     /// The particle pairs' contact law in float on differences taken in
-    /// double (DemConfig::pair_precision kMixed, the default since session
-    /// 26); false: all in double. Its results differ from the double law's
-    /// no more than a 1 nm shift of the board's start does (the bed is
-    /// chaotic: tests/bench/active_region_validation --compare precision and
-    /// --compare nudge; README, Validation, *Mixed precision*).
+    /// double (DemConfig::pair_precision kMixed); false: all in double. Its
+    /// results differ from the double law's no more than a 1 nm shift of the
+    /// board's start does (the bed is chaotic: docs/validation.md).
     bool mixed_precision = true;
     std::vector<TorqueSegment> torques = {
         {0.0, std::numeric_limits<double>::infinity(), Eigen::Vector3d(-30.0, 0.0, 0.0)},

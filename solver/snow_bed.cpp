@@ -1,4 +1,4 @@
-// Deposition and settling of a snow bed (DESIGN.md §4).
+// Deposition and settling of a snow bed (docs/model.md, the slope and the bed).
 #include "snow_bed.h"
 
 #include "dem_world.h"

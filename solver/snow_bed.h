@@ -1,5 +1,5 @@
 #pragma once
-// A settled snow bed: built by deposition and settling (DESIGN.md §4), kept
+// A settled snow bed: built by deposition and settling, kept
 // as a checkpoint so every board of a study starts from the identical bed.
 #include "neighbor_list.h"
 #include "observer.h"
@@ -18,7 +18,7 @@ inline constexpr std::uint32_t kBedFormatVersion = 1;
 /// Blocks of the settling's force pass (DemConfig::force_blocks), whatever
 /// the thread count: a bed key then names one bed, bit for bit, on every
 /// machine (one thread takes both blocks; threads beyond two idle in that
-/// pass). Two: the beds built before it was fixed were built on two cores.
+/// pass). Two, so that beds settled on two cores keep their bits and keys.
 inline constexpr int kBedForceBlocks = 2;
 
 /// One touching pair and its tangential spring, kept in the checkpoint.

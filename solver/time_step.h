@@ -3,7 +3,7 @@
 
 namespace snowdem::solver {
 
-/// Duration of the stiffest contact of the snow (DESIGN.md §3): particle-particle
+/// Duration of the stiffest contact of the snow (docs/model.md): particle-particle
 /// between the two smallest spheres, m* = m_min / 2 (s).
 double shortest_contact_time(const SnowParams& snow);
 

@@ -6,7 +6,7 @@ foreach(suite solver schema render service paper bench hardening)
     add_subdirectory(${suite})
   endif()
 endforeach()
-# libFuzzer targets (issue 6) live in fuzz/; built only with -DSNOWDEM_FUZZ=ON and clang.
+# libFuzzer targets live in fuzz/; built only with -DSNOWDEM_FUZZ=ON and clang.
 if(EXISTS ${PROJECT_SOURCE_DIR}/fuzz/CMakeLists.txt)
   add_subdirectory(${PROJECT_SOURCE_DIR}/fuzz ${CMAKE_CURRENT_BINARY_DIR}/fuzz)
 endif()

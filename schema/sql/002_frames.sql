@@ -1,4 +1,4 @@
--- Rendered frames of a run (issue 4): PNG bytes kept in the store, written in
+-- Rendered frames of a run: PNG bytes kept in the store, written in
 -- the same transaction that marks the run succeeded, so a frame is never seen
 -- without its run and a re-run never leaves orphans. Frame n is at t = n * interval.
 CREATE TABLE frames (

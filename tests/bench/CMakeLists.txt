@@ -4,7 +4,7 @@ target_link_libraries(active_region_validation PRIVATE snowdem_solver snowdem_sc
 
 # The active region against full stepping on the quick study (30 mm, 3 layers;
 # ten members a mode, about 7 minutes on 2 quiet cores). One run against one
-# compares two draws of a chaotic bed (README, Validation), and on this coarse
+# compares two draws of a chaotic bed (docs/validation.md), and on this coarse
 # bed ten members cannot resolve 2 % of the angles (their se is 1.1-17 % of them):
 # the check fails only on a difference the members resolve beyond tolerance
 # (--judge-resolved; it fails, for one, with the margin 0 and no waking).

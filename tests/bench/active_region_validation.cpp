@@ -1,4 +1,4 @@
-// Validation of the active region (issue 5), a program and not a test: runs
+// Validation of the active region, a program and not a test: runs
 // every board of a study on its first bed with full stepping and with the
 // active region, and prints the paper's metrics side by side with their
 // differences; exit 0 when every metric agrees within tolerance (or, with
@@ -68,8 +68,8 @@
 //                  row prints its 2-se verdict (within / OUTSIDE / unresolved)
 //                  either way, and without it the exit is by the 2 % test.
 //
-// e.g. (README, Performance; the paper bed's four boards took 40 min on the
-// shared 2-core VM at load 8-13, ~1.5 min a full board on quiet cores):
+// e.g. (docs/validation.md; ~1.5 min a full board of the paper bed on two
+// quiet cores):
 //   OMP_WAIT_POLICY=passive OMP_NUM_THREADS=2 build/tests/bench/active_region_validation
 //       tests/paper/paper_validation.json bed-cache
 #include "schema/scenario_codec.h"

@@ -75,7 +75,7 @@ int run_cases(int threads, int frames) {
 
 int main(int argc, char** argv) {
     int threads = 0, frames = 5;
-    double solver_rate = 3.6e6;  // particle-steps/s on 2 cores (DESIGN.md §4 prototype)
+    double solver_rate = 3.6e6;  // assumed solver rate (particle-steps/s), to set a frame's cost against the stepping between frames; --solver-rate gives today's
     double dt_s = 2e-5, interval_s = 0.05;
     for (int i = 1; i + 1 < argc; i += 2) {
         const std::string a = argv[i];

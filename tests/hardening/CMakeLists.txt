@@ -1,4 +1,4 @@
-# The hardening suite (issue 6): faults with real processes and real SQLite
+# The hardening suite: faults with real processes and real SQLite
 # files (kill -9 of workers and servers, read-only store, file-size limit,
 # SIGTERM, diverging runs) and a table of hostile HTTP requests.
 # It reuses the service suite's helpers (temp dirs, tiny scenario, child processes).

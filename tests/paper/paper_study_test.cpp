@@ -93,7 +93,7 @@ TEST(PaperStudy, SmallerSidecutRadiusTurnsHarder) {
                 y(r5) > y(r10) && y(r10) > y(r15) && y(r15) >= y(none) ? "the paper's order" : "NOT the paper's order");
 
     // Figure 5: attack angle. Printed beside the paper's statement, not asserted:
-    // the paper gives no sign convention (DESIGN.md §6 defines ours).
+    // the paper gives no sign convention (docs/model.md defines ours).
     std::printf("\nattack angle after the steering torque (t >= %.1f s), mean +- sd over %d beds\n",
                 study.run.steering_end_s, study.bed_count);
     std::printf("%-10s %18s %18s\n", "board", "signed (deg)", "magnitude (deg)");

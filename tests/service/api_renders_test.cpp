@@ -1,4 +1,4 @@
-// Renders of a finished run through the API (issue 4): the frame list matches
+// Renders of a finished run through the API: the frame list matches
 // duration / interval, frames are PNGs of the listed length, the board's STL
 // and the study's charts download, and bad frame numbers are refused.
 #include "server_fixture.h"
