@@ -1,6 +1,6 @@
 #pragma once
 // The HTTP transport: cpp-httplib serving the routes. The only place that
-// includes httplib.h (its <resolv.h> `_res` macro breaks Eigen, DESIGN.md §11).
+// includes httplib.h (its <resolv.h> `_res` macro breaks Eigen included after it).
 #include "service/api/api_types.h"
 #include "service/api/metrics.h"
 

@@ -1,5 +1,5 @@
 #pragma once
-// Bounds on what the service accepts (DESIGN.md §8): over them a request is
+// Bounds on what the service accepts (docs/operations.md): over them a request is
 // refused with 413 (body), 422 naming the field, or 429 (queue full).
 #include <cstddef>
 

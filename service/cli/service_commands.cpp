@@ -55,7 +55,7 @@ CliArgs parse_options(const Args& args, const std::set<std::string>& options) {
     return f;
 }
 
-/// Simulated seconds between stored frames (0: none), DESIGN.md §9.
+/// Simulated seconds between stored frames (0: none).
 double frame_interval(const CliArgs& f) { return f.get_double("frame-interval-s", 0.05, 0, 1000); }
 
 int usage_error(const char* command, const std::exception& e) {
@@ -78,7 +78,7 @@ int cmd_serve(const Args& args) {
         parse_listen(f.get("listen", "127.0.0.1:8080"), &o.host, &o.port);
         o.db_path = f.get("db", "snowdem.db");
         // two runs at a time where there are two cores: a compact run scales
-        // only ~1.4x from 1 to 2 threads; two runs side by side get ~1.5x more done (README, Performance)
+        // only ~1.4x from 1 to 2 threads; two runs side by side get ~1.5x more done (docs/performance.md)
         o.workers = static_cast<int>(f.get_long("workers", std::min(2, core_count()), 0, 64));
         if (f.has("token-file")) o.token = read_token_file(f.get("token-file", ""));
         o.limits.max_queued = f.get_long("max-queued", static_cast<long>(o.limits.max_queued), 1, 1'000'000);
