@@ -1,5 +1,5 @@
 #pragma once
-// The Voigt (spring-dashpot) contact with Coulomb friction (DESIGN.md §3):
+// The Voigt (spring-dashpot) contact with Coulomb friction (docs/model.md):
 // its parameters, and the law (contact_kernel.h) on a contact's geometry for
 // the board's contacts.
 #include "contact_kernel.h"

@@ -1,6 +1,6 @@
 #pragma once
 // The DEM engine: spheres, an optional rigid board, one time step as named
-// phases (DESIGN.md §3): kick-drift -> neighbours -> forces -> kick.
+// phases: kick-drift -> neighbours -> forces -> kick.
 // Configuration (DemConfig) is apart from state (DemState).
 #include "board_shape.h"
 #include "contact_law.h"
@@ -34,7 +34,7 @@ struct ActiveRegionParams {
     double board_margin_m;   ///< particles within this of the board's box stay awake (m)
     /// While the run's time is below start_s, start_margin_m replaces
     /// board_margin_m: the snow that takes the board's load as the turn starts
-    /// lies further out than the snow that matters later.
+    /// lies further out than the snow that matters later (docs/validation.md).
     double start_margin_m;   ///< (m)
     double start_s;          ///< (s) 0: board_margin_m throughout
     double wake_speed_m_s;   ///< an awake particle moving faster keeps itself and its neighbours awake (m/s)
@@ -52,11 +52,10 @@ enum class PairPrecision {
     /// in double; each touching pair's law in float, on differences taken in
     /// double and rounded once (the springs are kept in float either way).
     /// Twice the lanes a vector: the 100 k bench 1.18x on one thread and on
-    /// two. The default (RunParams::mixed_precision): per pass within float rounding of
-    /// kDouble (PairForces.MixedLaw*), and on the paper's study no result
-    /// moves further than a 1 nm shift of the board's start moves it
-    /// (tests/bench/active_region_validation --compare precision and
-    /// --compare nudge; README, Validation, *Mixed precision*).
+    /// two. The default: per pass within float rounding of kDouble
+    /// (PairForces.MixedLaw*), and on the paper's study no result moves
+    /// further than a 1 nm shift of the board's start moves it
+    /// (docs/validation.md, mixed precision).
     kMixed,
 };
 
