@@ -80,6 +80,10 @@ TEST_F(GuardTest, ServiceLimitsNameTheField) {
     expect_refused("/v1/runs", json{{"board", tiny_study()["boards"][0]}, {"scenario", {{"bed_count", 2}}}}.dump(), 422,
                    "/scenario/bed_count");
     expect_refused("/v1/runs", tiny_run(2.0).dump(), 422, "/scenario/run/duration_s");
+    json until_resolved = tiny_study();
+    until_resolved["bed_count"] = 2;
+    until_resolved["compare"] = {{"max_bed_count", options.limits.max_bed_count + 1}};
+    expect_refused("/v1/studies", until_resolved.dump(), 422, "/compare/max_bed_count");
 }
 
 TEST_F(GuardTest, OversizedBodyIs413AndWrongContentTypeIs415) {
