@@ -85,10 +85,8 @@ TEST(Recorder, AStraightOrTooShortPathHasAnInfiniteTurnRadius) {
     EXPECT_EQ(solver::mean_path_curvature(line), 0.0);
 }
 
-TEST(Recorder, AnSCurveTurnsOnAverageByItsNetCurvature) {
-    // +5 m for 0.6 m, then -5 m for 0.6 m: the heading rises and falls back;
-    // a circle through the positions would report a tight turn, the mean
-    // curvature is near zero (the S-curve is symmetric about its midpoint)
+// +5 m for 0.6 m, then -5 m for 0.6 m: the heading rises and falls back.
+std::vector<solver::PathPoint> s_curve() {
     auto path = arc(5.0, 0.6);
     const double a = 0.6 / 5.0;
     // centre of the second arc: on the -y side of the path where the arcs join
@@ -98,7 +96,13 @@ TEST(Recorder, AnSCurveTurnsOnAverageByItsNetCurvature) {
         path.push_back({centre + 5.0 * Eigen::Vector2d(-std::sin(b), std::cos(b)),
                         1.3 * Eigen::Vector2d(std::cos(b), std::sin(b))});
     }
-    const double curvature_1_m = solver::mean_path_curvature(path);
+    return path;
+}
+
+TEST(Recorder, AnSCurveTurnsOnAverageByItsNetCurvature) {
+    // a circle through the positions would report a tight turn, the mean
+    // curvature is near zero (the S-curve is symmetric about its midpoint)
+    const double curvature_1_m = solver::mean_path_curvature(s_curve());
     EXPECT_LT(std::abs(curvature_1_m), 0.02 * (1 / 5.0)) << curvature_1_m;
 }
 
@@ -119,16 +123,8 @@ TEST(Recorder, SteadyTurnRadiusIsAbsentWhereTheCurvatureIsNotSteady) {
         p += ds * dir;
     }
     EXPECT_TRUE(std::isnan(solver::steady_turn_radius(spiral)));
-    // the S-curve of the test above: no radius at all, where the mean curvature would call it straight
-    auto s_curve = arc(5.0, 0.6);
-    const double a = 0.6 / 5.0;
-    const Eigen::Vector2d centre = s_curve.back().position_m + 5.0 * Eigen::Vector2d(std::sin(a), -std::cos(a));
-    for (int k = 1; k <= 80; ++k) {
-        const double s = 0.6 * k / 80.0, b = a - s / 5.0;
-        s_curve.push_back({centre + 5.0 * Eigen::Vector2d(-std::sin(b), std::cos(b)),
-                           1.3 * Eigen::Vector2d(std::cos(b), std::sin(b))});
-    }
-    EXPECT_TRUE(std::isnan(solver::steady_turn_radius(s_curve)));
+    // the S-curve: no radius at all, where the mean curvature would call it straight
+    EXPECT_TRUE(std::isnan(solver::steady_turn_radius(s_curve())));
 }
 
 TEST(Recorder, SteadyTurnRadiusOfALineIsInfiniteAndOfAFewPointsAbsent) {
