@@ -304,7 +304,8 @@ std::string format_comparisons(const std::vector<solver::MetricComparison>& comp
         const auto& metrics = solver::study_metrics();
         const auto m = std::find_if(metrics.begin(), metrics.end(), [&](const auto& x) { return x.key == c.metric; });
         const std::string label = m != metrics.end() ? std::string(m->label) : std::string(c.metric);
-        std::string members = r.members ? std::to_string(*r.members) : "never";
+        // "-": fewer than two beds with a value (e.g. no steady turn), nothing to estimate from
+        std::string members = r.n < 2 ? "-" : r.members ? std::to_string(*r.members) : "never";
         if (r.verdict != stats::Verdict::unresolved) members = "(" + std::to_string(r.n) + ")";
         cells.push_back({c.a + " - " + c.b, label, number_text(r.difference, "%+.4g"),
                          "[" + number_text(r.ci_low, "%+.4g") + ", " + number_text(r.ci_high, "%+.4g") + "]",

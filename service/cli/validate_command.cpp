@@ -27,6 +27,9 @@ int validate_study(const std::string& path) {
     std::printf("valid: %zu boards x %d beds, %zu runs of %g s simulated each, bed %g x %g m, study '%s'\n",
                 s.boards.size(), s.bed_count, runs, s.run.duration_s, s.bed.length_m, s.bed.width_m,
                 s.name.c_str());
+    if (s.compare.max_bed_count > s.bed_count)
+        std::printf("until resolved: up to %d beds (%zu runs), %d at a time\n", s.compare.max_bed_count,
+                    s.boards.size() * static_cast<std::size_t>(s.compare.max_bed_count), s.compare.bed_step);
     return 0;
 }
 

@@ -4,6 +4,7 @@
 #include "service/common/log.h"
 #include "service/store/migrations.h"
 #include "service/store/row_readers.h"
+#include "service/store/study_looks.h"
 
 #include <atomic>
 #include <chrono>
@@ -83,18 +84,8 @@ SubmitOutcome Store::submit(const Submission& s) {
         st.run();
         study_id = db_.last_insert_rowid();
     }
-    std::vector<std::int64_t> run_ids;
-    auto ins = db_.prepare(
-        "INSERT INTO runs (study_id, board_index, bed_index, board_name, bed_key, request_json, scenario_json, "
-        "max_attempts, created_at) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)");
-    for (const NewRun& r : s.runs) {
-        if (s.study) ins.bind(1, study_id); else ins.bind_null(1);
-        ins.bind(2, r.board_index).bind(3, r.bed_index).bind(4, r.board_name).bind(5, r.bed_key);
-        ins.bind(6, r.request_json).bind(7, r.scenario_json).bind(8, s.max_attempts).bind(9, now);
-        ins.run();
-        ins.reset();
-        run_ids.push_back(db_.last_insert_rowid());
-    }
+    const std::vector<std::int64_t> run_ids =
+        insert_runs(db_, s.study ? std::optional<std::int64_t>(study_id) : std::nullopt, s.runs, s.max_attempts, now);
     out.response = s.respond(study_id, run_ids);
     if (s.idempotency_key) {
         auto st = db_.prepare(

@@ -31,6 +31,23 @@ std::vector<NewRun> runs_for_beds(const solver::Study& study, int first_bed, int
     return runs;
 }
 
+std::vector<std::int64_t> insert_runs(Db& db, std::optional<std::int64_t> study_id, const std::vector<NewRun>& runs,
+                                      int max_attempts, double now) {
+    auto ins = db.prepare(
+        "INSERT INTO runs (study_id, board_index, bed_index, board_name, bed_key, request_json, scenario_json, "
+        "max_attempts, created_at) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)");
+    std::vector<std::int64_t> ids;
+    for (const NewRun& r : runs) {
+        if (study_id) ins.bind(1, *study_id); else ins.bind_null(1);
+        ins.bind(2, r.board_index).bind(3, r.bed_index).bind(4, r.board_name).bind(5, r.bed_key);
+        ins.bind(6, r.request_json).bind(7, r.scenario_json).bind(8, max_attempts).bind(9, now);
+        ins.run();
+        ins.reset();
+        ids.push_back(db.last_insert_rowid());
+    }
+    return ids;
+}
+
 int add_next_look(Db& db, std::int64_t study_id, int max_attempts) {
     std::string scenario_json;
     int beds = 0;
@@ -59,17 +76,8 @@ int add_next_look(Db& db, std::int64_t study_id, int max_attempts) {
     }
     const int next = solver::next_bed_count(study, beds, solver::compare_boards(study, records));
     if (next <= beds) return 0;
-    const double now = unix_now_s();
-    auto ins = db.prepare(
-        "INSERT INTO runs (study_id, board_index, bed_index, board_name, bed_key, request_json, scenario_json, "
-        "max_attempts, created_at) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)");
     const std::vector<NewRun> runs = runs_for_beds(study, beds, next);
-    for (const NewRun& r : runs) {
-        ins.bind(1, study_id).bind(2, r.board_index).bind(3, r.bed_index).bind(4, r.board_name).bind(5, r.bed_key);
-        ins.bind(6, r.request_json).bind(7, r.scenario_json).bind(8, max_attempts).bind(9, now);
-        ins.run();
-        ins.reset();
-    }
+    insert_runs(db, study_id, runs, max_attempts, unix_now_s());
     auto up = db.prepare("UPDATE studies SET bed_count = ?2 WHERE id = ?1");
     up.bind(1, study_id).bind(2, next);
     up.run();

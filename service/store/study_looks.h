@@ -6,6 +6,7 @@
 #include "solver/scenario.h"
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,11 @@ namespace snowdem::service {
 /// whole body) replaces it when not empty.
 std::vector<NewRun> runs_for_beds(const solver::Study& study, int first_bed, int last_bed,
                                   const std::string& request_json = "");
+
+/// Inserts `runs` (queued) for study `study_id` (nullopt: single runs);
+/// returns their ids. Call inside the caller's transaction.
+std::vector<std::int64_t> insert_runs(Db& db, std::optional<std::int64_t> study_id, const std::vector<NewRun>& runs,
+                                      int max_attempts, double now);
 
 /// Inside the transaction that marked a run of study `study_id` succeeded:
 /// when that was the look's last run and the study compares until resolved,
