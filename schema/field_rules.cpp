@@ -13,6 +13,7 @@ using solver::BoardDesign;
 using solver::BoardPair;
 using solver::CompareParams;
 using solver::ComparisonMargins;
+using solver::EdgeControl;
 using solver::BoardFlex;
 using solver::RunParams;
 using solver::SnowParams;
@@ -126,6 +127,20 @@ std::span<const Field<RunParams>> run_fields() {
         field("active_region_start_margin_m", kNum, &RunParams::active_region_start_margin_m, closed(0, 2)),
         field("active_region_start_s", kNum, &RunParams::active_region_start_s, closed(0, 10)),
         field("mixed_precision", FieldType::boolean, &RunParams::mixed_precision, closed(0, 0)),
+    };
+    return fields;
+}
+
+std::span<const Field<EdgeControl>> edge_control_fields() {
+    static const Field<EdgeControl> fields[] = {
+        field("enabled", FieldType::boolean, &EdgeControl::enabled, closed(0, 0)),
+        field("target_edge_angle_deg", kNum, &EdgeControl::target_edge_angle_deg, closed(-80, 80)),
+        field("start_s", kNum, &EdgeControl::start_s, closed(0, 10)),
+        field("ramp_s", kNum, &EdgeControl::ramp_s, closed(0, 10)),
+        field("stiffness_Nm_per_rad", kNum, &EdgeControl::stiffness_Nm_per_rad, closed(0, 1e5)),
+        field("damping_Nm_s_per_rad", kNum, &EdgeControl::damping_Nm_s_per_rad, closed(0, 1e3)),
+        field("integral_Nm_per_rad_s", kNum, &EdgeControl::integral_Nm_per_rad_s, closed(0, 1e6)),
+        field("max_torque_Nm", kNum, &EdgeControl::max_torque_Nm, closed(0, 2000)),
     };
     return fields;
 }

@@ -164,7 +164,9 @@ private:
 
     void run(const json& doc, const Layout& at, solver::RunParams& run) {
         const std::string ptr = at.scenario + "/run";
-        leaves(doc, ptr, run_fields(), run, {"torques"});
+        leaves(doc, ptr, run_fields(), run, {"edge_control", "torques"});
+        if (doc.contains("edge_control") && expect_object(doc["edge_control"], ptr + "/edge_control"))
+            leaves(doc["edge_control"], ptr + "/edge_control", edge_control_fields(), run.edge_control, {});
         if (!doc.contains("torques")) return;
         const json& list = doc["torques"];
         const std::string list_ptr = ptr + "/torques";
@@ -459,6 +461,7 @@ json encode_study(const Study& study) {
     doc["snow"] = encode_object(snow_fields(), study.snow);
     doc["bed"] = encode_object(bed_fields(), study.bed);
     json run = encode_object(run_fields(), study.run);
+    run["edge_control"] = encode_object(edge_control_fields(), study.run.edge_control);
     run["torques"] = json::array();
     for (const auto& seg : study.run.torques) run["torques"].push_back(encode_object(torque_fields(), seg));
     doc["run"] = std::move(run);

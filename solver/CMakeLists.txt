@@ -8,6 +8,7 @@ add_library(snowdem_solver STATIC
   neighbor_list.cpp
   board_shape.cpp
   rigid_body.cpp
+  edge_control.cpp
   pair_forces.cpp
   pair_filter_vector.cpp
   dem_world.cpp

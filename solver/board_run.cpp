@@ -77,6 +77,7 @@ RunRecord run_board(const Study& study, const BoardDesign& board, const SnowBed&
     BoardBody body{BoardShape(board), {}, {}, run.torques, {}, {}, 0, {}, {}, {}};
     body.props.mass_kg = board.board_mass_kg + board.rider_mass_kg;  // the rider is a point mass at the centre
     body.props.inertia_kg_m2 = board.inertia_kg_m2;
+    body.edge_control = run.edge_control;
     Vector3d start(run.start_from_uphill_m, 0, 0);
     // the base rests just on the highest snow under it (no initial overlap)
     start.z() = snow_top_under(s.particles, body.shape, start) + board.thickness_m / 2 + 1e-4;

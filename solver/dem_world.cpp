@@ -3,6 +3,7 @@
 #include "active_region.h"
 #include "block_claims.h"
 #include "board_box.h"
+#include "edge_control.h"
 #include "errors.h"
 #include "pair_forces.h"
 #include "particle_integrator.h"
@@ -58,7 +59,8 @@ Vector3d board_total_force(const DemConfig& cfg, const BoardBody& b) {
 }
 
 Vector3d board_total_torque(const BoardBody& b, double t_s) {
-    return b.snow_torque_Nm + b.state.attitude * load_torque(b.loads, t_s);
+    return b.snow_torque_Nm + b.state.attitude * load_torque(b.loads, t_s) +
+           edge_control_torque_Nm(b.edge_control, b.edge_memory, b.props, b.state, t_s);
 }
 
 // ---- phase: neighbours ------------------------------------------------------
@@ -286,6 +288,7 @@ void step_once(const DemConfig& cfg, DemState& s, bool kick_pending, bool leave_
     if (s.board) {
         BoardBody& b = *s.board;
         kick(b.props, b.state, board_total_force(cfg, b), board_total_torque(b, s.t_s), h);
+        advance_edge_control(b.edge_control, b.edge_memory, b.state.attitude, s.t_s, cfg.dt_s);
         b.predicted_dv_m_s.setZero();
         b.predicted_dl.setZero();
     }

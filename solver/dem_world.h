@@ -4,6 +4,7 @@
 // Configuration (DemConfig) is apart from state (DemState).
 #include "board_shape.h"
 #include "contact_law.h"
+#include "edge_control.h"
 #include "neighbor_list.h"
 #include "particles.h"
 #include "rigid_body.h"
@@ -118,6 +119,8 @@ struct BoardBody {
     // the board's force (N) and torque (N m) on each candidate from the last
     // force pass, added by the thread that owns the particle: (candidates x 6)
     std::vector<double> particle_load = {};
+    EdgeControl edge_control = {};         ///< the rider's edge-angle controller, added to `loads`
+    EdgeControlState edge_memory = {};     ///< its integrated error
 };
 
 /// A pair's force on a particle that another thread owns: the thread that

@@ -1,5 +1,7 @@
 #include "recorder.h"
 
+#include "edge_control.h"
+
 #include <Eigen/Dense>
 
 #include <cmath>
@@ -42,12 +44,12 @@ Sample make_sample(const BoardBody& b, double t_s, double slope_angle_rad) {
     // attack angle: heading of the board's x axis minus the direction of
     // travel, both projected onto the slope plane (+ : nose further to +Y)
     const Vector3d v = b.state.velocity_m_s;
-    const Vector3d ex = r.col(0), ey = r.col(1);
+    const Vector3d ex = r.col(0);
     const double heading = std::atan2(ex.y(), ex.x());
     const double travel = std::atan2(v.y(), v.x());
     s.attack_angle_rad = v.head<2>().norm() > 1e-6 ? wrap_angle(heading - travel) : 0.0;
     // edge angle: board y axis against the slope plane (+ : the +y edge is down)
-    s.edge_angle_rad = -std::asin(std::clamp(ey.z(), -1.0, 1.0));
+    s.edge_angle_rad = edge_angle_rad(b.state.attitude);
     s.contacts = b.contacts;
     return s;
 }

@@ -89,6 +89,13 @@ std::string check(const Study& s) {
             "run.start_from_uphill_m", "must lie on the bed");
     require(e, s.run.skin_m >= 0, "run.skin_m", "must be >= 0 (0 = automatic)");
     require(e, positive(s.run.speed_limit_m_s), "run.speed_limit_m_s", "must be > 0");
+    const EdgeControl& ec = s.run.edge_control;
+    require(e, std::isfinite(ec.target_edge_angle_deg) && std::abs(ec.target_edge_angle_deg) < 90,
+            "run.edge_control.target_edge_angle_deg", "must lie in (-90, 90) deg");
+    require(e, ec.start_s >= 0 && ec.ramp_s >= 0, "run.edge_control", "needs start_s >= 0 and ramp_s >= 0");
+    require(e, ec.stiffness_Nm_per_rad >= 0 && ec.damping_Nm_s_per_rad >= 0 && ec.integral_Nm_per_rad_s >= 0 &&
+                   ec.max_torque_Nm >= 0,
+            "run.edge_control", "needs stiffness, damping, integral and max_torque >= 0");
     for (std::size_t k = 0; k < s.run.torques.size(); ++k) {
         const auto& seg = s.run.torques[k];
         const std::string f = "run.torques[" + std::to_string(k) + "]";

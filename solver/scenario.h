@@ -45,6 +45,20 @@ struct TorqueSegment {
     Eigen::Vector3d torque_Nm = Eigen::Vector3d::Zero();      ///< board frame (N m)
 };
 
+/// The rider holding an edge angle: a proportional-integral-derivative roll
+/// torque, in the board frame, added to the torque program. Its target ramps from 0
+/// at start_s to target_edge_angle_deg at start_s + ramp_s (solver/edge_control.h).
+struct EdgeControl {
+    bool enabled = false;                  ///< false: the open-loop torque program alone
+    double target_edge_angle_deg = 30.0;   ///< held edge angle, + : the +y edge down (deg)
+    double start_s = 0.0;                  ///< the target starts to ramp up (s)
+    double ramp_s = 0.2;                   ///< ramp duration (s); 0: a step
+    double stiffness_Nm_per_rad = 1000.0;  ///< roll torque per radian of edge-angle error (N m/rad)
+    double damping_Nm_s_per_rad = 10.0;    ///< roll torque per rad/s of edge-angle rate (N m s/rad)
+    double integral_Nm_per_rad_s = 20000.0; ///< roll torque per rad s of integrated error: no offset left (N m/(rad s))
+    double max_torque_Nm = 300.0;          ///< the controller's torque is clamped to +/- this (N m)
+};
+
 /// The board's flex: a beam along its length (solver/flex/). A profile left
 /// empty is derived from the design (solver/flex/board_beam.h, fitted to
 /// measured boards' modes). The rigid board is the default and the stiff limit.
@@ -104,6 +118,7 @@ struct RunParams {
     /// results differ from the double law's no more than a 1 nm shift of the
     /// board's start does (the bed is chaotic: docs/validation.md).
     bool mixed_precision = true;
+    EdgeControl edge_control;             ///< the rider's edge-angle controller (off by default)
     std::vector<TorqueSegment> torques = {
         {0.0, std::numeric_limits<double>::infinity(), Eigen::Vector3d(-30.0, 0.0, 0.0)},
         {0.0, 0.4, Eigen::Vector3d(0.0, 0.0, 5.0)},

@@ -100,6 +100,7 @@ TEST(ScenarioCodec, RoundTripKeepsEveryFieldChangedFromItsDefault) {
     s.run.active_region_start_margin_m = 0.25;
     s.run.active_region_start_s = 0.3;
     s.run.mixed_precision = false;  // (the default is true)
+    s.run.edge_control = {true, -35.0, 0.05, 0.3, 800.0, 12.0, 15000.0, 250.0};
     s.run.torques = {{0.1, 0.7, {-20, 1, 2}}, {0.05, kInf, {0, 0, 3}}, {0.5, 0.6, {1, -1, 0}}};
     solver::BoardDesign b;
     b.name = "custom";
@@ -124,7 +125,7 @@ TEST(ScenarioCodec, RoundTripKeepsEveryFieldChangedFromItsDefault) {
     s.boards = {b, solver::BoardDesign{}};
 
     // every field really differs from its default, so a dropped field would show
-    EXPECT_EQ(differences(s, kDefaults).size(), 60u) << joined(differences(s, kDefaults));
+    EXPECT_EQ(differences(s, kDefaults).size(), 68u) << joined(differences(s, kDefaults));
 
     const auto d = decode_study(encode_study(s));
     ASSERT_TRUE(d.ok()) << listed(d.errors);
@@ -156,11 +157,13 @@ TEST(ScenarioCodec, UnknownNestedKeysAreErrors) {
     doc["snow"]["colour"] = 1;
     doc["boards"][0]["wax"] = true;
     doc["run"]["torques"] = json::array({{{"start_s", 0}, {"spin", 1}}});
+    doc["run"]["edge_control"] = {{"gain", 3}};
     const auto errors = errors_of(doc);
     EXPECT_NE(error_at(errors, "/snow/colour"), nullptr) << listed(errors);
     EXPECT_NE(error_at(errors, "/boards/0/wax"), nullptr) << listed(errors);
     EXPECT_NE(error_at(errors, "/run/torques/0/spin"), nullptr) << listed(errors);
-    EXPECT_EQ(errors.size(), 3u) << listed(errors);
+    EXPECT_NE(error_at(errors, "/run/edge_control/gain"), nullptr) << listed(errors);
+    EXPECT_EQ(errors.size(), 4u) << listed(errors);
 }
 
 TEST(ScenarioCodec, KeyWithSlashIsEscapedInPointer) {

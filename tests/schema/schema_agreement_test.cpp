@@ -98,7 +98,10 @@ void expect_agreement(const json& def, std::span<const Field<T>> table, const st
 TEST(SchemaAgreement, SnowRulesMatchTheCodecTable) { expect_agreement(defs()["snow"], snow_fields(), {}, "snow"); }
 TEST(SchemaAgreement, BedRulesMatchTheCodecTable) { expect_agreement(defs()["bed"], bed_fields(), {}, "bed"); }
 TEST(SchemaAgreement, RunRulesMatchTheCodecTable) {
-    expect_agreement(defs()["run"], run_fields(), {"torques"}, "run");
+    expect_agreement(defs()["run"], run_fields(), {"edge_control", "torques"}, "run");
+}
+TEST(SchemaAgreement, EdgeControlRulesMatchTheCodecTable) {
+    expect_agreement(defs()["edge_control"], edge_control_fields(), {}, "edge_control");
 }
 TEST(SchemaAgreement, TorqueSegmentRulesMatchTheCodecTable) {
     expect_agreement(defs()["torque_segment"], torque_fields(), {}, "torque_segment");

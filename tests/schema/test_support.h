@@ -86,6 +86,15 @@ inline std::vector<std::string> differences(const solver::Study& a, const solver
     cmp(a.run.active_region_start_margin_m == b.run.active_region_start_margin_m, "run.active_region_start_margin_m");
     cmp(a.run.active_region_start_s == b.run.active_region_start_s, "run.active_region_start_s");
     cmp(a.run.mixed_precision == b.run.mixed_precision, "run.mixed_precision");
+    const solver::EdgeControl &ea = a.run.edge_control, &eb = b.run.edge_control;
+    cmp(ea.enabled == eb.enabled, "run.edge_control.enabled");
+    cmp(ea.target_edge_angle_deg == eb.target_edge_angle_deg, "run.edge_control.target_edge_angle_deg");
+    cmp(ea.start_s == eb.start_s, "run.edge_control.start_s");
+    cmp(ea.ramp_s == eb.ramp_s, "run.edge_control.ramp_s");
+    cmp(ea.stiffness_Nm_per_rad == eb.stiffness_Nm_per_rad, "run.edge_control.stiffness_Nm_per_rad");
+    cmp(ea.damping_Nm_s_per_rad == eb.damping_Nm_s_per_rad, "run.edge_control.damping_Nm_s_per_rad");
+    cmp(ea.integral_Nm_per_rad_s == eb.integral_Nm_per_rad_s, "run.edge_control.integral_Nm_per_rad_s");
+    cmp(ea.max_torque_Nm == eb.max_torque_Nm, "run.edge_control.max_torque_Nm");
     cmp(a.run.torques.size() == b.run.torques.size(), "run.torques.size");
     for (std::size_t k = 0; k < std::min(a.run.torques.size(), b.run.torques.size()); ++k) {
         const auto &x = a.run.torques[k], &y = b.run.torques[k];

@@ -10,6 +10,7 @@ add_executable(solver_tests
   board_run_test.cpp
   snow_bed_test.cpp
   recorder_test.cpp
+  edge_control_test.cpp
   determinism_test.cpp
   pair_forces_test.cpp
   pair_filter_vector_test.cpp

@@ -149,28 +149,11 @@ TEST(BoardRun, BoardThatLeavesTheBedEndsItsRun) {
     EXPECT_LT(r.samples.back().t_s, 0.5);
 }
 
-// A light, short board on the board scene's bed with the active region on
-// and a margin small enough for the bed to sleep mostly.
-solver::Study small_board_on_scene_bed(double duration_s) {
-    const solver::SnowBed& bed = test::board_scene_bed();
-    solver::Study study;
-    study.snow = bed.snow;
-    study.bed = bed.bed;
-    study.run.duration_s = duration_s;
-    study.run.start_from_uphill_m = 0.3;
-    study.run.active_region = true;
-    study.run.active_region_margin_m = 0.02;
-    solver::BoardDesign& d = study.boards[0];
-    d.length_m = 0.4, d.width_m = 0.15, d.effective_edge_m = 0.3;
-    d.board_mass_kg = 1.0, d.rider_mass_kg = 10.0, d.inertia_kg_m2 = {0.01, 0.1, 0.1};
-    return study;
-}
-
 // run.active_region_wake_speed_m_s reaches the solver: with a lower wake
 // speed, more of the snow the board disturbs stays awake (moves at all).
 TEST(BoardRun, LowerWakeSpeedKeepsMoreSnowAwake) {
     const solver::SnowBed& bed = test::board_scene_bed();
-    solver::Study study = small_board_on_scene_bed(0.03);
+    solver::Study study = test::small_board_on_scene_bed(0.03);
     const auto moving_at_end = [&](double wake_m_s) {
         study.run.active_region_wake_speed_m_s = wake_m_s;
         long moving = 0;
@@ -198,7 +181,7 @@ TEST(BoardRun, LowerWakeSpeedKeepsMoreSnowAwake) {
 // start of 0 s is no start margin, and the margin matters on this bed.
 TEST(BoardRun, StartMarginHoldsForItsTimeOnly) {
     const solver::SnowBed& bed = test::board_scene_bed();
-    solver::Study study = small_board_on_scene_bed(0.02);
+    solver::Study study = test::small_board_on_scene_bed(0.02);
     const auto run = [&](double margin_m, double start_margin_m, double start_s) {
         study.run.active_region_margin_m = margin_m;
         study.run.active_region_start_margin_m = start_margin_m;

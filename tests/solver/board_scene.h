@@ -87,4 +87,21 @@ inline solver::DemConfig board_scene_damped_config() {
     return cfg;
 }
 
+// A light, short board on the board scene's bed with the active region on
+// and a margin small enough for the bed to sleep mostly.
+inline solver::Study small_board_on_scene_bed(double duration_s) {
+    const solver::SnowBed& bed = board_scene_bed();
+    solver::Study study;
+    study.snow = bed.snow;
+    study.bed = bed.bed;
+    study.run.duration_s = duration_s;
+    study.run.start_from_uphill_m = 0.3;
+    study.run.active_region = true;
+    study.run.active_region_margin_m = 0.02;
+    solver::BoardDesign& d = study.boards[0];
+    d.length_m = 0.4, d.width_m = 0.15, d.effective_edge_m = 0.3;
+    d.board_mass_kg = 1.0, d.rider_mass_kg = 10.0, d.inertia_kg_m2 = {0.01, 0.1, 0.1};
+    return study;
+}
+
 }  // namespace snowdem::test
