@@ -2,6 +2,7 @@
 
 #include "process.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -215,6 +216,57 @@ std::filesystem::path write_metrics_chart(const std::vector<solver::BoardStats>&
         gp << "set title " << quote_single(titles[m]) << "\n"
            << "plot " << quote_single(data.string()) << " index " << m
            << " using 1:2:3:4 with yerrorbars pt 7 ps 1.2 lw 2 lc rgb '" << kPalette[0] << "'\n";
+    gp << "unset multiplot\n";
+    gp.close();
+    return run_gnuplot(script, png);
+}
+
+std::filesystem::path write_sweep_chart(const std::vector<solver::SweepResponse>& responses,
+                                        const solver::SweepParams& sweep, const std::filesystem::path& dir,
+                                        const ChartSettings& settings) {
+    if (responses.empty() || sweep.field.empty()) throw std::invalid_argument("write_sweep_chart: no sweep");
+    if (!find_executable("gnuplot")) throw std::runtime_error("gnuplot is not installed (not on PATH): no charts written");
+    const std::pair<const char*, const char*> panels[] = {
+        {"final_lateral_m", "final Y (m)"}, {"max_abs_force_Y_N", "max |F_Y| (N)"}, {"mean_attack_angle_deg", "attack angle (deg)"}};
+    std::filesystem::create_directories(dir);
+    const auto data = dir / "sweep.dat", script = dir / "sweep.gp", png = dir / "sweep.png";
+    std::vector<const solver::SweepResponse*> shown;
+    {
+        auto out = open_for_writing(data);
+        out << "# " << sweep.field << " mean ci_low ci_high, one block a metric: final Y (m), max |F_Y| (N), attack (deg)\n";
+        for (const auto& [key, label] : panels) {
+            const auto it = std::find_if(responses.begin(), responses.end(),
+                                         [&](const solver::SweepResponse& r) { return r.metric == key; });
+            if (it == responses.end()) throw std::invalid_argument(std::string("write_sweep_chart: no response of ") + key);
+            shown.push_back(&*it);
+            for (const solver::SweepPoint& p : it->points) {
+                if (!std::isfinite(p.stat.mean)) continue;
+                const double lo = std::isfinite(p.stat.ci_low) ? p.stat.ci_low : p.stat.mean;
+                const double hi = std::isfinite(p.stat.ci_high) ? p.stat.ci_high : p.stat.mean;
+                out << p.value << ' ' << p.stat.mean << ' ' << lo << ' ' << hi << '\n';
+            }
+            out << "\n\n";
+        }
+    }
+    auto gp = open_for_writing(script);
+    gp << preamble(settings, png) << "set multiplot layout 1,3 title "
+       << quote_single("Sweep of " + sweep.field + ": mean over the beds with its interval, and the fitted " +
+                       (sweep.fit_inverse ? "line against 1/" + sweep.field : std::string("line")))
+       << " noenhanced\nunset key\nset offsets graph 0.06, graph 0.06, graph 0.06, graph 0.06\n"
+       << "set xlabel " << quote_single(sweep.field) << " noenhanced\n";
+    for (std::size_t m = 0; m < shown.size(); ++m) {
+        const stats::LineFit& f = shown[m]->fit;
+        std::ostringstream title, line;
+        title.precision(3);
+        title << panels[m].second << ", slope " << f.slope << " [" << f.slope_ci_low << ", " << f.slope_ci_high << "]";
+        line.precision(12);
+        line << f.intercept << " + " << f.slope << (sweep.fit_inverse ? " / x" : " * x");
+        gp << "set title " << quote_single(title.str()) << " noenhanced\n"
+           << "plot " << quote_single(data.string()) << " index " << m
+           << " using 1:2:3:4 with yerrorbars pt 7 ps 1.2 lw 2 lc rgb '" << kPalette[0] << "'";
+        if (f.n >= 2) gp << ", " << line.str() << " with lines lw 1.5 dt 2 lc rgb '" << kPalette[3] << "'";
+        gp << "\n";
+    }
     gp << "unset multiplot\n";
     gp.close();
     return run_gnuplot(script, png);

@@ -4,6 +4,7 @@
 // re-made or restyled by hand: `gnuplot trajectory.gp`), then gnuplot runs.
 #include "solver/run_record.h"
 #include "solver/study.h"
+#include "solver/sweep_response.h"
 
 #include <filesystem>
 #include <string>
@@ -35,5 +36,14 @@ std::vector<std::filesystem::path> write_study_charts(const std::vector<solver::
 /// write_study_charts.
 std::filesystem::path write_metrics_chart(const std::vector<solver::BoardStats>& table, const std::filesystem::path& dir,
                                           const ChartSettings& settings = {});
+
+/// Writes sweep.png into dir (created): final Y, peak |F_Y| and the attack
+/// angle against the swept field's value, each step's mean with its interval
+/// as an error bar and the fitted line (a curve against the value when the fit
+/// is against 1 / value), its slope and interval in the panel's title. Returns
+/// its path; throws as write_study_charts, and std::invalid_argument without a sweep.
+std::filesystem::path write_sweep_chart(const std::vector<solver::SweepResponse>& responses,
+                                        const solver::SweepParams& sweep, const std::filesystem::path& dir,
+                                        const ChartSettings& settings = {});
 
 }  // namespace snowdem::render

@@ -158,12 +158,12 @@ json openapi_document(bool auth) {
                                            {"404", not_found}},
                                           {id})}};
     paths["/v1/studies/{id}/charts/{name}.png"] = {
-        {"get", operation("getStudyChart", "A chart of the study's runs: trajectory, lateral_force, attack_angle, or metrics (each board's mean with its interval)",
+        {"get", operation("getStudyChart", "A chart of the study's runs: trajectory, lateral_force, attack_angle, metrics (each board's mean with its interval), or sweep (a sweep's response curves; 503 without a sweep)",
                           {{"200", {{"description", "PNG"}, {"content", {{"image/png", {{"schema", {{"type", "string"}, {"contentMediaType", "image/png"}}}}}}}}},
                            {"404", not_found},
                            {"409", problem_response("No run of the study has succeeded yet")},
                            {"503", problem_response("gnuplot is not installed")}},
-                          {id, {{"name", "name"}, {"in", "path"}, {"required", true}, {"schema", {{"type", "string"}, {"enum", {"trajectory", "lateral_force", "attack_angle", "metrics"}}}}}})}};
+                          {id, {{"name", "name"}, {"in", "path"}, {"required", true}, {"schema", {{"type", "string"}, {"enum", {"trajectory", "lateral_force", "attack_angle", "metrics", "sweep"}}}}}})}};
     json submit_study = operation("submitStudy", "Queue several boards on one shared bed",
                                   {{"202", json_response("Queued; run ids in board order", ref("StudyAccepted"))},
                                    {"400", problem_response("Malformed JSON")},

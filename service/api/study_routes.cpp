@@ -56,8 +56,8 @@ ApiResponse get_chart(ServiceContext& ctx, const ApiRequest& req) {
     const auto id = parse_id(req.path_params.at(0));
     if (!id) return not_found("study '" + req.path_params.at(0) + "'");
     const std::string& name = req.path_params.at(1);
-    if (name != "trajectory" && name != "lateral_force" && name != "attack_angle" && name != "metrics")
-        return not_found("chart '" + name + "' (trajectory, lateral_force, attack_angle or metrics)");
+    if (name != "trajectory" && name != "lateral_force" && name != "attack_angle" && name != "metrics" && name != "sweep")
+        return not_found("chart '" + name + "' (trajectory, lateral_force, attack_angle, metrics or sweep)");
     std::vector<solver::RunRecord> records;
     std::string scenario_json;
     {
@@ -76,10 +76,13 @@ ApiResponse get_chart(ServiceContext& ctx, const ApiRequest& req) {
     std::filesystem::remove_all(dir, ec);
     ApiResponse r;
     try {
-        if (name == "metrics") {
+        if (name == "metrics" || name == "sweep") {
             const auto decoded = schema::decode_study(nlohmann::json::parse(scenario_json));
             if (!decoded.ok()) throw std::runtime_error("the stored study does not decode");
-            render::write_metrics_chart(solver::study_table(*decoded.value, records), dir);
+            if (name == "metrics")
+                render::write_metrics_chart(solver::study_table(*decoded.value, records), dir);
+            else
+                render::write_sweep_chart(solver::sweep_responses(*decoded.value, records), decoded.value->sweep, dir);
         } else {
             render::write_study_charts(records, dir);
         }

@@ -279,6 +279,8 @@ int run_study(const RunOptions& o) {
         try {
             render::write_study_charts(outputs.runs(), out_dir + "/charts");
             render::write_metrics_chart(solver::study_table(study, outputs.runs()), out_dir + "/charts");
+            if (!study.sweep.field.empty())
+                render::write_sweep_chart(solver::sweep_responses(study, outputs.runs()), study.sweep, out_dir + "/charts");
         } catch (const std::exception& e) {
             std::fprintf(stderr, "snowdem run: no charts: %s\n", e.what());
         }

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <set>
 
 namespace snowdem::render {
@@ -73,6 +74,57 @@ TEST(StudyCharts, WritesThreeDecodablePngsWithContent) {
 
 TEST(StudyCharts, NothingToPlotIsAnError) {
     EXPECT_THROW(write_study_charts({}, std::filesystem::temp_directory_path() / "snowdem_charts_empty"),
+                 std::invalid_argument);
+}
+
+/// Pixels of exactly this colour (the points' and the fit's own colours).
+long pixels_of(const std::filesystem::path& png, int rgb_wanted) {
+    int w = 0, h = 0, c = 0;
+    unsigned char* data = stbi_load(png.c_str(), &w, &h, &c, 3);
+    if (!data) return -1;
+    long n = 0;
+    for (long i = 0; i < long(w) * h; ++i) n += (data[3 * i] << 16 | data[3 * i + 1] << 8 | data[3 * i + 2]) == rgb_wanted;
+    stbi_image_free(data);
+    return n;
+}
+
+/// A sweep of the sidecut radius over four values, each metric linear in 1/R.
+std::vector<solver::SweepResponse> fake_sweep() {
+    std::vector<solver::SweepResponse> out;
+    for (const char* key : {"final_lateral_m", "max_lateral_m", "max_abs_force_Y_N", "mean_attack_angle_deg"}) {
+        solver::SweepResponse r;
+        r.metric = key;
+        for (double radius_m : {5.0, 10.0, 15.0, 20.0}) {
+            const double mean = 0.3 + 1.0 / radius_m;
+            r.points.push_back({radius_m, 1 / radius_m, {mean, 0.01, 4, mean - 0.02, mean + 0.02}});
+        }
+        r.fit.n = 16, r.fit.intercept = 0.3, r.fit.slope = 1.0, r.fit.slope_ci_low = 0.9, r.fit.slope_ci_high = 1.1;
+        out.push_back(std::move(r));
+    }
+    return out;
+}
+
+TEST(StudyCharts, SweepChartShowsEachStepAndTheFit) {
+    const auto dir = std::filesystem::path(SNOWDEM_RENDER_TEST_OUT) / "sweep";  // kept to look at
+    std::filesystem::remove_all(dir);
+    solver::SweepParams sweep;
+    sweep.field = "sidecut_radius_m";
+    sweep.values = {5, 10, 15, 20};
+    sweep.fit_inverse = true;
+    const auto png = write_sweep_chart(fake_sweep(), sweep, dir);
+    EXPECT_EQ(png.filename(), "sweep.png");
+    EXPECT_GT(pixels_of(png, 0x0072B2), 500);  // the points and their bars
+    EXPECT_GT(pixels_of(png, 0xD55E00), 300);  // the fitted curves
+    // the data beside it: one line a step in each of the three panels
+    std::ifstream data(dir / "sweep.dat");
+    std::string line;
+    int rows = 0;
+    while (std::getline(data, line)) rows += !line.empty() && line[0] != '#';
+    EXPECT_EQ(rows, 12);
+}
+
+TEST(StudyCharts, SweepChartWithoutASweepIsAnError) {
+    EXPECT_THROW(write_sweep_chart({}, {}, std::filesystem::temp_directory_path() / "snowdem_sweep_empty"),
                  std::invalid_argument);
 }
 
