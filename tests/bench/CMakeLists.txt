@@ -22,3 +22,8 @@ endif()
 # The default board's beam modes against the measured board's, and its step.
 add_executable(flex_modes flex_modes.cpp)
 target_link_libraries(flex_modes PRIVATE snowdem_solver)
+
+# How often a study run until resolved misses a true difference of a given
+# effect size, by simulation through the study's own statistics.
+add_executable(verdict_power verdict_power.cpp)
+target_link_libraries(verdict_power PRIVATE snowdem_stats CLI11::CLI11)
