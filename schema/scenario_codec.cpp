@@ -6,6 +6,8 @@
 #include "profile_codec.h"
 #include "value_checks.h"
 
+#include "solver/study_metrics.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -253,12 +255,36 @@ private:
         }
     }
 
+    /// ["final_lateral_m", ...]: at least one metric key, each once.
+    void decide_on(const json& list, const std::string& ptr, solver::CompareParams& c) {
+        if (!expect_array(list, ptr)) return;
+        if (list.empty()) return errors.add(ptr, "must name at least one metric");
+        std::string keys;
+        for (const solver::StudyMetric& m : solver::study_metrics()) keys += (keys.empty() ? "" : ", ") + std::string(m.key);
+        std::vector<std::string> names;
+        for (std::size_t k = 0; k < list.size(); ++k) {
+            const std::string p = child_pointer(ptr, k);
+            const auto& metrics = solver::study_metrics();
+            if (!list[k].is_string() || std::none_of(metrics.begin(), metrics.end(), [&](const solver::StudyMetric& m) {
+                    return m.key == list[k].get<std::string>();
+                })) {
+                errors.add(p, "must be a metric: one of " + keys);
+                continue;
+            }
+            const std::string name = list[k].get<std::string>();
+            if (std::find(names.begin(), names.end(), name) != names.end()) errors.add(p, "names " + name + " twice");
+            names.push_back(name);
+        }
+        c.decide_on = std::move(names);
+    }
+
     void compare(const json& doc, solver::CompareParams& c) {
         const std::string ptr = "/compare";
         if (!expect_object(doc, ptr)) return;
-        leaves(doc, ptr, compare_fields(), c, {"margins", "pairs"});
+        leaves(doc, ptr, compare_fields(), c, {"decide_on", "margins", "pairs"});
         if (doc.contains("margins") && expect_object(doc["margins"], ptr + "/margins"))
             leaves(doc["margins"], ptr + "/margins", margin_fields(), c.margins, {});
+        if (doc.contains("decide_on")) decide_on(doc["decide_on"], ptr + "/decide_on", c);
         if (!doc.contains("pairs")) return;
         const json& list = doc["pairs"];
         const std::string list_ptr = ptr + "/pairs";
@@ -469,6 +495,7 @@ json encode_study(const Study& study) {
     for (const auto& b : study.boards) doc["boards"].push_back(encode_board(b));
     json compare = encode_object(compare_fields(), study.compare);
     compare["margins"] = encode_object(margin_fields(), study.compare.margins);
+    compare["decide_on"] = study.compare.decide_on;
     compare["pairs"] = json::array();
     for (const auto& p : study.compare.pairs) compare["pairs"].push_back(encode_object(pair_fields(), p));
     doc["compare"] = std::move(compare);

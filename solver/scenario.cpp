@@ -1,5 +1,7 @@
 #include "scenario.h"
 
+#include "study_metrics.h"
+
 #include <algorithm>
 #include <cmath>
 #include <tuple>
@@ -107,6 +109,12 @@ std::string check(const Study& s) {
     require(e, c.max_bed_count == 0 || (c.max_bed_count >= s.bed_count && s.bed_count >= 2), "compare.max_bed_count",
             "must be 0 (no beds added) or >= bed_count, with bed_count >= 2 (a first look needs a spread)");
     require(e, c.bed_step >= 1, "compare.bed_step", "must be >= 1");
+    require(e, !c.decide_on.empty(), "compare.decide_on", "must name at least one metric");
+    for (const std::string& key : c.decide_on) {
+        const auto& metrics = study_metrics();
+        require(e, std::any_of(metrics.begin(), metrics.end(), [&](const StudyMetric& m) { return m.key == key; }),
+                "compare.decide_on", "names '" + key + "', not a metric");
+    }
     for (std::size_t k = 0; k < c.pairs.size(); ++k) {
         const auto named = [&](const std::string& n) {
             return std::any_of(s.boards.begin(), s.boards.end(), [&](const BoardDesign& b) { return b.name == n; });

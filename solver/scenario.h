@@ -150,10 +150,13 @@ struct CompareParams {
     std::vector<BoardPair> pairs;
     ComparisonMargins margins;
     /// Members until resolved: beds are added bed_step at a time, up to
-    /// max_bed_count, until the decision metrics (final Y, peak |F_Y|, attack
-    /// angle) of every pair are resolved or equivalent. 0: bed_count beds, no more.
+    /// max_bed_count, until the decide_on metrics of every pair are resolved
+    /// or equivalent. 0: bed_count beds, no more.
     int max_bed_count = 0;
     int bed_step = 1;  ///< beds added at each look
+    /// The metrics (keys of study_metrics()) whose verdicts stop a study run
+    /// until resolved: it adds beds while any of them is unresolved for any pair.
+    std::vector<std::string> decide_on = {"final_lateral_m", "max_abs_force_Y_N", "mean_attack_angle_deg"};
 };
 
 /// A board parameter swept over values: the study's boards are one base

@@ -49,17 +49,16 @@ std::vector<MetricComparison> compare_boards(const Study& study, const std::vect
     return out;
 }
 
-bool decided(const std::vector<MetricComparison>& comparisons) {
+bool decided(const CompareParams& compare, const std::vector<MetricComparison>& comparisons) {
     for (const MetricComparison& c : comparisons) {
-        const auto& metrics = study_metrics();
-        const auto m = std::find_if(metrics.begin(), metrics.end(), [&](const StudyMetric& s) { return s.key == c.metric; });
-        if (m != metrics.end() && m->decides && c.result.verdict == stats::Verdict::unresolved) return false;
+        const bool decides = std::find(compare.decide_on.begin(), compare.decide_on.end(), c.metric) != compare.decide_on.end();
+        if (decides && c.result.verdict == stats::Verdict::unresolved) return false;
     }
     return true;
 }
 
 int next_bed_count(const Study& study, int beds_run, const std::vector<MetricComparison>& comparisons) {
-    if (study.compare.max_bed_count <= study.bed_count || decided(comparisons)) return 0;
+    if (study.compare.max_bed_count <= study.bed_count || decided(study.compare, comparisons)) return 0;
     for (int n : stats::look_members(sequential_plan(study)))
         if (n > beds_run) return n;
     return 0;

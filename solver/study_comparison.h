@@ -33,8 +33,8 @@ double comparison_level(const Study& study);
 /// Every pair on every metric, pair-major, from finished runs (any order).
 std::vector<MetricComparison> compare_boards(const Study& study, const std::vector<RunRecord>& runs);
 
-/// True when every decision metric of every pair is resolved or equivalent.
-bool decided(const std::vector<MetricComparison>& comparisons);
+/// True when every decide_on metric of every pair is resolved or equivalent.
+bool decided(const CompareParams& compare, const std::vector<MetricComparison>& comparisons);
 
 /// The beds the next look of a study run until resolved needs in all (0:
 /// none, the study is done): decided, or at the plan's last look.

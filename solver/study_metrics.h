@@ -14,7 +14,6 @@ struct StudyMetric {
     std::string_view label;  ///< table heading
     double (*value)(const RunSummary&);  ///< non-finite: absent for this run
     double ComparisonMargins::*margin;
-    bool decides = false;    ///< part of the stopping rule of a study run until resolved
 };
 
 /// final Y, max |Y|, peak |F_Y|, attack angle, edge angle, sink, turn radius.

@@ -24,16 +24,19 @@ TEST(CompareCodec, OmittedCompareComparesEachBoardWithTheOneBefore) {
     EXPECT_TRUE(d.value->compare.pairs.empty());
     EXPECT_EQ(d.value->compare.max_bed_count, 0);
     EXPECT_EQ(d.value->compare.margins.final_lateral_m, 0.005);
+    EXPECT_EQ(d.value->compare.decide_on,
+              (std::vector<std::string>{"final_lateral_m", "max_abs_force_Y_N", "mean_attack_angle_deg"}));
 }
 
 TEST(CompareCodec, PairsMarginsAndLooksRoundTrip) {
-    const auto d = decode_study(three_boards(R"({"max_bed_count": 12, "bed_step": 2,
+    const auto d = decode_study(three_boards(R"({"max_bed_count": 12, "bed_step": 2, "decide_on": ["final_lateral_m"],
         "margins": {"final_lateral_m": 0.01, "mean_attack_angle_deg": 0.5},
         "pairs": [{"a": "R5", "b": "R15"}, {"a": "R10", "b": "R15"}]})"));
     ASSERT_TRUE(d.ok()) << listed(d.errors);
     const solver::CompareParams& c = d.value->compare;
     EXPECT_EQ(c.max_bed_count, 12);
     EXPECT_EQ(c.bed_step, 2);
+    EXPECT_EQ(c.decide_on, std::vector<std::string>{"final_lateral_m"});
     EXPECT_EQ(c.margins.final_lateral_m, 0.01);
     EXPECT_EQ(c.margins.mean_attack_angle_deg, 0.5);
     EXPECT_EQ(c.margins.max_abs_force_Y_N, 1.0);  // untouched: its default
@@ -67,6 +70,18 @@ TEST(CompareCodec, AddingBedsNeedsAFirstLookOfTwoAndAMaximumAboveIt) {
     EXPECT_NE(error_at(decode_study(doc).errors, "/compare/max_bed_count"), nullptr) << "a first look of one bed";
     doc["bed_count"] = 2;
     EXPECT_TRUE(decode_study(doc).ok()) << listed(decode_study(doc).errors);
+}
+
+TEST(CompareCodec, DecideOnNamesAtLeastOneMetricEachOnce) {
+    const auto unknown = decode_study(three_boards(R"({"decide_on": ["final_lateral_m", "speed"]})"));
+    const FieldError* e = error_at(unknown.errors, "/compare/decide_on/1");
+    ASSERT_NE(e, nullptr) << listed(unknown.errors);
+    EXPECT_NE(e->message.find("mean_attack_angle_deg"), std::string::npos) << e->message;  // lists the metrics
+    EXPECT_NE(error_at(decode_study(three_boards(R"({"decide_on": []})")).errors, "/compare/decide_on"), nullptr);
+    EXPECT_NE(error_at(decode_study(three_boards(R"({"decide_on": ["sink_m", "sink_m"]})")).errors,
+                       "/compare/decide_on/1"),
+              nullptr);
+    EXPECT_NE(error_at(decode_study(three_boards(R"({"decide_on": "sink_m"})")).errors, "/compare/decide_on"), nullptr);
 }
 
 TEST(CompareCodec, UnknownKeysAndNegativeMarginsAreErrors) {

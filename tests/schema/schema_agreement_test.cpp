@@ -150,7 +150,7 @@ TEST(SchemaAgreement, StudyRulesMatchTheCodecTable) {
 }
 
 TEST(SchemaAgreement, CompareRulesMatchTheCodecTables) {
-    expect_agreement(defs()["compare"], compare_fields(), {"margins", "pairs"}, "compare");
+    expect_agreement(defs()["compare"], compare_fields(), {"decide_on", "margins", "pairs"}, "compare");
     expect_agreement(defs()["margins"], margin_fields(), {}, "margins");
     expect_agreement(defs()["pair"], pair_fields(), {}, "pair");
     const json schema = load_schema("scenario.schema.json");

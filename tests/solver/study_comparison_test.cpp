@@ -63,7 +63,30 @@ TEST(StudyComparison, PairsBedByBedAndJudgesEachMetric) {
     EXPECT_EQ(find("R5", "final_lateral_m").result.verdict, stats::Verdict::equivalent);  // +-1 mm inside 5 mm
     EXPECT_EQ(find("R10", "max_abs_force_Y_N").result.verdict, stats::Verdict::equivalent);
     EXPECT_EQ(find("R10", "turn_radius_m").result.n, 0);  // absent on every bed
-    EXPECT_TRUE(decided(c));
+    EXPECT_TRUE(decided(s.compare, c));
+}
+
+// Final Y apart on every bed, the attack angle noise: deciding on final Y
+// alone stops the study; with the attack angle among compare.decide_on
+// (the default) it goes on.
+TEST(StudyComparison, OnlyTheDecideOnMetricsStopAStudy) {
+    Study s = three_boards(4);
+    s.compare.max_bed_count = 8;
+    std::vector<RunRecord> runs;
+    const double noise_deg[] = {-3, 4, -6, 2};
+    for (int k = 0; k < 4; ++k) {
+        runs.push_back(run("R15", k, 0.30 + 0.01 * k, 50, -5));
+        runs.push_back(run("R10", k, 0.35 + 0.01 * k + 0.001 * (k % 2), 50, -5 + noise_deg[k]));
+        runs.push_back(run("R5", k, 0.40 + 0.01 * k - 0.001 * (k % 2), 50, -5 - noise_deg[k]));
+    }
+    const auto c = compare_boards(s, runs);
+    EXPECT_FALSE(decided(s.compare, c));
+    EXPECT_EQ(next_bed_count(s, 4, c), 5);
+    s.compare.decide_on = {"final_lateral_m"};
+    EXPECT_TRUE(decided(s.compare, c));
+    EXPECT_EQ(next_bed_count(s, 4, c), 0);
+    s.compare.decide_on = {"final_lateral_m", "max_abs_force_Y_N"};  // equal forces: equivalent
+    EXPECT_TRUE(decided(s.compare, c));
 }
 
 TEST(StudyComparison, AStudyUntilResolvedAddsBedsUntilDecidedOrItsLastLook) {
@@ -75,7 +98,7 @@ TEST(StudyComparison, AStudyUntilResolvedAddsBedsUntilDecidedOrItsLastLook) {
     for (int k = 0; k < 2; ++k)
         for (const char* b : {"R15", "R10", "R5"}) noisy.push_back(run(b, k, 0.3 + 0.05 * ((k + b[1]) % 3)));
     const auto c = compare_boards(s, noisy);
-    ASSERT_FALSE(decided(c));
+    ASSERT_FALSE(decided(s.compare, c));
     EXPECT_EQ(next_bed_count(s, 2, c), 4);
     EXPECT_EQ(next_bed_count(s, 4, c), 6);
     EXPECT_EQ(next_bed_count(s, 6, c), 0);  // the last look
