@@ -91,6 +91,12 @@ std::span<const Field<SnowParams>> snow_fields() {
         field("friction_particle", kNum, &SnowParams::friction_particle, closed(0, 2)),
         field("friction_board", kNum, &SnowParams::friction_board, closed(0, 2)),
         field("rolling_friction", kNum, &SnowParams::rolling_friction, closed(0, 1)),
+        field("bond_radius_ratio", kNum, &SnowParams::bond_radius_ratio, closed(0, 1)),
+        field("bond_normal_stiffness_N_m3", kNum, &SnowParams::bond_normal_stiffness_N_m3, above(0, 1e13)),
+        field("bond_shear_stiffness_N_m3", kNum, &SnowParams::bond_shear_stiffness_N_m3, above(0, 1e13)),
+        field("bond_tensile_strength_Pa", kNum, &SnowParams::bond_tensile_strength_Pa, above(0, 1e8)),
+        field("bond_shear_strength_Pa", kNum, &SnowParams::bond_shear_strength_Pa, above(0, 1e8)),
+        field("bond_gap_m", kNum, &SnowParams::bond_gap_m, closed(0, 0.01)),
     };
     return fields;
 }

@@ -17,6 +17,8 @@ add_library(snowdem_solver STATIC
   active_region.cpp
   stepped_rows.cpp
   block_claims.cpp
+  bonds/bond_law.cpp
+  bonds/bond_set.cpp
   snow_bed.cpp
   bed_checkpoint.cpp
   board_run.cpp

@@ -101,7 +101,9 @@ std::array<char, sizeof(BedParams)> padding_zeroed(const BedParams& b) {
 }
 
 // SnowParams is written as it is: doubles only, no padding.
-static_assert(sizeof(SnowParams) == 9 * sizeof(double), "SnowParams gained a member: zero its padding as BedParams'");
+static_assert(sizeof(SnowParams) == 15 * sizeof(double), "SnowParams gained a member: zero its padding as BedParams'");
+// A bond is plain data with its padding named and zeroed.
+static_assert(sizeof(BondState) == 2 * 4 + 8 * 8 + 2 * 4, "BondState gained a member or padding");
 
 }  // namespace
 
@@ -130,6 +132,8 @@ void save_bed(const SnowBed& bed, const std::string& path) {
         w.array(p.id);
         w.value<std::uint64_t>(bed.contacts.size());
         w.array(bed.contacts);
+        w.value<std::uint64_t>(bed.bonds.size());
+        w.array(bed.bonds);
         w.close();
     }
     std::filesystem::rename(tmp, path);
@@ -166,6 +170,10 @@ SnowBed load_bed(const std::string& path) {
     bed.contacts = r.array<ContactRecord>(m);
     for (const auto& c : bed.contacts)
         if (c.i >= n || c.j >= n || c.i >= c.j) r.fail("contact out of range");
+    const auto bonds = r.value<std::uint64_t>();
+    bed.bonds = r.array<BondState>(bonds);
+    for (const auto& b : bed.bonds)
+        if (b.i >= n || b.j >= n || b.i >= b.j || b.broken > 1) r.fail("bond out of range");
     if (bed.key != bed_key(bed.snow, bed.bed, bed.seed)) r.fail("key does not match its parameters");
     return bed;
 }

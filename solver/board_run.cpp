@@ -69,10 +69,12 @@ RunRecord run_board(const Study& study, const BoardDesign& board, const SnowBed&
     cfg.active_region = ActiveRegionParams(run);
     cfg.force_blocks = kRunForceBlocks;
     cfg.pair_precision = pair_precision_of(run);
+    cfg.bond = bond_params(bed.snow);
 
     DemState s;
     s.particles = bed.particles;
     s.neighbors = neighbor_list_from_contacts(s.particles.size(), bed.contacts);
+    s.bonds.bonds = bed.bonds;
 
     BoardBody body{BoardShape(board), {}, {}, run.torques, {}, {}, 0, {}, {}, {}};
     body.props.mass_kg = board.board_mass_kg + board.rider_mass_kg;  // the rider is a point mass at the centre

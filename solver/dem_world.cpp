@@ -224,6 +224,9 @@ double forces_and_kick(const DemConfig& cfg, DemState& s, bool kick) {
         // which thread computes them changes no bit): whichever is done first
 #pragma omp single nowait
         if (s.board) board_forces(cfg, s);
+        // the bonds' loads, likewise added after the barrier
+#pragma omp single nowait
+        if (!s.bonds.empty()) bond_loads(cfg.bond, cfg.dt_s, s.particles, s.work.inverse_mass_per_kg, s.bonds);
 #pragma omp barrier
         for_claimed_blocks(collect_claims, [&](int t) {
             collect_forces(s, t, s.work.row_split[t], s.work.row_split[t + 1]);
@@ -302,7 +305,7 @@ void step_once(const DemConfig& cfg, DemState& s, bool kick_pending, bool leave_
 // ---- phases shared with the streamed step (step_phases.h) -------------------
 
 // Adds to the particles [lo, hi) (block t) the forces the earlier blocks
-// left for them, in block order, then the board's (a fixed
+// left for them, in block order, then the bonds', then the board's (a fixed
 // summation order, so a rerun is bit-identical for a split of the rows).
 void collect_forces(DemState& s, int t, std::uint32_t lo, std::uint32_t hi) {
     double* f = s.particles.force_N.data();
@@ -318,6 +321,12 @@ void collect_forces(DemState& s, int t, std::uint32_t lo, std::uint32_t hi) {
             }
         }
     }
+    if (!s.bonds.empty())
+        for (std::uint32_t i = lo; i < hi; ++i)
+            for (int d = 0; d < 3; ++d) {
+                f[3 * i + d] += s.bonds.load[6 * i + d];
+                tq[3 * i + d] += s.bonds.load[6 * i + 3 + d];
+            }
     if (!s.board) return;
     const BoardBody& b = *s.board;
     const auto first = std::lower_bound(b.candidates.begin(), b.candidates.end(), lo);

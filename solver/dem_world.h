@@ -3,6 +3,7 @@
 // phases: kick-drift -> neighbours -> forces -> kick.
 // Configuration (DemConfig) is apart from state (DemState).
 #include "board_shape.h"
+#include "bonds/bond_set.h"
 #include "contact_law.h"
 #include "neighbor_list.h"
 #include "particles.h"
@@ -94,6 +95,7 @@ struct DemConfig {
     bool streamed_steps = true;
     PairPrecision pair_precision = pair_precision_of(RunParams{});  ///< the particle pairs' law
     ActiveRegionParams active_region;     ///< sleeping of resting snow far from the board
+    BondParams bond;                      ///< the bonds' material (DemState::bonds)
 };
 
 /// The rigid board inside the DEM world.
@@ -178,6 +180,7 @@ struct DemState {
     Particles particles;
     NeighborList neighbors;
     std::optional<BoardBody> board;
+    BondSet bonds;                               ///< bonded snow's bonds; empty: unbonded
     double t_s = 0;
     long step = 0;
     std::vector<std::uint8_t> awake;             ///< (n) 1 = integrated; empty when the active region is off

@@ -74,6 +74,13 @@ std::string check(const Study& s) {
     require(e, s.snow.friction_particle >= 0, "snow.friction_particle", "must be >= 0");
     require(e, s.snow.friction_board >= 0, "snow.friction_board", "must be >= 0");
     require(e, s.snow.rolling_friction >= 0, "snow.rolling_friction", "must be >= 0");
+    require(e, s.snow.bond_radius_ratio >= 0 && s.snow.bond_radius_ratio <= 1, "snow.bond_radius_ratio",
+            "must be in [0, 1]");
+    require(e, positive(s.snow.bond_normal_stiffness_N_m3), "snow.bond_normal_stiffness_N_m3", "must be > 0");
+    require(e, positive(s.snow.bond_shear_stiffness_N_m3), "snow.bond_shear_stiffness_N_m3", "must be > 0");
+    require(e, positive(s.snow.bond_tensile_strength_Pa), "snow.bond_tensile_strength_Pa", "must be > 0");
+    require(e, positive(s.snow.bond_shear_strength_Pa), "snow.bond_shear_strength_Pa", "must be > 0");
+    require(e, s.snow.bond_gap_m >= 0, "snow.bond_gap_m", "must be >= 0");
     require(e, s.bed.slope_angle_rad >= 0 && s.bed.slope_angle_rad < 1.2, "bed.slope_angle", "must be in [0, 69) deg");
     require(e, positive(s.bed.length_m), "bed.length_m", "must be > 0");
     require(e, positive(s.bed.width_m), "bed.width_m", "must be > 0");

@@ -25,6 +25,15 @@ struct SnowParams {
     double friction_particle = 0.3;        ///< Coulomb mu, particle-particle
     double friction_board = 0.1;           ///< Coulomb mu, particle-board
     double rolling_friction = 0.0;         ///< rolling resistance mu_r (dimensionless)
+    // Bonds (solver/bonds/, Potyondy & Cundall 2004): formed when the bed has
+    // settled, between spheres closer than bond_gap_m; none while
+    // bond_radius_ratio is 0 (powder). The other defaults are soft groomed's.
+    double bond_radius_ratio = 0.0;            ///< lambda: bond radius / smaller sphere's radius; 0: unbonded
+    double bond_normal_stiffness_N_m3 = 1.0e9; ///< k_n per bond area ((N/m)/m^2)
+    double bond_shear_stiffness_N_m3 = 4.0e8;  ///< k_s per bond area ((N/m)/m^2)
+    double bond_tensile_strength_Pa = 2.0e5;   ///< sigma_c, peak rim tension that breaks a bond (Pa)
+    double bond_shear_strength_Pa = 2.0e5;     ///< tau_c, peak rim shear that breaks a bond (Pa)
+    double bond_gap_m = 1.0e-3;                ///< surfaces closer than this bond (m)
 };
 
 /// The slope and the snow bed laid on it.

@@ -1,6 +1,7 @@
 // Deposition and settling of a snow bed (docs/model.md, the slope and the bed).
 #include "snow_bed.h"
 
+#include "bonds/bond_set.h"
 #include "dem_world.h"
 #include "errors.h"
 #include "rng.h"
@@ -10,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <numeric>
 
 namespace snowdem::solver {
@@ -210,6 +212,13 @@ std::string bed_key(const SnowParams& snow, const BedParams& bed, std::uint64_t 
                   snow.friction_particle, snow.rolling_friction, bed.slope_angle_rad,
                   bed.length_m, bed.width_m, bed.layers, bed.settle_max_time_s, bed.settle_kinetic_energy_J,
                   static_cast<unsigned long long>(seed), kBedForceBlocks);
+    // a bonded bed's bond material (unbonded beds keep the key they had)
+    if (bonded(snow)) {
+        const std::size_t used = std::strlen(text);
+        std::snprintf(text + used, sizeof text - used, "|bond=%.17g,%.17g,%.17g,%.17g,%.17g,%.17g",
+                      snow.bond_radius_ratio, snow.bond_normal_stiffness_N_m3, snow.bond_shear_stiffness_N_m3,
+                      snow.bond_tensile_strength_Pa, snow.bond_shear_strength_Pa, snow.bond_gap_m);
+    }
     // FNV-1a, 64 bit
     std::uint64_t h = 1469598103934665603ull;
     for (const char* c = text; *c; ++c) h = (h ^ static_cast<unsigned char>(*c)) * 1099511628211ull;
@@ -289,6 +298,8 @@ SnowBed build_bed(const SnowParams& snow, const BedParams& bed_params, std::uint
     std::fill(p.torque_Nm.begin(), p.torque_Nm.end(), 0.0);
     p.settled_position_m.assign(p.position_m.begin(), p.position_m.end());
     bed.surface_height_m = surface_height(p, bed_params);
+    // sintering: the settled bed bonds where spheres touch or nearly do
+    if (bonded(snow)) bed.bonds = form_bonds(p, snow.bond_gap_m);
     return bed;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // A settled snow bed: built by deposition and settling, kept
 // as a checkpoint so every board of a study starts from the identical bed.
+#include "bonds/bond_law.h"
 #include "neighbor_list.h"
 #include "observer.h"
 #include "particles.h"
@@ -13,7 +14,7 @@
 namespace snowdem::solver {
 
 /// Version of the checkpoint format; part of every bed key.
-inline constexpr std::uint32_t kBedFormatVersion = 1;
+inline constexpr std::uint32_t kBedFormatVersion = 2;
 
 /// Blocks of the settling's force pass (DemConfig::force_blocks), whatever
 /// the thread count: a bed key then names one bed, bit for bit, on every
@@ -33,6 +34,7 @@ struct SnowBed {
     std::uint64_t seed = 0;
     Particles particles;          ///< slope frame
     std::vector<ContactRecord> contacts;
+    std::vector<BondState> bonds;  ///< bonded snow's bonds (formed settled, sorted by (i, j)); empty: unbonded
     double surface_height_m = 0;  ///< z of the loose-snow surface above the slope plane (m)
     double settle_time_s = 0;     ///< simulated settling time used (s)
     std::string key;              ///< bed_key() of the parameters

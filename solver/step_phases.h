@@ -8,7 +8,8 @@
 namespace snowdem::solver {
 
 /// Adds to the particles [lo, hi) (block t) the forces the earlier blocks
-/// left for them in s.work.boundary, in block order, then the board's shares.
+/// left for them in s.work.boundary, in block order, then the bonds' loads and
+/// the board's shares.
 void collect_forces(DemState& s, int t, std::uint32_t lo, std::uint32_t hi);
 
 /// Stops the run (NumericalFailure) if `worst_speed2`, a kick's largest

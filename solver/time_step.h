@@ -3,7 +3,8 @@
 
 namespace snowdem::solver {
 
-/// Duration of the stiffest contact of the snow (docs/model.md): particle-particle
+/// Duration of the stiffest contact of the snow (docs/model.md): particle-particle,
+/// with its bond where the snow is bonded,
 /// between the two smallest spheres, m* = m_min / 2 (s).
 double shortest_contact_time(const SnowParams& snow);
 

@@ -2,6 +2,7 @@ add_executable(solver_tests
   test_scenes.cpp
   contact_law_test.cpp
   contact_kernel_test.cpp
+  bond_law_test.cpp
   impact_test.cpp
   rigid_body_test.cpp
   neighbor_list_test.cpp
@@ -9,6 +10,7 @@ add_executable(solver_tests
   board_box_test.cpp
   board_run_test.cpp
   snow_bed_test.cpp
+  bonded_bed_test.cpp
   recorder_test.cpp
   determinism_test.cpp
   pair_forces_test.cpp
