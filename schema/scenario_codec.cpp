@@ -6,6 +6,8 @@
 #include "profile_codec.h"
 #include "value_checks.h"
 
+#include "solver/snow_presets.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -82,7 +84,7 @@ public:
         if (with_boards) leaves(doc, at.scenario, study_fields(), s, {"snow", "bed", "run", "boards", "compare", "sweep"});
         else leaves(doc, at.scenario, study_fields(), s, {"snow", "bed", "run"});
         if (doc.contains("snow") && expect_object(doc["snow"], at.scenario + "/snow"))
-            leaves(doc["snow"], at.scenario + "/snow", snow_fields(), s.snow, {});
+            snow(doc["snow"], at.scenario + "/snow", s.snow);
         if (doc.contains("bed") && expect_object(doc["bed"], at.scenario + "/bed"))
             leaves(doc["bed"], at.scenario + "/bed", bed_fields(), s.bed, {});
         if (doc.contains("run") && expect_object(doc["run"], at.scenario + "/run")) run(doc["run"], at, s.run);
@@ -105,6 +107,22 @@ public:
     }
 
 private:
+    // A preset fills every snow field; the keys given beside it override them.
+    void snow(const json& doc, const std::string& ptr, solver::SnowParams& out) {
+        if (doc.contains("preset")) {
+            const json& v = doc["preset"];
+            const solver::SnowParams* preset = v.is_string() ? solver::find_snow_preset(v.get<std::string>()) : nullptr;
+            if (preset) {
+                out = *preset;
+            } else {
+                std::string names;
+                for (const auto& p : solver::snow_presets()) names += (names.empty() ? "" : ", ") + std::string(p.name);
+                errors.add(ptr + "/preset", "must be one of " + names);
+            }
+        }
+        leaves(doc, ptr, snow_fields(), out, {"preset"});
+    }
+
     template <class T>
     void leaf(const json& v, const std::string& ptr, const Field<T>& field, T& out) {
         const FieldRule& r = field.rule;

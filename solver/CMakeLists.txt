@@ -19,6 +19,7 @@ add_library(snowdem_solver STATIC
   block_claims.cpp
   bonds/bond_law.cpp
   bonds/bond_set.cpp
+  snow_presets.cpp
   snow_bed.cpp
   bed_checkpoint.cpp
   board_run.cpp

@@ -14,6 +14,7 @@ add_executable(schema_tests
   results_codec_test.cpp
   compare_codec_test.cpp
   sweep_codec_test.cpp
+  snow_preset_codec_test.cpp
 )
 target_link_libraries(schema_tests PRIVATE snowdem_schema GTest::gtest_main)
 # The "schema." prefix lets `ctest -R schema` pick these out.

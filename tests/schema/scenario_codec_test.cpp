@@ -76,7 +76,7 @@ TEST(ScenarioCodec, RoundTripKeepsEveryFieldChangedFromItsDefault) {
     solver::Study s;
     s.name = "every-field.1";
     s.bed_count = 3;
-    s.snow = {0.025, 0.05, 900.0, 2.5e4, 0.3, 0.4, 0.35, 0.12, 0.01};
+    s.snow = {0.025, 0.05, 900.0, 2.5e4, 0.3, 0.4, 0.35, 0.12, 0.01, 0.6, 2e9, 7e8, 3e5, 4e5, 2e-3};
     s.bed.slope_angle_rad = to_radians(12.3);
     s.bed.length_m = 3.3;
     s.bed.width_m = 1.2;

@@ -2,6 +2,7 @@
 // key, type, bound and default (defaults as the solver structs initialise them).
 #include "schema/field_rules.h"
 #include "schema/scenario_codec.h"
+#include "solver/snow_presets.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>
@@ -95,7 +96,19 @@ void expect_agreement(const json& def, std::span<const Field<T>> table, const st
     }
 }
 
-TEST(SchemaAgreement, SnowRulesMatchTheCodecTable) { expect_agreement(defs()["snow"], snow_fields(), {}, "snow"); }
+TEST(SchemaAgreement, SnowRulesMatchTheCodecTable) { expect_agreement(defs()["snow"], snow_fields(), {"preset"}, "snow"); }
+// the schema's snow presets are the solver's, powder (the defaults) first
+TEST(SchemaAgreement, SnowPresetsAreTheSolvers) {
+    const json& preset = defs()["snow"]["properties"]["preset"];
+    json names = json::array();
+    for (const auto& p : solver::snow_presets()) names.push_back(std::string(p.name));
+    EXPECT_EQ(preset["enum"], names);
+    EXPECT_EQ(preset["type"], "string");
+    EXPECT_EQ(preset["default"], names[0]);
+    solver::Study powder;
+    powder.snow = *solver::find_snow_preset("powder");
+    EXPECT_EQ(encode_study(powder)["snow"], encode_study(solver::Study{})["snow"]);
+}
 TEST(SchemaAgreement, BedRulesMatchTheCodecTable) { expect_agreement(defs()["bed"], bed_fields(), {}, "bed"); }
 TEST(SchemaAgreement, RunRulesMatchTheCodecTable) {
     expect_agreement(defs()["run"], run_fields(), {"torques"}, "run");
@@ -197,7 +210,9 @@ TEST(SchemaAgreement, EncodedStudyUsesOnlySchemaKeys) {
     top.insert("boards");
     top.insert("compare");  // "sweep" only when the study sweeps
     expect_keys(doc, top, "study");
-    expect_keys(doc["snow"], keys_of(defs()["snow"]), "snow");
+    std::set<std::string> snow_keys = keys_of(defs()["snow"]);
+    snow_keys.erase("preset");  // a shorthand of the input: the encoded snow is its fields, resolved
+    expect_keys(doc["snow"], snow_keys, "snow");
     expect_keys(doc["bed"], keys_of(defs()["bed"]), "bed");
     expect_keys(doc["run"], keys_of(defs()["run"]), "run");
     expect_keys(doc["run"]["torques"][0], keys_of(defs()["torque_segment"]), "torque");
