@@ -31,8 +31,8 @@ struct SnowParams {
     double bond_radius_ratio = 0.0;            ///< lambda: bond radius / smaller sphere's radius; 0: unbonded
     double bond_normal_stiffness_N_m3 = 1.0e9; ///< k_n per bond area ((N/m)/m^2)
     double bond_shear_stiffness_N_m3 = 4.0e8;  ///< k_s per bond area ((N/m)/m^2)
-    double bond_tensile_strength_Pa = 2.0e5;   ///< sigma_c, peak rim tension that breaks a bond (Pa)
-    double bond_shear_strength_Pa = 2.0e5;     ///< tau_c, peak rim shear that breaks a bond (Pa)
+    double bond_tensile_strength_Pa = 2.0e6;   ///< sigma_c, peak rim tension that breaks a bond (Pa)
+    double bond_shear_strength_Pa = 2.0e6;     ///< tau_c, peak rim shear that breaks a bond (Pa)
     double bond_gap_m = 1.0e-3;                ///< surfaces closer than this bond (m)
 };
 

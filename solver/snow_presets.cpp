@@ -9,30 +9,32 @@ namespace {
 // Loose spheres, no bonds: today's default snow.
 SnowParams powder() { return SnowParams{}; }
 
-// Sintered necks of half the grain radius; a bond about as stiff as the
-// contact (k A = 1e9 x 7.9e-5 = 7.9e4 N/m at 20 mm), breaking at 0.2 MPa,
-// the tensile strength order of low-density sintered snow.
+// Necks of half the grain radius, a bond about as stiff as the contact
+// (k A = 1e9 x 7.9e-5 = 7.9e4 N/m at 20 mm). Its strength, 2 MPa, is a
+// calibration: the weakest that keeps the penetration test's force linear
+// in the displaced volume over two diameters (docs/validation.md); it is
+// above ice's because a dense sphere bed has no pores to collapse into.
 SnowParams soft_groomed() {
     SnowParams s;
     s.bond_radius_ratio = 0.5;
     s.bond_normal_stiffness_N_m3 = 1.0e9;
     s.bond_shear_stiffness_N_m3 = 4.0e8;
-    s.bond_tensile_strength_Pa = 2.0e5;
-    s.bond_shear_strength_Pa = 2.0e5;
+    s.bond_tensile_strength_Pa = 2.0e6;
+    s.bond_shear_strength_Pa = 2.0e6;
     s.bond_gap_m = 1.0e-3;
     return s;
 }
 
 // Thicker necks, contacts and bonds ten times stiffer (the time step 3.3x
-// shorter) and five times stronger.
+// shorter) and ten times stronger: the soft preset's force scaled tenfold.
 SnowParams hard_groomed() {
     SnowParams s = soft_groomed();
     s.normal_stiffness_N_m = 1.0e6;
     s.bond_radius_ratio = 0.8;
     s.bond_normal_stiffness_N_m3 = 4.0e9;
     s.bond_shear_stiffness_N_m3 = 1.6e9;
-    s.bond_tensile_strength_Pa = 1.0e6;
-    s.bond_shear_strength_Pa = 1.0e6;
+    s.bond_tensile_strength_Pa = 2.0e7;
+    s.bond_shear_strength_Pa = 2.0e7;
     return s;
 }
 

@@ -22,3 +22,12 @@ endif()
 # The default board's beam modes against the measured board's, and its step.
 add_executable(flex_modes flex_modes.cpp)
 target_link_libraries(flex_modes PRIVATE snowdem_solver)
+
+# The penetration test (Mossner et al.) on small flat beds: HV of each snow
+# preset, its fit and the contact overlaps (docs/validation.md, penetration).
+add_executable(penetration_validation penetration_validation.cpp)
+target_link_libraries(penetration_validation PRIVATE snowdem_solver)
+# powder against soft groomed on a 0.3 m bed of 6 layers (under a minute)
+add_test(NAME penetration_validation_small COMMAND penetration_validation --check)
+set_tests_properties(penetration_validation_small PROPERTIES
+  LABELS validation TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=passive")

@@ -189,6 +189,8 @@ TEST(BondedPair, StretchOscillatesAsTheClosedForm) {
 TEST(BondedPair, BreaksUnderTensionAndDoesNotReform) {
     solver::SnowParams snow = test::snow(1.0);  // no dashpots: the bond's spring alone takes energy
     snow.bond_radius_ratio = 0.5;
+    snow.bond_normal_stiffness_N_m3 = 1e9;
+    snow.bond_tensile_strength_Pa = snow.bond_shear_strength_Pa = 2e5;
     solver::DemConfig cfg = test::config(snow, 20);
     cfg.bond = solver::bond_params(snow);
     solver::DemState s;
