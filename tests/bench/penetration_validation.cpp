@@ -5,7 +5,8 @@
 // (N/mm^3) and R^2, the contact overlaps and the bonds broken. Prints its
 // figures; --check runs the small case (powder and soft_groomed) and fails
 // unless F grows with depth, the bonded fit has R^2 >= 0.95 and the bonded
-// HV exceeds powder's by the factor --margin.
+// HV exceeds powder's by the factor --margin. --withdraw then lifts the
+// probe clear and prints the share of the dent the snow keeps.
 #include "solver/board_shape.h"
 #include "solver/dem_world.h"
 #include "solver/snow_bed.h"
@@ -33,6 +34,8 @@ struct Setup {
     double depth_m = 0.04;      ///< 2 diameters (m)
     double speed_m_s = 0.1;     ///< (m/s)
     std::uint64_t seed = 1;
+    bool withdraw = false;      ///< then lift the probe clear and measure the dent
+    double withdraw_rest_s = 0.05;  ///< (s) after the probe is clear
 };
 
 struct Sample {
@@ -46,6 +49,10 @@ struct Penetration {
     double mean_probe_overlap = 0, max_probe_overlap = 0;  ///< / diameter, probe contacts, at full depth
     long particles = 0, bonds = 0, broken = 0, probe_contacts = 0;
     double dt_s = 0;
+    /// The dent left under the footprint once the probe is withdrawn and the
+    /// snow has had withdraw_rest_s: the surface's drop over the depth pushed
+    /// (1: kept whole, 0: sprung back or filled). NaN when not withdrawn.
+    double dent_kept = std::nan("");
 };
 
 BoardDesign probe_design(const Setup& u) {
@@ -56,6 +63,32 @@ BoardDesign probe_design(const Setup& u) {
     d.kick_height_m = 0;
     d.thickness_m = 0.01;
     return d;
+}
+
+// Mean over 10 mm columns of the probe's footprint of the highest sphere top (m).
+double footprint_top(const Particles& p, const Vector3d& centre, double width_m) {
+    const int n = std::max(1, static_cast<int>(width_m / 0.01));
+    std::vector<double> top(n * n, -1e9);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.flag[i] == kLost) continue;
+        const double x = p.position_m[3 * i] - centre.x() + width_m / 2, y = p.position_m[3 * i + 1] - centre.y() + width_m / 2;
+        if (x < 0 || y < 0 || x >= width_m || y >= width_m) continue;
+        const int c = static_cast<int>(x / width_m * n) * n + static_cast<int>(y / width_m * n);
+        top[c] = std::max(top[c], p.position_m[3 * i + 2] + p.radius_m[i]);
+    }
+    double sum = 0;
+    int count = 0;
+    for (const double t : top)
+        if (t > -1e8) sum += t, ++count;
+    return count ? sum / count : 0.0;
+}
+
+// Spheres that left the bed's square (off its open sides) take no further part.
+void drop_escaped(Particles& p, double side_m) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const double x = p.position_m[3 * i], y = p.position_m[3 * i + 1];
+        if (p.flag[i] == kMobile && (x < 0 || x > side_m || std::abs(y) > side_m / 2)) p.flag[i] = kLost;
+    }
 }
 
 void overlaps(const DemState& s, double diameter_m, Penetration& out) {
@@ -119,6 +152,7 @@ Penetration penetrate(const SnowParams& snow, const Setup& u) {
         if (s.particles.flag[i] == kLost || std::abs(x) > u.probe_width_m / 2 || std::abs(y) > u.probe_width_m / 2) continue;
         top = std::max(top, s.particles.position_m[3 * i + 2] + s.particles.radius_m[i]);
     }
+    const double top_before = footprint_top(s.particles, centre, u.probe_width_m);
     const double z_start = top + design.thickness_m / 2 + 1e-4;  // centre height, 0.1 mm above
     const double z_touch = top + design.thickness_m / 2;
     probe.state.position_m = Vector3d(centre.x(), centre.y(), z_start);
@@ -156,6 +190,24 @@ Penetration penetrate(const SnowParams& snow, const Setup& u) {
     }
     overlaps(s, snow.particle_diameter_m, out);
     out.broken = s.bonds.broke_count;
+    if (u.withdraw) {
+        // lift at the same speed to 20 mm above the start, then let the snow rest
+        const double t_down = s.t_s, z_down = s.board->state.position_m.z();
+        const long up_steps = static_cast<long>(std::ceil((z_start + 0.02 - z_down) / u.speed_m_s / cfg.dt_s));
+        const long rest_steps = static_cast<long>(std::ceil(u.withdraw_rest_s / cfg.dt_s));
+        for (long k = 1; k <= up_steps + rest_steps; ++k) {
+            if (k % 100 == 0) drop_escaped(s.particles, u.bed_side_m);
+            dem_step(cfg, s);
+            BoardBody& b = *s.board;
+            const double z = std::min(z_down + u.speed_m_s * (s.t_s - t_down), z_start + 0.02);
+            b.state.position_m = Vector3d(centre.x(), centre.y(), z);
+            b.state.velocity_m_s = Vector3d(0, 0, z < z_start + 0.02 ? u.speed_m_s : 0.0);
+            b.state.angular_momentum.setZero();
+            b.state.attitude = Eigen::Quaterniond::Identity();
+        }
+        const double pushed = z_touch - z_down;
+        out.dent_kept = (top_before - footprint_top(s.particles, centre, u.probe_width_m)) / pushed;
+    }
     std::vector<double> v_mm3, f_N;
     const double area_mm2 = u.probe_width_m * u.probe_width_m * 1e6;
     for (const Sample& b : out.bins) v_mm3.push_back(area_mm2 * b.depth_m * 1e3), f_N.push_back(b.force_N);
@@ -177,6 +229,9 @@ void print(const std::string& name, const Penetration& r, const Setup& u, bool t
     std::printf("%s overlap/d pairs mean %.4f max %.4f; probe contacts %ld mean %.4f max %.4f; bonds broken %ld of %ld\n",
                 name.c_str(), r.mean_pair_overlap, r.max_pair_overlap, r.probe_contacts, r.mean_probe_overlap,
                 r.max_probe_overlap, r.broken, r.bonds);
+    if (!std::isnan(r.dent_kept))
+        std::printf("%s withdrawn: dent kept %.3f of the depth pushed (after %.2f s at rest)\n", name.c_str(),
+                    r.dent_kept, u.withdraw_rest_s);
 }
 
 // F grows with depth: the mean over the last third of the bins above the first third's.
@@ -208,11 +263,12 @@ int main(int argc, char** argv) {
         else if (arg == "--strength" && a + 1 < argc) strength_Pa = std::atof(argv[++a]);
         else if (arg == "--radius-ratio" && a + 1 < argc) radius_ratio = std::atof(argv[++a]);
         else if (arg == "--bond-stiffness" && a + 1 < argc) bond_stiffness = std::atof(argv[++a]);
+        else if (arg == "--withdraw") u.withdraw = true;
         else if (arg == "--seed" && a + 1 < argc) u.seed = std::strtoull(argv[++a], nullptr, 10);
         else {
             std::fprintf(stderr, "usage: penetration_validation [--check] [--small] [--preset NAME]... [--margin X]"
                                  " [--layers N] [--side M] [--speed M_S] [--seed N] [--strength PA] [--radius-ratio X]"
-                                 " [--bond-stiffness N_M3]\n");
+                                 " [--bond-stiffness N_M3] [--withdraw]\n");
             return 2;
         }
     }
