@@ -6,9 +6,12 @@
 // figures; --check runs the small case (powder and soft_groomed) and fails
 // unless F grows with depth, the bonded fit has R^2 >= 0.95 and the bonded
 // HV exceeds powder's by the factor --margin. --withdraw then lifts the
-// probe clear and prints the share of the dent the snow keeps.
+// probe clear and prints the share of the dent the snow keeps; --shear
+// pushes one diameter deep and drags the probe 50 mm along the surface (the
+// shear test: Sf = peak force / (depth x probe length)).
 #include "solver/board_shape.h"
 #include "solver/dem_world.h"
+#include "solver/errors.h"
 #include "solver/snow_bed.h"
 #include "solver/snow_presets.h"
 #include "solver/stats/linear_fit.h"
@@ -35,6 +38,7 @@ struct Setup {
     double speed_m_s = 0.1;     ///< (m/s)
     std::uint64_t seed = 1;
     bool withdraw = false;      ///< then lift the probe clear and measure the dent
+    double drag_m = 0;          ///< > 0: then drag the probe this far along x at the same speed (the shear test) (m)
     double withdraw_rest_s = 0.05;  ///< (s) after the probe is clear
 };
 
@@ -53,6 +57,9 @@ struct Penetration {
     /// snow has had withdraw_rest_s: the surface's drop over the depth pushed
     /// (1: kept whole, 0: sprung back or filled). NaN when not withdrawn.
     double dent_kept = std::nan("");
+    /// The shear test: the largest resisting force while dragged at depth
+    /// (N), and Sf = that / (depth x probe length) (N/mm^2). NaN when not dragged.
+    double shear_peak_N = std::nan(""), shear_Sf_N_mm2 = std::nan("");
 };
 
 BoardDesign probe_design(const Setup& u) {
@@ -190,6 +197,24 @@ Penetration penetrate(const SnowParams& snow, const Setup& u) {
     }
     overlaps(s, snow.particle_diameter_m, out);
     out.broken = s.bonds.broke_count;
+    if (u.drag_m > 0) {
+        // drag along x at the depth reached: the snow's resisting force is -F_x
+        const double t0 = s.t_s, z_down = s.board->state.position_m.z();
+        const long steps_drag = static_cast<long>(std::ceil(u.drag_m / u.speed_m_s / cfg.dt_s));
+        double peak = 0;
+        for (long k = 1; k <= steps_drag; ++k) {
+            if (k % 100 == 0) drop_escaped(s.particles, u.bed_side_m);
+            dem_step(cfg, s);
+            BoardBody& b = *s.board;
+            b.state.position_m = Vector3d(centre.x() + u.speed_m_s * (s.t_s - t0), centre.y(), z_down);
+            b.state.velocity_m_s = Vector3d(u.speed_m_s, 0, 0);
+            b.state.angular_momentum.setZero();
+            b.state.attitude = Eigen::Quaterniond::Identity();
+            peak = std::max(peak, -b.snow_force_N.x());
+        }
+        out.shear_peak_N = peak;
+        out.shear_Sf_N_mm2 = peak / ((z_touch - z_down) * 1e3 * u.probe_width_m * 1e3);
+    }
     if (u.withdraw) {
         // lift at the same speed to 20 mm above the start, then let the snow rest
         const double t_down = s.t_s, z_down = s.board->state.position_m.z();
@@ -229,6 +254,9 @@ void print(const std::string& name, const Penetration& r, const Setup& u, bool t
     std::printf("%s overlap/d pairs mean %.4f max %.4f; probe contacts %ld mean %.4f max %.4f; bonds broken %ld of %ld\n",
                 name.c_str(), r.mean_pair_overlap, r.max_pair_overlap, r.probe_contacts, r.mean_probe_overlap,
                 r.max_probe_overlap, r.broken, r.bonds);
+    if (!std::isnan(r.shear_peak_N))
+        std::printf("%s dragged %.0f mm at %.0f mm deep: peak resisting force %.4g N, Sf_N_mm2=%.4g\n", name.c_str(),
+                    u.drag_m * 1e3, u.depth_m * 1e3, r.shear_peak_N, r.shear_Sf_N_mm2);
     if (!std::isnan(r.dent_kept))
         std::printf("%s withdrawn: dent kept %.3f of the depth pushed (after %.2f s at rest)\n", name.c_str(),
                     r.dent_kept, u.withdraw_rest_s);
@@ -264,11 +292,12 @@ int main(int argc, char** argv) {
         else if (arg == "--radius-ratio" && a + 1 < argc) radius_ratio = std::atof(argv[++a]);
         else if (arg == "--bond-stiffness" && a + 1 < argc) bond_stiffness = std::atof(argv[++a]);
         else if (arg == "--withdraw") u.withdraw = true;
+        else if (arg == "--shear") u.drag_m = 0.05, u.depth_m = 0.02;
         else if (arg == "--seed" && a + 1 < argc) u.seed = std::strtoull(argv[++a], nullptr, 10);
         else {
             std::fprintf(stderr, "usage: penetration_validation [--check] [--small] [--preset NAME]... [--margin X]"
                                  " [--layers N] [--side M] [--speed M_S] [--seed N] [--strength PA] [--radius-ratio X]"
-                                 " [--bond-stiffness N_M3] [--withdraw]\n");
+                                 " [--bond-stiffness N_M3] [--withdraw] [--shear]\n");
             return 2;
         }
     }
@@ -286,7 +315,13 @@ int main(int argc, char** argv) {
         if (strength_Pa > 0) snow.bond_tensile_strength_Pa = snow.bond_shear_strength_Pa = strength_Pa;
         if (radius_ratio > 0 && snow.bond_radius_ratio > 0) snow.bond_radius_ratio = radius_ratio;
         if (bond_stiffness > 0) snow.bond_normal_stiffness_N_m3 = bond_stiffness, snow.bond_shear_stiffness_N_m3 = 0.4 * bond_stiffness;
-        runs.push_back(penetrate(snow, u));
+        try {
+            runs.push_back(penetrate(snow, u));
+        } catch (const NumericalFailure& e) {
+            std::printf("\n== %s: %s\n", name.c_str(), e.what());
+            if (check) return 1;
+            continue;
+        }
         print(name, runs.back(), u, !check);
     }
     if (!check) return 0;
