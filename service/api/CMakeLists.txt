@@ -10,11 +10,12 @@ add_library(snowdem_service_api STATIC
   run_routes.cpp
   study_routes.cpp
   ops_routes.cpp
+  web_routes.cpp
   openapi.cpp
   metrics.cpp
   auth.cpp
   http_server.cpp
 )
 target_link_libraries(snowdem_service_api PUBLIC
-  snowdem_service_store snowdem_service_common snowdem_solver snowdem_schema snowdem_render
+  snowdem_service_store snowdem_service_web snowdem_service_common snowdem_solver snowdem_schema snowdem_render
   nlohmann_json::nlohmann_json PkgConfig::HTTPLIB Threads::Threads)

@@ -179,6 +179,17 @@ json openapi_document(bool auth) {
                                            {"503", problem_response("not ready")}})}};
     paths["/metrics"] = {{"get", operation("metrics", "Prometheus text exposition",
                                            {{"200", {{"description", "metrics"}, {"content", {{"text/plain", {{"schema", {{"type", "string"}}}}}}}}}})}};
+    paths["/"] = {{"get", operation("getPage", "The designers' web page: design, run and compare studies",
+                                    {{"200", {{"description", "HTML"}, {"content", {{"text/html", {{"schema", {{"type", "string"}}}}}}}}}})}};
+    paths["/web/{file}"] = {
+        {"get", operation("getWebFile", "A script, stylesheet or the scenario schema of the web page",
+                          {{"200", {{"description", "The file"},
+                                    {"content", {{"text/javascript", {{"schema", {{"type", "string"}}}}},
+                                                 {"text/css", {{"schema", {{"type", "string"}}}}},
+                                                 {"application/schema+json", {{"schema", {{"type", "object"}}}}}}}}},
+                           {"404", not_found}},
+                          {{{"name", "file"}, {"in", "path"}, {"required", true}, {"description", "file name, e.g. app.js"},
+                            {"schema", {{"type", "string"}}}}})}};
     paths["/openapi.json"] = {{"get", operation("openapi", "This document", {{"200", json_response("OpenAPI 3.1", {{"type", "object"}})}})}};
 
     return {

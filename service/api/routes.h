@@ -10,6 +10,7 @@ namespace snowdem::service {
 std::vector<Route> run_routes(ServiceContext& ctx);     ///< /v1/runs...
 std::vector<Route> study_routes(ServiceContext& ctx);   ///< /v1/studies...
 std::vector<Route> ops_routes(ServiceContext& ctx);     ///< /healthz, /readyz, /metrics, /openapi.json
+std::vector<Route> web_routes();                        ///< /, /web/{file}: the designers' page
 /// All of the above.
 std::vector<Route> all_routes(ServiceContext& ctx);
 

@@ -1,0 +1,276 @@
+// One study: every run's progress (phase, ETA) while it runs, then the table
+// over the beds, the comparisons with their intervals and verdicts, the charts,
+// a frame player and the downloads. Cancel and delete where the server allows.
+import * as api from "./api.js";
+import { el, num, save_blob } from "./dom.js";
+import { metric_label } from "./metrics.js";
+
+const kPollMs = 1000;
+const kCharts = [
+  ["trajectory", "Trajectory of every run"], ["lateral_force", "Lateral snow force of every run"],
+  ["attack_angle", "Attack angle of every run"], ["metrics", "Each board's mean with its interval"],
+];
+const kTerminal = new Set(["succeeded", "failed", "cancelled"]);
+
+function eta_text(run) {
+  if (run.status !== "running" || !(run.progress > 0.02) || !(run.elapsed_s > 0)) return run.status === "queued" ? "waiting" : "";
+  const left_s = run.elapsed_s * (1 - run.progress) / run.progress;
+  return left_s < 60 ? `${Math.ceil(left_s)} s` : `${Math.ceil(left_s / 60)} min`;
+}
+
+export class StudyPage {
+  constructor({ notify, reuse }) {
+    this.notify = notify;
+    this.reuse = reuse;
+    this.id = null;
+    this.timer = null;
+    this.view = null;
+    this.details = new Map();  // run id -> the full run view (phase, elapsed_s)
+    this.results_drawn = false;
+    this.player = { frames: [], timer: null };
+    document.getElementById("study-cancel").addEventListener("click", () => this.cancel());
+    document.getElementById("study-delete").addEventListener("click", () => this.remove());
+    document.getElementById("study-reuse").addEventListener("click", () => this.view && this.reuse(this.view.scenario));
+    document.getElementById("player-run").addEventListener("change", () => this.load_frames());
+    document.getElementById("player-frame").addEventListener("input", () => this.show_frame());
+    document.getElementById("player-play").addEventListener("click", () => this.toggle_play());
+  }
+
+  open(id) {
+    this.close();
+    this.id = id;
+    this.view = null;
+    this.details.clear();
+    this.results_drawn = false;
+    this.drawn_succeeded = 0;
+    document.getElementById("study-title").textContent = `Study ${id}`;
+    document.getElementById("study-status").textContent = "Loading…";
+    document.querySelector("#runs-table tbody").replaceChildren();
+    document.getElementById("results").hidden = true;
+    this.poll();
+  }
+
+  close() {
+    clearTimeout(this.timer);
+    this.timer = null;
+    this.stop_play();
+    this.id = null;
+  }
+
+  async poll() {
+    const id = this.id;
+    try {
+      const view = await api.json("GET", `/v1/studies/${id}`);
+      if (id !== this.id) return;
+      this.view = view;
+      await this.load_running(view);
+      if (id !== this.id) return;
+      this.draw_progress(view);
+      if (view.succeeded > 0 && (view.complete || view.succeeded !== this.drawn_succeeded)) this.draw_results(view);
+      if (!view.complete) this.timer = setTimeout(() => this.poll(), kPollMs);
+    } catch (err) {
+      if (id !== this.id) return;
+      document.getElementById("study-status").textContent =
+        err.status === 404 ? `Study ${id} does not exist.` : `Cannot read study ${id}: ${err.message}`;
+      if (err.status !== 404) this.timer = setTimeout(() => this.poll(), 3 * kPollMs);
+    }
+  }
+
+  // Phase and elapsed time of the running runs, for the ETA.
+  async load_running(view) {
+    const running = view.runs.filter((r) => r.status === "running" || (!kTerminal.has(r.status) && this.details.has(r.id)));
+    await Promise.all(running.map(async (r) => {
+      try { this.details.set(r.id, await api.json("GET", `/v1/runs/${r.id}`)); } catch { /* the next poll tries again */ }
+    }));
+  }
+
+  draw_progress(view) {
+    document.getElementById("study-title").textContent = `Study ${view.id}: ${view.name}`;
+    const done = view.runs.filter((r) => kTerminal.has(r.status)).length;
+    document.getElementById("study-status").replaceChildren(
+      el("span", { class: `badge ${view.status}` }, view.status),
+      ` ${done} of ${view.runs.length} runs finished, ${view.succeeded} succeeded · created ${new Date(view.created_at).toLocaleString()}`);
+    document.getElementById("study-cancel").disabled = view.complete;
+    const body = document.querySelector("#runs-table tbody");
+    body.replaceChildren(...view.runs.map((r) => {
+      const d = { ...r, ...(this.details.get(r.id) || {}), status: r.status, progress: r.progress };
+      const bar = el("progress", { max: 1, value: r.progress, "aria-label": `run ${r.id} progress` });
+      return el("tr", {},
+        el("td", {}, String(r.id)), el("td", {}, r.board), el("td", {}, String(r.bed_index)),
+        el("td", {}, el("span", { class: `badge ${r.status}` }, r.status)),
+        el("td", {}, el("span", { class: "progress-cell" }, bar, el("span", {}, `${Math.round(100 * r.progress)} %`))),
+        el("td", {}, r.status === "running" ? d.phase ?? "" : ""),
+        el("td", {}, eta_text(d)));
+    }));
+  }
+
+  draw_results(view) {
+    document.getElementById("results").hidden = false;
+    this.draw_table(view);
+    this.draw_comparisons(view);
+    if (!this.results_drawn || view.complete) this.draw_charts(view);
+    this.draw_downloads(view);
+    this.fill_player_runs(view);
+    this.results_drawn = true;
+    this.drawn_succeeded = view.succeeded;
+  }
+
+  draw_table(view) {
+    const table = document.getElementById("stats-table");
+    const rows = view.table || [];
+    const metrics = rows.length ? Object.keys(rows[0]).filter((k) => rows[0][k] && typeof rows[0][k] === "object" && "mean" in rows[0][k]) : [];
+    const level = Math.round(100 * (view.interval_level ?? 0.95));
+    document.getElementById("table-note").textContent =
+      `Each cell: the mean over the beds, with its ${level} % interval below. ${view.complete ? "" : "Runs still going: the table grows as they finish."}`;
+    const head = el("tr", {}, el("th", { scope: "col" }, "board"), ...metrics.map((m) => el("th", { scope: "col" }, metric_label(m))));
+    const body = rows.map((r) => el("tr", {}, el("th", { scope: "row" }, r.board), ...metrics.map((m) => {
+      const s = r[m];
+      const ci = s.ci95 || s.interval || [];
+      return el("td", {}, el("span", { class: "mean" }, num(s.mean)),
+        el("span", { class: "ci" }, ci[0] === null || ci[0] === undefined ? `n = ${s.n}` : `[${num(ci[0], 3)}, ${num(ci[1], 3)}]`));
+    })));
+    table.replaceChildren(el("caption", { class: "sr-only" }, "Each board's metrics over the beds"), el("thead", {}, head), el("tbody", {}, ...body));
+  }
+
+  draw_comparisons(view) {
+    const table = document.getElementById("comparisons-table");
+    const list = view.comparisons || [];
+    const level = Math.round(100 * (view.interval_level ?? 0.95));
+    document.getElementById("comparisons-note").textContent = list.length
+      ? `a − b on the same beds, with the difference's ${level} % interval; the verdict says whether it clears the study's margin.`
+      : "No comparison yet: it needs two boards with results.";
+    const head = el("tr", {}, ...["a − b", "metric", "difference", `${level} % interval`, "verdict", "beds", "beds needed"]
+      .map((h) => el("th", { scope: "col" }, h)));
+    const rows = list.map((c) => {
+      const ci = c.ci95 || c.interval || [];
+      return el("tr", {},
+        el("th", { scope: "row" }, `${c.a} − ${c.b}`), el("td", {}, metric_label(c.metric)), el("td", {}, num(c.difference)),
+        el("td", {}, ci[0] === null || ci[0] === undefined ? "–" : `[${num(ci[0], 3)}, ${num(ci[1], 3)}]`),
+        el("td", {}, el("span", { class: `verdict ${c.verdict}` }, c.verdict)),
+        el("td", {}, String(c.n ?? "–")), el("td", {}, c.members === null || c.members === undefined ? "–" : String(c.members)));
+    });
+    table.replaceChildren(el("caption", { class: "sr-only" }, "Paired comparisons of the boards"), el("thead", {}, head), el("tbody", {}, ...rows));
+  }
+
+  // Charts are fetched (not <img src>), so a chart the server cannot draw becomes a line of text.
+  draw_charts(view) {
+    const box = document.getElementById("charts");
+    box.replaceChildren();
+    for (const [name, caption] of kCharts) {
+      const fig = el("figure", {}, el("figcaption", {}, caption));
+      box.append(fig);
+      api.blob(`/v1/studies/${view.id}/charts/${name}.png`).then((b) => {
+        const img = el("img", { src: URL.createObjectURL(b), alt: caption, loading: "lazy" });
+        fig.prepend(img);
+      }).catch((err) => fig.append(el("p", { class: "hint" }, `Not available: ${err.message}`)));
+    }
+  }
+
+  fill_player_runs(view) {
+    const select = document.getElementById("player-run");
+    const done = view.runs.filter((r) => r.status === "succeeded");
+    if (select.options.length === done.length) return;
+    const keep = select.value;
+    select.replaceChildren(...done.map((r) => el("option", { value: String(r.id) }, `${r.board}, bed ${r.bed_index} (run ${r.id})`)));
+    if (keep && done.some((r) => String(r.id) === keep)) select.value = keep;
+    this.load_frames();
+  }
+
+  async load_frames() {
+    this.stop_play();
+    const run = document.getElementById("player-run").value;
+    if (!run) return;
+    try {
+      const list = await api.json("GET", `/v1/runs/${run}/frames`);
+      this.player.frames = list.frames || [];
+    } catch { this.player.frames = []; }
+    const slider = document.getElementById("player-frame");
+    slider.max = Math.max(0, this.player.frames.length - 1);
+    slider.value = 0;
+    document.getElementById("player-empty").hidden = this.player.frames.length > 0;
+    document.getElementById("player-image").hidden = this.player.frames.length === 0;
+    document.getElementById("player-play").disabled = this.player.frames.length < 2;
+    this.show_frame();
+  }
+
+  show_frame() {
+    const i = Number(document.getElementById("player-frame").value);
+    const f = this.player.frames[i];
+    if (!f) { document.getElementById("player-time").textContent = ""; return; }
+    const img = document.getElementById("player-image");
+    img.src = f.href;
+    img.alt = `Frame ${f.n} at t = ${num(f.t_s, 3)} s`;
+    document.getElementById("player-time").textContent = `t = ${num(f.t_s, 3)} s (${i + 1} of ${this.player.frames.length})`;
+  }
+
+  toggle_play() {
+    if (this.player.timer) { this.stop_play(); return; }
+    const slider = document.getElementById("player-frame");
+    document.getElementById("player-play").textContent = "Pause";
+    this.player.timer = setInterval(() => {
+      slider.value = (Number(slider.value) + 1) % this.player.frames.length;
+      this.show_frame();
+    }, 100);
+  }
+
+  stop_play() {
+    clearInterval(this.player.timer);
+    this.player.timer = null;
+    document.getElementById("player-play").textContent = "Play";
+  }
+
+  draw_downloads(view) {
+    const box = document.getElementById("downloads");
+    const file = (label, path, name, accept, pick) => {
+      const b = el("button", { type: "button", class: "link" }, label);
+      b.addEventListener("click", async () => {
+        try {
+          if (pick) save_blob(new Blob([JSON.stringify(pick(await api.json("GET", path)), null, 2)], { type: "application/json" }), name);
+          else save_blob(await api.blob(path, accept), name);
+        } catch (err) { this.notify(`${label}: ${err.message}`); }
+      });
+      return b;
+    };
+    const study = el("li", {}, el("strong", {}, "Study "), file("study JSON", `/v1/studies/${view.id}`, `${view.name}.study.json`, null, (v) => v.scenario),
+      " · ", file("results JSON", `/v1/studies/${view.id}`, `${view.name}.results.json`, null, (v) => ({ table: v.table, comparisons: v.comparisons, sweep: v.sweep })));
+    const runs = view.runs.filter((r) => r.status === "succeeded").map((r) => {
+      const base = `${r.board}-bed${r.bed_index}`;
+      return el("li", {}, el("strong", {}, `${r.board}, bed ${r.bed_index} `),
+        file("time series CSV", `/v1/runs/${r.id}/timeseries`, `${base}-timeseries.csv`, "text/csv"), " · ",
+        file("averages CSV", `/v1/runs/${r.id}/averages`, `${base}-averages.csv`, "text/csv"), " · ",
+        file("summary JSON", `/v1/runs/${r.id}`, `${base}-summary.json`, null, (v) => v.summary), " · ",
+        el("a", { href: `/v1/runs/${r.id}/board.stl`, download: `${r.board}.stl` }, "board STL"), " · ",
+        el("a", { href: `/v1/runs/${r.id}/animation`, download: `${base}.mp4` }, "animation MP4"));
+    });
+    box.replaceChildren(el("ul", { class: "downloads" }, study, ...runs));
+  }
+
+  async cancel() {
+    if (!this.view) return;
+    try {
+      await api.json("POST", `/v1/studies/${this.id}:cancel`);
+    } catch (err) {
+      if (!api.unsupported(err)) { this.notify(`Cancel: ${err.message}`); return; }
+      // a server without study cancel: cancel each unfinished run
+      for (const r of this.view.runs.filter((r) => !kTerminal.has(r.status)))
+        try { await api.json("POST", `/v1/runs/${r.id}:cancel`); } catch (e) { if (e.status !== 409) { this.notify(`Cancel run ${r.id}: ${e.message}`); return; } }
+    }
+    this.notify("Cancel requested: queued runs stop now, running ones at their next check.");
+    clearTimeout(this.timer);
+    this.poll();
+  }
+
+  async remove() {
+    if (!this.view || !confirm(`Delete study ${this.id} '${this.view.name}' and all its results?`)) return;
+    try {
+      await api.json("DELETE", `/v1/studies/${this.id}`);
+      this.notify(`Study ${this.id} deleted.`);
+      location.hash = "#/studies";
+    } catch (err) {
+      if (api.unsupported(err)) {
+        document.getElementById("study-delete").hidden = true;
+        this.notify("This server cannot delete studies.");
+      } else this.notify(`Delete: ${err.message}`);
+    }
+  }
+}
