@@ -6,6 +6,7 @@ packages=(
   libeigen3-dev libsqlite3-dev sqlite3 libcpp-httplib-dev nlohmann-json3-dev libcli11-dev
   libosmesa6-dev libstb-dev libgtest-dev libbenchmark-dev
   gnuplot-nox ffmpeg curl
+  chromium chromium-driver python3-selenium  # the page's real-browser test (ctest -L browser)
   clang libclang-rt-dev libomp-dev  # the sanitizer stage: ASan/UBSan/libFuzzer runtimes, OpenMP for clang
 )
 missing=()

@@ -1,0 +1,282 @@
+#!/usr/bin/python3
+"""The designers' page in headless Chromium against a real `snowdem serve`.
+
+Starts the server on a free loopback port with a fresh SQLite file, then, at
+1280x720: designs a study with one bad field and sees the server's error beside
+it, fixes it, submits a tiny study, sees every run reach succeeded, the table,
+the comparisons and a frame image; at 390 px wide: submits the same design by
+keyboard alone (Tab to the button, Enter), follows it to the end, and opens it
+again from the past studies. Fails on any JavaScript console error. Screenshots
+go to --artifacts.
+"""
+import argparse
+import json
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import time
+import urllib.request
+
+from selenium import webdriver
+from selenium.webdriver.chrome.service import Service
+from selenium.webdriver.common.by import By
+from selenium.webdriver.common.keys import Keys
+from selenium.webdriver.support import expected_conditions as ec
+from selenium.webdriver.support.ui import WebDriverWait
+
+# The smallest study the schema allows that still moves a board over snow: a
+# 0.6 m x 0.5 m bed of one layer of 3 cm grains, 0.1 s of simulated time.
+TINY = {
+    "/snow/particle_diameter_m": "0.03",
+    "/snow/normal_stiffness_N_m": "10000",
+    "/bed/length_m": "0.6",
+    "/bed/width_m": "0.5",
+    "/bed/layers": "1",
+    "/bed/settle_max_time_s": "0.1",
+    "/run/duration_s": "0.1",
+    "/run/start_from_uphill_m": "0.3",
+}
+# Requests the page may see refused by a server without the optional routes:
+# the list of studies (the page falls back to the studies this browser submitted).
+ALLOWED_NETWORK = re.compile(r"/v1/studies\?\S* - Failed to load resource: the server responded with a status of 40[45]")
+# The study refused on purpose (a field out of range).
+REFUSED_STUDY = re.compile(r"/v1/studies - Failed to load resource: the server responded with a status of 422")
+
+
+def field_id(pointer):
+    return "f" + re.sub(r"[^A-Za-z0-9_]", "-", pointer)
+
+
+class Page:
+    def __init__(self, driver, base, artifacts):
+        self.d = driver
+        self.base = base
+        self.artifacts = artifacts
+        self.wait = WebDriverWait(driver, 20)
+
+    def shot(self, name):
+        """A screenshot of the whole page, not just the viewport."""
+        height = self.d.execute_script("return document.documentElement.scrollHeight")
+        width = self.d.execute_script("return document.documentElement.clientWidth")
+        png = self.d.execute_cdp_cmd("Page.captureScreenshot", {
+            "format": "png", "captureBeyondViewport": True,
+            "clip": {"x": 0, "y": 0, "width": width, "height": height, "scale": 1}})["data"]
+        import base64
+        with open(os.path.join(self.artifacts, name + ".png"), "wb") as f:
+            f.write(base64.b64decode(png))
+
+    def load(self, fragment="#/design"):
+        self.d.get(self.base + "/" + fragment)
+        try:
+            self.wait.until(lambda d: d.execute_script("return document.body.dataset.ready === 'true'"))
+        except Exception:
+            raise AssertionError("the page did not start: " + json.dumps(self.d.get_log("browser")) + " notice: " +
+                                 self.d.find_element(By.ID, "notice").text)
+
+    def field(self, pointer):
+        return self.d.find_element(By.ID, field_id(pointer))
+
+    def open_groups(self):
+        for details in self.d.find_elements(By.CSS_SELECTOR, "#form-fields details.group:not([open])"):
+            self.d.execute_script("arguments[0].open = true", details)
+
+    def set(self, pointer, value):
+        e = self.field(pointer)
+        self.d.execute_script("arguments[0].scrollIntoView({block: 'center'})", e)
+        e.clear()
+        if value:
+            e.send_keys(value)
+
+    def error_of(self, pointer):
+        return self.d.find_element(By.ID, field_id(pointer) + "-err")
+
+    def study_badge(self):
+        """The study's status as the page shows it (read in one script: the page redraws it each poll)."""
+        return self.d.execute_script("return document.querySelector('#study-status .badge')?.textContent ?? ''")
+
+    def wait_study_done(self, timeout_s=120):
+        WebDriverWait(self.d, timeout_s).until(lambda d: self.study_badge() in ("succeeded", "failed", "cancelled"))
+        return self.study_badge()
+
+    def check_results(self, boards):
+        rows = self.d.find_elements(By.CSS_SELECTOR, "#runs-table tbody tr")
+        assert len(rows) == boards, f"{len(rows)} run rows, expected {boards}"
+        for r in rows:
+            assert "succeeded" in r.text and "100 %" in r.text, f"run row not done: {r.text}"
+        stats = self.d.find_elements(By.CSS_SELECTOR, "#stats-table tbody tr")
+        assert len(stats) == boards, f"{len(stats)} table rows, expected {boards}"
+        assert re.search(r"\d", stats[0].find_elements(By.TAG_NAME, "td")[0].text), "the table holds no number"
+        comparisons = self.d.find_elements(By.CSS_SELECTOR, "#comparisons-table tbody tr")
+        assert comparisons, "no comparison row"
+        verdicts = {e.text for e in self.d.find_elements(By.CSS_SELECTOR, "#comparisons-table .verdict")}
+        assert verdicts <= {"greater", "less", "equivalent", "unresolved"} and verdicts, f"verdicts {verdicts}"
+        # the frame player shows a decoded PNG
+        img = self.wait.until(ec.visibility_of_element_located((By.ID, "player-image")))
+        self.wait.until(lambda d: d.execute_script("return arguments[0].complete && arguments[0].naturalWidth > 0", img))
+        # every chart either drawn or explained
+        WebDriverWait(self.d, 30).until(lambda d: all(
+            f.find_elements(By.TAG_NAME, "img") or f.find_elements(By.CSS_SELECTOR, "p.hint")
+            for f in d.find_elements(By.CSS_SELECTOR, "#charts figure")))
+
+
+def start_server(args, tmp):
+    log = open(os.path.join(tmp, "serve.log"), "w+")
+    proc = subprocess.Popen([args.snowdem, "serve", "--listen", "127.0.0.1:0", "--db", os.path.join(tmp, "snowdem.db"),
+                             "--workers", "1", "--threads", "1", "--bed-cache", args.bed_cache],
+                            stdout=log, stderr=subprocess.STDOUT)
+    deadline = time.time() + 20
+    while time.time() < deadline:
+        log.seek(0)
+        m = re.search(r"listening on (http://127\.0\.0\.1:\d+)", log.read())
+        if m:
+            return proc, m.group(1)
+        if proc.poll() is not None:
+            break
+        time.sleep(0.1)
+    log.seek(0)
+    raise RuntimeError("snowdem serve did not start:\n" + log.read())
+
+
+def make_driver(args, width, height):
+    o = webdriver.ChromeOptions()
+    o.binary_location = args.chromium
+    for a in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
+              f"--window-size={width},{height}", "--force-device-scale-factor=1"):
+        o.add_argument(a)
+    o.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    d = webdriver.Chrome(service=Service(executable_path=args.chromedriver), options=o)
+    d.set_window_size(width, height)
+    return d
+
+
+def console_errors(driver, allowed=ALLOWED_NETWORK):
+    """The console's errors since the last call, less the network ones `allowed` matches."""
+    bad = []
+    for entry in driver.get_log("browser"):
+        if entry["level"] != "SEVERE":
+            continue
+        if entry.get("source") == "network" and (ALLOWED_NETWORK.search(entry["message"]) or allowed.search(entry["message"])):
+            continue
+        bad.append(entry["message"])
+    return bad
+
+
+def desktop(args, base):
+    d = make_driver(args, 1280, 720)
+    try:
+        p = Page(d, base, args.artifacts)
+        p.load()
+        assert d.find_element(By.ID, "view-design").is_displayed()
+        p.open_groups()
+        p.set("/name", "browser-tiny")
+        for pointer, value in TINY.items():
+            p.set(pointer, value)
+        p.set("/boards/0/name", "R10")
+        p.set("/boards/0/sidecut_radius_m", "10")
+        p.set("/boards/0/length_m", "9")  # above the schema's 2.5 m
+        add = d.find_element(By.XPATH, "//button[normalize-space()='Add a board']")
+        d.execute_script("arguments[0].scrollIntoView({block: 'center'})", add)
+        add.click()
+        p.set("/boards/1/name", "R5")
+        p.set("/boards/1/sidecut_radius_m", "5")
+        d.find_element(By.ID, "submit-study").click()
+        err = p.wait.until(ec.visibility_of_element_located((By.ID, field_id("/boards/0/length_m") + "-err")))
+        assert "2.5" in err.text, f"error beside the field: {err.text!r}"
+        assert p.field("/boards/0/length_m").get_attribute("aria-invalid") == "true"
+        summary = d.find_element(By.ID, "form-errors")
+        assert summary.is_displayed() and "/boards/0/length_m" in summary.text, summary.text
+        assert not p.error_of("/boards/0/width_m").is_displayed(), "an error beside a field the server did not name"
+        p.shot("1280-design-error")
+        errors = console_errors(d, REFUSED_STUDY)
+        assert not errors, f"console errors: {errors}"
+        # board 1 copied board 0's bad length: fix both, submit
+        p.set("/boards/0/length_m", "")
+        p.set("/boards/1/length_m", "")
+        d.find_element(By.ID, "submit-study").click()
+        p.wait.until(lambda d: re.match(r".*#/studies/\d+$", d.current_url))
+        p.wait.until(ec.visibility_of_element_located((By.CSS_SELECTOR, "#runs-table tbody tr")))
+        p.shot("1280-study-progress")
+        status = p.wait_study_done()
+        assert status == "succeeded", f"study ended {status}"
+        p.check_results(boards=2)
+        p.shot("1280-study-done")
+        errors = console_errors(d)
+        assert not errors, f"console errors: {errors}"
+    finally:
+        d.quit()
+
+
+def phone(args, base):
+    d = make_driver(args, 390, 844)
+    try:
+        p = Page(d, base, args.artifacts)
+        p.load()  # a new tab: the form starts fresh
+        assert d.execute_script("return document.documentElement.scrollWidth") <= 390, "the design page scrolls sideways"
+        p.open_groups()
+        p.set("/name", "browser-phone")
+        for pointer, value in TINY.items():
+            p.set(pointer, value)
+        p.set("/boards/0/sidecut_radius_m", "10")
+        add = d.find_element(By.XPATH, "//button[normalize-space()='Add a board']")
+        d.execute_script("arguments[0].scrollIntoView({block: 'center'})", add)
+        add.click()
+        p.set("/boards/1/sidecut_radius_m", "5")
+        p.shot("390-design")
+        # keyboard alone: from the top of the page, Tab to the submit button and press Enter
+        d.find_element(By.TAG_NAME, "body").click()
+        d.execute_script("document.activeElement.blur(); window.scrollTo(0, 0)")
+        active = None
+        for _ in range(400):
+            webdriver.ActionChains(d).send_keys(Keys.TAB).perform()
+            active = d.switch_to.active_element
+            if active.get_attribute("id") == "submit-study":
+                break
+        assert active is not None and active.get_attribute("id") == "submit-study", "Tab never reached the submit button"
+        webdriver.ActionChains(d).send_keys(Keys.ENTER).perform()
+        p.wait.until(lambda d: re.match(r".*#/studies/\d+$", d.current_url))
+        study_id = d.current_url.rsplit("/", 1)[1]
+        status = p.wait_study_done()
+        assert status == "succeeded", f"study ended {status}"
+        p.check_results(boards=2)
+        assert d.execute_script("return document.documentElement.scrollWidth") <= 390, "the study page scrolls sideways"
+        p.shot("390-study-done")
+        # the past studies, and this one opened again from there
+        p.load("#/studies")
+        link = p.wait.until(ec.element_to_be_clickable((By.CSS_SELECTOR, f"#studies-list a[href='#/studies/{study_id}']")))
+        p.shot("390-studies")
+        link.click()
+        p.wait.until(lambda d: p.study_badge() == "succeeded")
+        errors = console_errors(d)
+        assert not errors, f"console errors: {errors}"
+    finally:
+        d.quit()
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    for a in ("--snowdem", "--chromium", "--chromedriver", "--artifacts", "--bed-cache"):
+        ap.add_argument(a, required=True)
+    args = ap.parse_args()
+    os.makedirs(args.artifacts, exist_ok=True)
+    os.makedirs(args.bed_cache, exist_ok=True)
+    with tempfile.TemporaryDirectory(prefix="snowdem-web-") as tmp:
+        proc, base = start_server(args, tmp)
+        try:
+            with urllib.request.urlopen(base + "/") as r:
+                assert r.status == 200 and "text/html" in r.headers["Content-Type"]
+            desktop(args, base)
+            phone(args, base)
+        finally:
+            proc.terminate()
+            proc.wait(timeout=30)
+            with open(os.path.join(tmp, "serve.log")) as f:
+                log = f.read()
+            with open(os.path.join(args.artifacts, "serve.log"), "w") as f:
+                f.write(log)
+    print("page test: ok; screenshots in", args.artifacts)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
