@@ -36,7 +36,7 @@ echo "study $study_id queued; polling $base/v1/studies/$study_id (the server log
 while :; do
     view="$(curl -fsS -H 'Accept: text/plain' "$base/v1/studies/$study_id")"
     status="$(printf '%s\n' "$view" | head -n1 | sed -n "s/^study [0-9]* '.*': \([a-z]*\) .*/\1/p")"
-    # "  run 1  straight  bed 0  running  42%" lines -> "12:00:00  straight running 42% | R15 queued 0% | ..."
+    # "  run 1  straight  bed 1  running  42%" lines -> "12:00:00  straight running 42% | R15 queued 0% | ..."
     printf '%s\n' "$view" | awk -v now="$(date +%T)" '
         /^  run / { bed = ($5 > 0 ? "/bed" $5 : ""); line = line sep $3 bed " " $6 " " $7; sep = " | " }
         END { print now "  " line }'

@@ -21,6 +21,29 @@ ApiResponse not_found(const std::string& what) {
     return problem(404, "not-found", "Not Found", what + " does not exist");
 }
 
+ApiResponse bad_parameter(const std::string& name, const std::string& message) {
+    return problem(400, "bad-parameter", "Bad Request", name + ": " + message,
+                   json::array({{{"parameter", name}, {"message", message}}}));
+}
+
+std::optional<ApiResponse> reject_unknown_query(const ApiRequest& req, std::initializer_list<std::string_view> known) {
+    std::string names, allowed;
+    json errors = json::array();
+    for (std::string_view k : known) allowed += (allowed.empty() ? "" : ", ") + std::string(k);
+    for (auto it = req.query.begin(); it != req.query.end(); it = req.query.upper_bound(it->first)) {
+        bool ok = false;
+        for (std::string_view k : known) ok = ok || it->first == k;
+        if (ok) continue;
+        names += (names.empty() ? "'" : ", '") + it->first + "'";
+        errors.push_back({{"parameter", it->first},
+                          {"message", "not a parameter of this route" + (allowed.empty() ? "" : " (" + allowed + ")")}});
+    }
+    if (errors.empty()) return std::nullopt;
+    return problem(400, "bad-parameter", "Bad Request",
+                   "unknown query parameter(s) " + names + "; this route takes " + (allowed.empty() ? "none" : allowed),
+                   errors);
+}
+
 std::optional<ApiResponse> require_json_body(const ApiRequest& req) {
     const std::string type = req.header("content-type").value_or("");
     const std::string media = type.substr(0, type.find(';'));

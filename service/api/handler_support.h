@@ -4,14 +4,22 @@
 #include "service/api/service_context.h"
 
 #include <cstdint>
+#include <initializer_list>
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace snowdem::service {
 
 /// A path id: a positive decimal integer without sign or leading zeros.
 std::optional<std::int64_t> parse_id(const std::string& text);
 ApiResponse not_found(const std::string& what);
+
+/// 400 bad-parameter naming the query parameter and what is wrong with it.
+ApiResponse bad_parameter(const std::string& name, const std::string& message);
+/// 400 naming every query parameter not in `known`: a misspelt filter must not
+/// silently answer everything.
+std::optional<ApiResponse> reject_unknown_query(const ApiRequest& req, std::initializer_list<std::string_view> known);
 
 /// 415 unless the body is declared JSON.
 std::optional<ApiResponse> require_json_body(const ApiRequest& req);

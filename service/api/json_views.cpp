@@ -28,7 +28,7 @@ json run_view(Store& store, const RunRow& r, bool with_details) {
         {"study_id", r.study_id ? json(*r.study_id) : json(nullptr)},
         {"board", r.board_name},
         {"board_index", r.board_index},
-        {"bed_index", r.bed_index},
+        {"bed_index", r.bed_index + 1},  // from 1, as the CLI's outputs count beds
         {"bed_key", r.bed_key},
         {"status", to_string(r.status)},
         {"progress", r.progress},
@@ -61,7 +61,7 @@ json study_view(Store& store, const StudyRow& s, std::string* table_text) {
     int succeeded = 0, active = 0, running = 0, failed = 0, cancelled = 0;
     for (const RunRow& r : rows) {
         run_ids.push_back(r.id);
-        runs.push_back({{"id", r.id}, {"board", r.board_name}, {"bed_index", r.bed_index},
+        runs.push_back({{"id", r.id}, {"board", r.board_name}, {"bed_index", r.bed_index + 1},
                         {"status", to_string(r.status)}, {"progress", r.progress},
                         {"href", "/v1/runs/" + std::to_string(r.id)}});
         switch (r.status) {

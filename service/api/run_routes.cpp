@@ -17,12 +17,8 @@ namespace {
 
 std::string run_name(const ApiRequest& req) { return "run '" + req.path_params.at(0) + "'"; }
 
-ApiResponse bad_parameter(const std::string& name, const std::string& message) {
-    return problem(400, "bad-parameter", "Bad Request", name + ": " + message,
-                   json::array({{{"parameter", name}, {"message", message}}}));
-}
-
 ApiResponse list_runs(ServiceContext& ctx, const ApiRequest& req) {
+    if (auto r = reject_unknown_query(req, {"status", "study_id", "page_size", "page_token"})) return *r;
     RunQuery q;
     if (auto s = req.query_param("status"); s && !s->empty()) {
         q.status = parse_run_status(*s);

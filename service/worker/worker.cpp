@@ -66,7 +66,7 @@ void Worker::run(StopSignal& stop) {
 
 void Worker::run_job(JobQueue& queue, const ClaimedJob& job, StopSignal& stop) {
     const std::string id = "run " + std::to_string(job.run_id) + " (" + job.board_name + ", bed " +
-                           std::to_string(job.bed_index) + ", attempt " + std::to_string(job.attempt) + ")";
+                           std::to_string(job.bed_index + 1) + ", attempt " + std::to_string(job.attempt) + ")";
     log_line(options_.name, "claimed " + id);
     LeaseKeeper keeper(options_.db_path, options_.busy_timeout_ms, job, options_.name, options_.lease_s,
                        options_.renew_interval_s, last_alive_);

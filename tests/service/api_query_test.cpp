@@ -67,6 +67,44 @@ TEST_F(QueryTest, StudyFilterListsOnlyItsRuns) {
     for (const auto& r : runs["runs"]) EXPECT_EQ(r["study_id"], 2);
 }
 
+TEST_F(QueryTest, UnknownQueryParametersAre400NamingEach) {
+    start_server(0);
+    auto res = http().Get("/v1/runs?board=R5&status=queued&colour=red");
+    ASSERT_TRUE(res);
+    EXPECT_EQ(res->status, 400);
+    EXPECT_EQ(res->get_header_value("Content-Type"), "application/problem+json");
+    const json p = json::parse(res->body);
+    EXPECT_EQ(p["type"], "https://snowdem.dev/problems/bad-parameter");
+    std::set<std::string> named;
+    for (const auto& e : p["errors"]) named.insert(e["parameter"].get<std::string>());
+    EXPECT_EQ(named, (std::set<std::string>{"board", "colour"}));
+    EXPECT_NE(p["detail"].get<std::string>().find("'board'"), std::string::npos) << p["detail"];
+    // every known parameter passes
+    EXPECT_EQ(get_json("/v1/runs?status=queued&study_id=1&page_size=5")["runs"].size(), 0u);
+}
+
+TEST_F(QueryTest, BedsCountFromOneAsInTheCliOutputs) {
+    start_server(0);
+    json study = tiny_study(2);
+    study["bed_count"] = 2;
+    auto res = post_json("/v1/studies", study);
+    ASSERT_TRUE(res);
+    ASSERT_EQ(res->status, 202) << res->body;
+    const json view = get_json("/v1/studies/1");
+    ASSERT_EQ(view["runs"].size(), 4u);
+    std::multiset<int> beds;
+    for (const auto& r : view["runs"]) beds.insert(r["bed_index"].get<int>());
+    EXPECT_EQ(beds, (std::multiset<int>{1, 1, 2, 2}));
+    for (const auto& r : get_json("/v1/runs?study_id=1")["runs"]) {
+        EXPECT_GE(r["bed_index"].get<int>(), 1);
+        EXPECT_LE(r["bed_index"].get<int>(), 2);
+    }
+    auto text = http().Get("/v1/studies/1", {{"Accept", "text/plain"}});
+    ASSERT_TRUE(text);
+    EXPECT_NE(text->body.find("bed 2"), std::string::npos) << text->body;
+    EXPECT_EQ(text->body.find("bed 0"), std::string::npos) << text->body;
+}
+
 TEST_F(QueryTest, ResultsOfAnUnfinishedRunAre409AndUnknownIdsAre404) {
     start_server(0);
     auto res = post_json("/v1/runs", tiny_run());
