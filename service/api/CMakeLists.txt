@@ -12,6 +12,7 @@ add_library(snowdem_service_api STATIC
   ops_routes.cpp
   web_routes.cpp
   openapi.cpp
+  openapi_schemas.cpp
   metrics.cpp
   auth.cpp
   http_server.cpp

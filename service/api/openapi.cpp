@@ -1,7 +1,11 @@
-#include <tuple>
+// The OpenAPI 3.1 document: every route of routes.h with its parameters and
+// every answer it gives; the bodies are in openapi_schemas.cpp.
 #include "service/api/openapi.h"
 
+#include "service/api/openapi_schemas.h"
 #include "solver/version.h"
+
+#include <tuple>
 
 namespace snowdem::service {
 
@@ -20,6 +24,11 @@ json json_response(const std::string& description, const json& schema) {
     return {{"description", description}, {"content", {{"application/json", {{"schema", schema}}}}}};
 }
 
+json bytes_response(const std::string& description, const std::string& type) {
+    return {{"description", description},
+            {"content", {{type, {{"schema", {{"type", "string"}, {"contentMediaType", type}}}}}}}};
+}
+
 json path_id(const std::string& name, const std::string& description) {
     return {{"name", name}, {"in", "path"}, {"required", true}, {"description", description},
             {"schema", {{"type", "integer"}, {"minimum", name == "n" ? 0 : 1}}}};
@@ -29,8 +38,11 @@ json query(const std::string& name, const json& schema, const std::string& descr
     return {{"name", name}, {"in", "query"}, {"required", false}, {"schema", schema}, {"description", description}};
 }
 
-json operation(const std::string& id, const std::string& summary, json responses, json parameters = json::array()) {
-    json op = {{"operationId", id}, {"summary", summary}, {"responses", std::move(responses)}};
+/// One operation: operationId in lowerCamelCase, a tag, a summary and a description.
+json operation(const std::string& id, const std::string& tag, const std::string& summary, const std::string& description,
+               json responses, json parameters = json::array()) {
+    json op = {{"operationId", id}, {"tags", {tag}}, {"summary", summary}, {"description", description},
+               {"responses", std::move(responses)}};
     if (!parameters.empty()) op["parameters"] = std::move(parameters);
     return op;
 }
@@ -48,157 +60,154 @@ json write_operation(json op, bool auth, const json& body) {
     return op;
 }
 
-json components() {
-    json problem = {
-        {"type", "object"},
-        {"required", {"type", "title", "status"}},
-        {"properties",
-         {{"type", {{"type", "string"}}},
-          {"title", {{"type", "string"}}},
-          {"status", {{"type", "integer"}}},
-          {"detail", {{"type", "string"}}},
-          {"errors",
-           {{"type", "array"},
-            {"items", {{"type", "object"},
-                       {"properties", {{"pointer", {{"type", "string"}, {"description", "RFC 6901 JSON pointer"}}},
-                                       {"message", {{"type", "string"}}}}}}}}}}}};
-    json status = {{"type", "string"}, {"enum", {"queued", "running", "succeeded", "failed", "cancelled"}}};
-    json run = {{"type", "object"},
-                {"properties",
-                 {{"id", {{"type", "integer"}}},
-                  {"study_id", {{"type", {"integer", "null"}}}},
-                  {"board", {{"type", "string"}}},
-                  {"bed_index", {{"type", "integer"}}},
-                  {"status", status},
-                  {"progress", {{"type", "number"}, {"minimum", 0}, {"maximum", 1}}},
-                  {"attempts", {{"type", "integer"}}},
-                  {"created_at", {{"type", "string"}, {"format", "date-time"}}},
-                  {"started_at", {{"type", {"string", "null"}}}},
-                  {"finished_at", {{"type", {"string", "null"}}}},
-                  {"error", {{"type", {"string", "null"}}}},
-                  {"summary", {{"type", {"object", "null"}}}}}}};
-    json table = {{"type", "object"}, {"properties", {{"columns", {{"type", "array"}}}, {"rows", {{"type", "array"}}}}}};
-    return {
-        {"schemas",
-         {{"Problem", problem},
-          {"Run", run},
-          {"RunList", {{"type", "object"},
-                       {"properties", {{"runs", {{"type", "array"}, {"items", ref("Run")}}},
-                                       {"next_page_token", {{"type", {"string", "null"}}}}}}}},
-          {"Accepted", {{"type", "object"}, {"properties", {{"id", {{"type", "integer"}}}, {"status", status}}}}},
-          {"StudyAccepted", {{"type", "object"},
-                             {"properties", {{"id", {{"type", "integer"}}},
-                                             {"run_ids", {{"type", "array"}, {"items", {{"type", "integer"}}}}}}}}},
-          {"Study", {{"type", "object"},
-                     {"description", "A study document: schema/scenario.schema.json"},
-                     {"$comment", "validated by the service's codec; see schema/scenario.schema.json"}}},
-          {"RunRequest", {{"type", "object"},
-                          {"required", {"board"}},
-                          {"properties", {{"board", {{"type", "object"}}}, {"scenario", {{"type", "object"}}}}},
-                          {"additionalProperties", false}}},
-          {"Table", table}}},
-        {"securitySchemes", {{"bearer", {{"type", "http"}, {"scheme", "bearer"}}}}},
-    };
+json idempotency_key() {
+    return {{"name", "Idempotency-Key"}, {"in", "header"}, {"required", false},
+            {"description", "the same key with the same body answers the same run or study again"},
+            {"schema", {{"type", "string"}, {"maxLength", 255}}}};
 }
 
-}  // namespace
-
-json openapi_document(bool auth) {
-    const json id = path_id("id", "run or study id");
-    const json not_found = problem_response("No such resource");
-    json paths = json::object();
-
-    json list = operation("listRuns", "Runs, oldest first, one page at a time",
-                          {{"200", json_response("A page of runs", ref("RunList"))},
-                           {"400", problem_response("Bad filter or page token")}},
-                          {query("status", {{"type", "string"}, {"enum", {"queued", "running", "succeeded", "failed", "cancelled"}}}, "only runs in this state"),
-                           query("study_id", {{"type", "integer"}}, "only runs of this study"),
-                           query("page_size", {{"type", "integer"}, {"minimum", 1}, {"maximum", 100}}, "runs per page (default 20)"),
-                           query("page_token", {{"type", "string"}}, "next_page_token of the previous page")});
-    json submit_run = operation("submitRun", "Queue one board (optional scenario overrides)",
-                                {{"202", json_response("Queued; Location names the run", ref("Accepted"))},
-                                 {"400", problem_response("Malformed JSON")},
-                                 {"422", problem_response("Invalid field, limit exceeded, or Idempotency-Key reused")},
-                                 {"429", problem_response("Queue full; see Retry-After")}});
-    submit_run["parameters"] = json::array({{{"name", "Idempotency-Key"}, {"in", "header"}, {"required", false},
-                                             {"schema", {{"type", "string"}, {"maxLength", 255}}}}});
-    paths["/v1/runs"] = {{"get", list}, {"post", write_operation(submit_run, auth, ref("RunRequest"))}};
-    paths["/v1/runs/{id}"] = {{"get", operation("getRun", "Status, progress, timings and summary of a run",
+void add_run_paths(json& paths, bool auth) {
+    const json id = path_id("id", "run id");
+    const json not_found = problem_response("No such run");
+    json list = operation(
+        "listRuns", "runs", "List runs",
+        "Runs, oldest first, one page at a time. A page token belongs to its filters; a parameter not listed here "
+        "answers 400.",
+        {{"200", json_response("A page of runs", ref("RunList"))},
+         {"400", problem_response("Bad filter, page token or unknown query parameter")}},
+        {query("status", ref("RunStatus"), "only runs in this state"),
+         query("study_id", {{"type", "integer"}, {"minimum", 1}}, "only runs of this study"),
+         query("page_size", {{"type", "integer"}, {"minimum", 1}, {"maximum", 100}}, "runs per page (default 20)"),
+         query("page_token", {{"type", "string"}}, "next_page_token of the previous page")});
+    json submit = operation("submitRun", "runs", "Queue one board",
+                            "One board, with optional scenario overrides, run on its own bed.",
+                            {{"202", json_response("Queued; Location names the run", ref("RunAccepted"))},
+                             {"400", problem_response("Malformed JSON or a bad Idempotency-Key")},
+                             {"422", problem_response("Invalid field, limit exceeded, or Idempotency-Key reused")},
+                             {"429", problem_response("Queue full; see Retry-After")}},
+                            {idempotency_key()});
+    paths["/v1/runs"] = {{"get", list}, {"post", write_operation(submit, auth, ref("RunRequest"))}};
+    paths["/v1/runs/{id}"] = {{"get", operation("getRun", "runs", "Read a run",
+                                                "Status, progress, phase, attempts, timings, and the summary once succeeded.",
                                                 {{"200", json_response("The run", ref("Run"))}, {"404", not_found}}, {id})}};
     paths["/v1/runs/{id}:cancel"] = {
-        {"post", write_operation(operation("cancelRun", "Cancel: queued at once, running at the next check",
+        {"post", write_operation(operation("cancelRun", "runs", "Cancel a run",
+                                           "A queued run is cancelled at once; a running one stops at its worker's next check.",
                                            {{"200", json_response("Cancelled", ref("Run"))},
                                             {"202", json_response("Running; will stop at the next check", ref("Run"))},
                                             {"404", not_found},
                                             {"409", problem_response("Already succeeded or failed")}},
                                            {id}),
                                  auth, nullptr)}};
-    const json results_content = {{"application/json", {{"schema", ref("Table")}}}, {"text/csv", {{"schema", {{"type", "string"}}}}}};
-    for (const auto& [name, summary] : {std::pair{"timeseries", "Every output step (JSON, or CSV with Accept: text/csv)"},
-                                        std::pair{"averages", "0.1 s averages (JSON, or CSV with Accept: text/csv)"}})
+    const json rows = {{"application/json", {{"schema", ref("Rows")}}},
+                       {"text/csv", {{"schema", {{"type", "string"}}}}}};
+    for (const auto& [name, op, summary] :
+         {std::tuple{"timeseries", "getTimeseries", "Every output step of a succeeded run"},
+          std::tuple{"averages", "getAverages", "The 0.1 s averages of a succeeded run"}})
         paths["/v1/runs/{id}/" + std::string(name)] = {
-            {"get", operation(std::string("get_") + name, summary,
-                              {{"200", {{"description", "The rows"}, {"content", results_content}}},
+            {"get", operation(op, "runs", summary, "JSON columns and rows, or the CLI's CSV with Accept: text/csv.",
+                              {{"200", {{"description", "The rows"}, {"content", rows}}},
                                {"404", not_found},
                                {"406", problem_response("Accept names neither JSON nor CSV")},
                                {"409", problem_response("The run has not succeeded")}},
                               {id})}};
-    paths["/v1/runs/{id}/frames"] = {{"get", operation("listFrames", "Rendered frames of the run, with t_s",
-                                                       {{"200", json_response("Frames", {{"type", "object"}})}, {"404", not_found}}, {id})}};
+    paths["/v1/runs/{id}/frames"] = {
+        {"get", operation("listFrames", "runs", "List a run's frames", "The rendered frames, each with its time and link.",
+                          {{"200", json_response("Frames", ref("FrameList"))}, {"404", not_found}}, {id})}};
     paths["/v1/runs/{id}/frames/{n}.png"] = {
-        {"get", operation("getFrame", "Frame n (from 0) as PNG",
-                          {{"200", {{"description", "PNG"}, {"content", {{"image/png", {{"schema", {{"type", "string"}, {"contentMediaType", "image/png"}}}}}}}}},
-                           {"404", not_found}},
+        {"get", operation("getFrame", "runs", "Read one frame", "Frame n (from 0) as PNG.",
+                          {{"200", bytes_response("PNG", "image/png")}, {"404", problem_response("No such run or frame")}},
                           {id, path_id("n", "frame number from 0")})}};
     for (const auto& [route, op, summary, type] :
          {std::tuple{"/v1/runs/{id}/board.stl", "getBoardStl", "The board's closed mesh (binary STL, mm, body frame)", "model/stl"},
           std::tuple{"/v1/runs/{id}/animation", "getAnimation", "The frames as an MP4 animation", "video/mp4"}})
-        paths[route] = {{"get", operation(op, summary,
-                                          {{"200", {{"description", type}, {"content", {{type, {{"schema", {{"type", "string"}, {"contentMediaType", type}}}}}}}}},
-                                           {"404", not_found}},
+        paths[route] = {{"get", operation(op, "runs", summary, std::string(summary) + ", once rendered.",
+                                          {{"200", bytes_response(type, type)}, {"404", problem_response("No such run or file")}},
                                           {id})}};
-    paths["/v1/studies/{id}/charts/{name}.png"] = {
-        {"get", operation("getStudyChart", "A chart of the study's runs: trajectory, lateral_force, attack_angle, or metrics (each board's mean with its interval)",
-                          {{"200", {{"description", "PNG"}, {"content", {{"image/png", {{"schema", {{"type", "string"}, {"contentMediaType", "image/png"}}}}}}}}},
+}
+
+void add_study_paths(json& paths, bool auth) {
+    const json id = path_id("id", "study id");
+    const json not_found = problem_response("No such study");
+    json submit = operation("submitStudy", "studies", "Queue a study",
+                            "Every board of the study on the same bed(s): one run a board and bed, in board order.",
+                            {{"202", json_response("Queued; run ids in board order", ref("StudyAccepted"))},
+                             {"400", problem_response("Malformed JSON or a bad Idempotency-Key")},
+                             {"422", problem_response("Invalid field, limit exceeded, or Idempotency-Key reused")},
+                             {"429", problem_response("Queue full; see Retry-After")}},
+                            {idempotency_key()});
+    paths["/v1/studies"] = {{"post", write_operation(submit, auth, ref("Study"))}};
+    paths["/v1/studies/{id}"] = {
+        {"get", operation("getStudy", "studies", "Read a study",
+                          "Its runs, the table over the beds and the comparisons; Accept: text/plain gives progress lines "
+                          "and the tables as text.",
+                          {{"200", {{"description", "The study"},
+                                    {"content", {{"application/json", {{"schema", ref("StudyView")}}},
+                                                 {"text/plain", {{"schema", {{"type", "string"}}}}}}}}},
                            {"404", not_found},
+                           {"406", problem_response("Accept names neither JSON nor text")}},
+                          {id})}};
+    paths["/v1/studies/{id}/charts/{name}.png"] = {
+        {"get", operation("getStudyChart", "studies", "Draw a chart of a study",
+                          "trajectory, lateral_force, attack_angle (every succeeded run on one chart), or metrics (each "
+                          "board's mean with its interval).",
+                          {{"200", bytes_response("PNG", "image/png")},
+                           {"404", problem_response("No such study or chart")},
                            {"409", problem_response("No run of the study has succeeded yet")},
                            {"503", problem_response("gnuplot is not installed")}},
-                          {id, {{"name", "name"}, {"in", "path"}, {"required", true}, {"schema", {{"type", "string"}, {"enum", {"trajectory", "lateral_force", "attack_angle", "metrics"}}}}}})}};
-    json submit_study = operation("submitStudy", "Queue several boards on one shared bed",
-                                  {{"202", json_response("Queued; run ids in board order", ref("StudyAccepted"))},
-                                   {"400", problem_response("Malformed JSON")},
-                                   {"422", problem_response("Invalid field, limit exceeded, or Idempotency-Key reused")},
-                                   {"429", problem_response("Queue full; see Retry-After")}});
-    submit_study["parameters"] = submit_run["parameters"];
-    paths["/v1/studies"] = {{"post", write_operation(submit_study, auth, ref("Study"))}};
-    paths["/v1/studies/{id}"] = {{"get", operation("getStudy", "Runs of a study and the side-by-side table (text/plain: the table)",
-                                                   {{"200", json_response("The study", {{"type", "object"}})}, {"404", not_found}}, {id})}};
-    paths["/healthz"] = {{"get", operation("healthz", "The process is alive", {{"200", json_response("ok", {{"type", "object"}})}})}};
-    paths["/readyz"] = {{"get", operation("readyz", "Store reachable and workers alive",
-                                          {{"200", json_response("ready", {{"type", "object"}})},
-                                           {"503", problem_response("not ready")}})}};
-    paths["/metrics"] = {{"get", operation("metrics", "Prometheus text exposition",
-                                           {{"200", {{"description", "metrics"}, {"content", {{"text/plain", {{"schema", {{"type", "string"}}}}}}}}}})}};
-    paths["/"] = {{"get", operation("getPage", "The designers' web page: design, run and compare studies",
-                                    {{"200", {{"description", "HTML"}, {"content", {{"text/html", {{"schema", {{"type", "string"}}}}}}}}}})}};
+                          {id, {{"name", "name"}, {"in", "path"}, {"required", true}, {"description", "the chart"},
+                                {"schema", {{"type", "string"},
+                                            {"enum", {"trajectory", "lateral_force", "attack_angle", "metrics"}}}}}})}};
+}
+
+void add_ops_paths(json& paths) {
+    paths["/healthz"] = {{"get", operation("getHealth", "operations", "Liveness", "The process is alive.",
+                                           {{"200", json_response("Alive", ref("Health"))}})}};
+    paths["/readyz"] = {{"get", operation("getReadiness", "operations", "Readiness",
+                                          "The store is reachable and writable, and the in-process workers alive.",
+                                          {{"200", json_response("Ready", ref("Ready"))},
+                                           {"503", problem_response("Not ready")}})}};
+    paths["/metrics"] = {{"get", operation("getMetrics", "operations", "Prometheus metrics",
+                                           "Jobs by status, queue depth, job seconds, particle steps per second, workers, requests.",
+                                           {{"200", {{"description", "Prometheus text exposition"},
+                                                     {"content", {{"text/plain", {{"schema", {{"type", "string"}}}}}}}}}})}};
+    paths["/openapi.json"] = {{"get", operation("getOpenApi", "operations", "This document", "The API as OpenAPI 3.1.",
+                                                {{"200", json_response("OpenAPI 3.1", {{"type", "object"}})}})}};
+    paths["/"] = {{"get", operation("getPage", "page", "The web page", "Design, run and compare studies in a browser.",
+                                    {{"200", {{"description", "HTML"},
+                                              {"content", {{"text/html", {{"schema", {{"type", "string"}}}}}}}}}})}};
     paths["/web/{file}"] = {
-        {"get", operation("getWebFile", "A script, stylesheet or the scenario schema of the web page",
+        {"get", operation("getWebFile", "page", "A file of the web page", "Its scripts, stylesheet and the scenario schema.",
                           {{"200", {{"description", "The file"},
                                     {"content", {{"text/javascript", {{"schema", {{"type", "string"}}}}},
                                                  {"text/css", {{"schema", {{"type", "string"}}}}},
                                                  {"application/schema+json", {{"schema", {{"type", "object"}}}}}}}}},
-                           {"404", not_found}},
+                           {"404", problem_response("No such file")}},
                           {{{"name", "file"}, {"in", "path"}, {"required", true}, {"description", "file name, e.g. app.js"},
                             {"schema", {{"type", "string"}}}}})}};
-    paths["/openapi.json"] = {{"get", operation("openapi", "This document", {{"200", json_response("OpenAPI 3.1", {{"type", "object"}})}})}};
+}
 
+}  // namespace
+
+json openapi_document(bool auth) {
+    json paths = json::object();
+    add_run_paths(paths, auth);
+    add_study_paths(paths, auth);
+    add_ops_paths(paths);
     return {
         {"openapi", "3.1.0"},
-        {"info", {{"title", "snowdem"}, {"version", kVersion},
-                  {"description", "DEM snowboard simulation as a batch service: submit board designs, poll, read results."}}},
-        {"servers", json::array({{{"url", "/"}}})},
+        {"info", {{"title", "snowdem"},
+                  {"version", kVersion},
+                  {"description", "DEM snowboard simulation as a batch service: submit board designs, follow them, "
+                                  "read and compare the results."},
+                  {"contact", {{"name", "snowdem"}, {"url", "https://snowdem.dev/"}}}}},
+        {"servers", json::array({{{"url", "/"}, {"description", "this server"}}})},
+        {"tags", json::array({{{"name", "runs"}, {"description", "One board on one bed"}},
+                              {{"name", "studies"}, {"description", "Several boards on shared beds, compared"}},
+                              {{"name", "operations"}, {"description", "Health, readiness, metrics, this document"}},
+                              {{"name", "page"}, {"description", "The web page for designers"}}})},
         {"paths", paths},
-        {"components", components()},
+        {"components", openapi_components()},
     };
 }
 
