@@ -9,6 +9,7 @@ add_library(snowdem_service_api STATIC
   json_views.cpp
   run_routes.cpp
   study_routes.cpp
+  study_events.cpp
   ops_routes.cpp
   web_routes.cpp
   openapi.cpp

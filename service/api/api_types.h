@@ -24,11 +24,18 @@ struct ApiRequest {
     std::optional<std::string> query_param(const std::string& name) const;
 };
 
+/// Sends one chunk of a streamed body; answers false once the client is gone.
+using BodyWriter = std::function<bool(const std::string& chunk)>;
+/// Writes a streamed body (server-sent events) until it has no more to say, the
+/// writer fails, or `stopping` answers true (the server shuts down).
+using BodyProducer = std::function<void(const BodyWriter& write, const std::function<bool()>& stopping)>;
+
 struct ApiResponse {
     int status = 200;
     std::string content_type = "application/json";
     std::string body;
     std::vector<std::pair<std::string, std::string>> headers;
+    BodyProducer stream;  ///< set: the body is streamed by it, chunked, and `body` is unused
 };
 
 using ApiHandler = std::function<ApiResponse(const ApiRequest&)>;

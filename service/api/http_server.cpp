@@ -7,6 +7,7 @@
 
 #include <httplib.h>
 
+#include <atomic>
 #include <chrono>
 
 namespace snowdem::service {
@@ -16,6 +17,7 @@ struct HttpServer::Impl {
     HttpOptions options;
     std::shared_ptr<Metrics> metrics;
     httplib::Server server;
+    std::atomic<bool> stopping{false};  ///< streamed bodies end when set
 
     ApiResponse route(ApiRequest& req, std::string* matched) const;
     ApiResponse dispatch(ApiRequest req) const;
@@ -82,6 +84,7 @@ int HttpServer::bind() {
 
 bool HttpServer::listen() { return impl_->server.listen_after_bind(); }
 void HttpServer::stop() {
+    impl_->stopping = true;
     if (impl_->server.is_running()) impl_->server.stop();
 }
 bool HttpServer::is_running() const { return impl_->server.is_running(); }
@@ -163,6 +166,16 @@ void HttpServer::Impl::serve(const httplib::Request& in, httplib::Response& out)
     const ApiResponse res = dispatch(std::move(req));
     out.status = res.status;
     for (const auto& [name, value] : res.headers) out.set_header(name, value);
+    if (res.stream) {
+        // httplib calls the provider on this connection's thread; it writes until the producer returns
+        out.set_chunked_content_provider(res.content_type, [stream = res.stream, this](std::size_t, httplib::DataSink& sink) {
+            stream([&sink](const std::string& chunk) { return sink.is_writable() && sink.write(chunk.data(), chunk.size()); },
+                   [this] { return stopping.load(); });
+            sink.done();
+            return true;
+        });
+        return;
+    }
     out.set_content(res.body, res.content_type.c_str());
 }
 

@@ -54,28 +54,39 @@ json run_view(Store& store, const RunRow& r, bool with_details) {
     return j;
 }
 
+RunCounts count_runs(const std::vector<RunRow>& rows) {
+    RunCounts c;
+    for (const RunRow& r : rows) {
+        ++c.total;
+        switch (r.status) {
+            case RunStatus::succeeded: ++c.succeeded; break;
+            case RunStatus::queued: ++c.queued; break;
+            case RunStatus::running: ++c.running; break;
+            case RunStatus::failed: ++c.failed; break;
+            case RunStatus::cancelled: ++c.cancelled; break;
+        }
+    }
+    return c;
+}
+
+const char* study_status(const RunCounts& c) {
+    if (c.queued + c.running > 0) return c.running + c.succeeded + c.failed + c.cancelled ? "running" : "queued";
+    return c.failed ? "failed" : c.cancelled ? "cancelled" : "succeeded";
+}
+
 json study_view(Store& store, const StudyRow& s, std::string* table_text) {
     const std::vector<RunRow> rows = store.study_runs(s.id);
     json runs = json::array();
     json run_ids = json::array();
-    int succeeded = 0, active = 0, running = 0, failed = 0, cancelled = 0;
     for (const RunRow& r : rows) {
         run_ids.push_back(r.id);
         runs.push_back({{"id", r.id}, {"board", r.board_name}, {"bed_index", r.bed_index + 1},
                         {"status", to_string(r.status)}, {"progress", r.progress},
                         {"href", "/v1/runs/" + std::to_string(r.id)}});
-        switch (r.status) {
-            case RunStatus::succeeded: ++succeeded; break;
-            case RunStatus::queued: ++active; break;
-            case RunStatus::running: ++active, ++running; break;
-            case RunStatus::failed: ++failed; break;
-            case RunStatus::cancelled: ++cancelled; break;
-        }
     }
-    const char* status = active ? (running + succeeded + failed + cancelled ? "running" : "queued")
-                         : failed ? "failed"
-                         : cancelled ? "cancelled"
-                                     : "succeeded";
+    const RunCounts counts = count_runs(rows);
+    const int succeeded = counts.succeeded, active = counts.queued + counts.running;
+    const char* status = study_status(counts);
     // The table over the succeeded runs, in board-major order.
     json table = nullptr, comparisons = nullptr, sweep = nullptr;
     if (succeeded > 0) {

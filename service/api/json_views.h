@@ -6,6 +6,14 @@
 
 namespace snowdem::service {
 
+/// A study's runs by status.
+struct RunCounts {
+    int total = 0, queued = 0, running = 0, succeeded = 0, failed = 0, cancelled = 0;
+};
+RunCounts count_runs(const std::vector<RunRow>& rows);
+/// queued (none started), running (some unfinished), else failed, cancelled or succeeded.
+const char* study_status(const RunCounts& c);
+
 /// A run for GET /v1/runs/{id}; with_details adds the resolved scenario and the summary.
 nlohmann::json run_view(Store& store, const RunRow& row, bool with_details);
 

@@ -16,6 +16,7 @@ struct Limits {
     int max_attempts = 3;                  ///< claims of one run before it fails
     int max_page_size = 100;
     int default_page_size = 20;
+    int max_event_streams = 16;            ///< open server-sent event streams (each holds an HTTP thread) -> 503
 };
 
 }  // namespace snowdem::service

@@ -147,6 +147,17 @@ void add_study_paths(json& paths, bool auth) {
                            {"404", not_found},
                            {"406", problem_response("Accept names neither JSON nor text")}},
                           {id})}};
+    paths["/v1/studies/{id}/events"] = {
+        {"get", operation("getStudyEvents", "studies", "Follow a study",
+                          "Server-sent events: 'progress' (every run's status, progress, phase and ETA in s, and the "
+                          "study's), 'status' (a run or the study changed state) and 'done' (nothing left to wait for; "
+                          "the stream ends).",
+                          {{"200", {{"description", "An event stream"},
+                                    {"content", {{"text/event-stream", {{"schema", {{"type", "string"}}}}}}}}},
+                           {"400", problem_response("A query parameter (this route takes none)")},
+                           {"404", not_found},
+                           {"503", problem_response("Too many event streams open; poll or retry later")}},
+                          {id})}};
     paths["/v1/studies/{id}/charts/{name}.png"] = {
         {"get", operation("getStudyChart", "studies", "Draw a chart of a study",
                           "trajectory, lateral_force, attack_angle (every succeeded run on one chart), or metrics (each "

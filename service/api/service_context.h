@@ -5,6 +5,7 @@
 #include "service/api/metrics.h"
 #include "service/store/store.h"
 
+#include <atomic>
 #include <functional>
 #include <memory>
 
@@ -18,6 +19,8 @@ struct ServiceContext {
     std::function<int()> workers_total = [] { return 0; };
     std::function<int()> workers_alive = [] { return 0; };
     bool auth_enabled = false;
+    std::shared_ptr<std::atomic<int>> event_streams = std::make_shared<std::atomic<int>>(0);  ///< open now
+    double event_poll_s = 0.5;  ///< how often an event stream reads the store (s)
 };
 
 }  // namespace snowdem::service

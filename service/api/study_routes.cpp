@@ -3,6 +3,7 @@
 #include "service/api/json_views.h"
 #include "service/api/problem.h"
 #include "service/api/routes.h"
+#include "service/api/study_events.h"
 #include "service/store/run_result_rows.h"
 
 #include "render/charts.h"
@@ -103,6 +104,7 @@ std::vector<Route> study_routes(ServiceContext& ctx) {
         {"POST", "/v1/studies", true, [c](const ApiRequest& r) { return submit(*c, r, true); }},
         {"GET", "/v1/studies/{id}", false, [c](const ApiRequest& r) { return get_study(*c, r); }},
         {"GET", "/v1/studies/{id}/charts/{name}.png", false, [c](const ApiRequest& r) { return get_chart(*c, r); }},
+        {"GET", "/v1/studies/{id}/events", false, [c](const ApiRequest& r) { return study_events(*c, r); }},
     };
 }
 

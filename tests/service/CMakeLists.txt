@@ -20,6 +20,7 @@ add_executable(service_tests
   study_looks_test.cpp
   web_routes_test.cpp
   openapi_answers_test.cpp
+  study_events_test.cpp
 )
 target_link_libraries(service_tests PRIVATE snowdem_service_app PkgConfig::HTTPLIB GTest::gtest_main)
 target_compile_definitions(service_tests PRIVATE

@@ -1,6 +1,8 @@
 // One study: every run's progress (phase, ETA) while it runs, then the table
 // over the beds, the comparisons with their intervals and verdicts, the charts,
 // a frame player and the downloads. Cancel and delete where the server allows.
+// It follows a study by its event stream (GET /v1/studies/{id}/events), or by
+// reading the study every second where the server has none.
 import * as api from "./api.js";
 import { el, num, save_blob } from "./dom.js";
 import { metric_label } from "./metrics.js";
@@ -12,10 +14,15 @@ const kCharts = [
 ];
 const kTerminal = new Set(["succeeded", "failed", "cancelled"]);
 
+function duration_text(s) { return s < 60 ? `${Math.ceil(s)} s` : `${Math.ceil(s / 60)} min`; }
+
+// The event stream's eta_s, else the run's elapsed time scaled by what is left.
 function eta_text(run) {
-  if (run.status !== "running" || !(run.progress > 0.02) || !(run.elapsed_s > 0)) return run.status === "queued" ? "waiting" : "";
-  const left_s = run.elapsed_s * (1 - run.progress) / run.progress;
-  return left_s < 60 ? `${Math.ceil(left_s)} s` : `${Math.ceil(left_s / 60)} min`;
+  if (run.status === "queued") return "waiting";
+  if (run.status !== "running") return "";
+  if (Number.isFinite(run.eta_s)) return duration_text(run.eta_s);
+  if (!(run.progress > 0.02) || !(run.elapsed_s > 0)) return "";
+  return duration_text(run.elapsed_s * (1 - run.progress) / run.progress);
 }
 
 export class StudyPage {
@@ -24,6 +31,8 @@ export class StudyPage {
     this.reuse = reuse;
     this.id = null;
     this.timer = null;
+    this.source = null;      // the EventSource while one is open
+    this.has_events = true;  // false once the server showed it has no event stream
     this.view = null;
     this.details = new Map();  // run id -> the full run view (phase, elapsed_s)
     this.results_drawn = false;
@@ -53,27 +62,75 @@ export class StudyPage {
   close() {
     clearTimeout(this.timer);
     this.timer = null;
+    this.source?.close();
+    this.source = null;
     this.stop_play();
     this.id = null;
   }
 
+  /// Reads the whole study, draws it, and keeps following it while it runs.
   async poll() {
     const id = this.id;
     try {
       const view = await api.json("GET", `/v1/studies/${id}`);
       if (id !== this.id) return;
       this.view = view;
-      await this.load_running(view);
+      if (!this.has_events) await this.load_running(view);
       if (id !== this.id) return;
       this.draw_progress(view);
       if (view.succeeded > 0 && (view.complete || view.succeeded !== this.drawn_succeeded)) this.draw_results(view);
-      if (!view.complete) this.timer = setTimeout(() => this.poll(), kPollMs);
+      if (view.complete) return;
+      if (this.has_events && typeof EventSource === "function") this.follow(id);
+      else this.timer = setTimeout(() => this.poll(), kPollMs);
     } catch (err) {
       if (id !== this.id) return;
       document.getElementById("study-status").textContent =
         err.status === 404 ? `Study ${id} does not exist.` : `Cannot read study ${id}: ${err.message}`;
       if (err.status !== 404) this.timer = setTimeout(() => this.poll(), 3 * kPollMs);
     }
+  }
+
+  follow(id) {
+    if (this.source) return;
+    const source = new EventSource(`/v1/studies/${id}/events`);
+    this.source = source;
+    let heard = false;
+    source.addEventListener("progress", (e) => {
+      heard = true;
+      if (id !== this.id) return;
+      const snap = JSON.parse(e.data);
+      const view = { ...this.view, status: snap.status, complete: snap.complete, succeeded: snap.succeeded,
+                     eta_s: snap.eta_s, runs: snap.runs };
+      this.view = view;
+      this.draw_progress(view);
+      // a run more succeeded: the table and comparisons grow
+      if (snap.succeeded !== this.drawn_succeeded && !snap.complete) this.refresh();
+    });
+    source.addEventListener("done", () => {
+      source.close();
+      if (this.source === source) this.source = null;
+      if (id === this.id) this.refresh();
+    });
+    source.onerror = () => {
+      if (heard) return;  // the browser reconnects by itself
+      // a server without the event stream: read the study every second instead
+      source.close();
+      if (this.source === source) this.source = null;
+      this.has_events = false;
+      if (id === this.id) this.timer = setTimeout(() => this.poll(), kPollMs);
+    };
+  }
+
+  /// Reads the whole study once more (results), without opening another stream.
+  async refresh() {
+    const id = this.id;
+    try {
+      const view = await api.json("GET", `/v1/studies/${id}`);
+      if (id !== this.id) return;
+      this.view = view;
+      this.draw_progress(view);
+      if (view.succeeded > 0) this.draw_results(view);
+    } catch { /* the next event tries again */ }
   }
 
   // Phase and elapsed time of the running runs, for the ETA.
@@ -87,9 +144,10 @@ export class StudyPage {
   draw_progress(view) {
     document.getElementById("study-title").textContent = `Study ${view.id}: ${view.name}`;
     const done = view.runs.filter((r) => kTerminal.has(r.status)).length;
+    const eta = !view.complete && Number.isFinite(view.eta_s) ? ` · about ${duration_text(view.eta_s)} left` : "";
     document.getElementById("study-status").replaceChildren(
       el("span", { class: `badge ${view.status}` }, view.status),
-      ` ${done} of ${view.runs.length} runs finished, ${view.succeeded} succeeded · created ${new Date(view.created_at).toLocaleString()}`);
+      ` ${done} of ${view.runs.length} runs finished, ${view.succeeded} succeeded${eta} · created ${new Date(view.created_at).toLocaleString()}`);
     document.getElementById("study-cancel").disabled = view.complete;
     const body = document.querySelector("#runs-table tbody");
     body.replaceChildren(...view.runs.map((r) => {
@@ -256,8 +314,7 @@ export class StudyPage {
         try { await api.json("POST", `/v1/runs/${r.id}:cancel`); } catch (e) { if (e.status !== 409) { this.notify(`Cancel run ${r.id}: ${e.message}`); return; } }
     }
     this.notify("Cancel requested: queued runs stop now, running ones at their next check.");
-    clearTimeout(this.timer);
-    this.poll();
+    if (!this.source) { clearTimeout(this.timer); this.poll(); }
   }
 
   async remove() {
