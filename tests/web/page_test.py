@@ -202,6 +202,12 @@ def desktop(args, base):
         assert status == "succeeded", f"study ended {status}"
         p.check_results(boards=2)
         p.shot("1280-study-done")
+        # a new design from this study: the form holds its settings
+        d.find_element(By.ID, "study-reuse").click()
+        p.wait.until(lambda d: d.find_element(By.ID, "view-design").is_displayed())
+        assert p.field("/name").get_attribute("value") == "browser-tiny"
+        assert p.field("/boards/1/name").get_attribute("value") == "R5"
+        assert p.field("/bed/length_m").get_attribute("value") == "0.6"
         errors = console_errors(d)
         assert not errors, f"console errors: {errors}"
     finally:

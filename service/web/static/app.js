@@ -101,6 +101,11 @@ class DesignPage {
 
 async function main() {
   api.on_token_needed(ask_token);
+  // the skip link focuses the content without touching the hash, which names the view
+  document.querySelector(".skip").addEventListener("click", (e) => {
+    e.preventDefault();
+    document.getElementById("main").focus();
+  });
   document.getElementById("token-button").addEventListener("click", () => ask_token());
   const schema = await (await fetch("/web/scenario.schema.json")).json();
   const design = new DesignPage(schema);
