@@ -85,6 +85,30 @@ void add_scenario_schemas(json& schemas) {
     }
 }
 
+json summary_schema() {
+    const auto n = [](const std::string& d) { return nullable("number", d); };
+    return object({{"final_lateral_m", n("lateral position Y at the end (m)")},
+                   {"max_lateral_m", n("largest |Y| (m)")},
+                   {"max_abs_force_Y_N", n("peak lateral snow force (N)")},
+                   {"mean_attack_angle_deg", n("mean attack angle after the steering phase (deg)")},
+                   {"mean_edge_angle_deg", n("mean edge angle after the steering phase (deg)")},
+                   {"sink_m", n("mean sink of the base (m)")},
+                   {"turn_radius_m", n("steady turn radius (m); null: no steady turn")},
+                   {"skid", {{"type", "string"}, {"enum", {"skid", "carve"}}, {"description", "by the mean attack angle"}}},
+                   {"left_slope", typed("boolean", "the board left the bed")},
+                   {"left_slope_t_s", n("when it left (s)")},
+                   {"steps", typed("integer", "time steps")},
+                   {"particles", typed("integer", "particles of the bed")},
+                   {"wall_s", n("wall-clock time of the run (s)")},
+                   {"particle_steps_per_s", n("particles x steps / wall_s")},
+                   {"seed", typed("integer", "the bed's seed")},
+                   {"version", typed("string", "snowdem's version")}},
+                  {"final_lateral_m", "max_lateral_m", "max_abs_force_Y_N", "mean_attack_angle_deg", "mean_edge_angle_deg",
+                   "sink_m", "turn_radius_m", "skid", "left_slope", "left_slope_t_s", "steps", "particles", "wall_s",
+                   "particle_steps_per_s", "seed", "version"},
+                  "A succeeded run's summary");
+}
+
 json run_schema(const json& status) {
     json links = object({{"self", typed("string", "this run")},
                          {"cancel", typed("string", "POST here to cancel")},
@@ -113,7 +137,8 @@ json run_schema(const json& status) {
          {"elapsed_s", nullable("number", "seconds since it started, or its run time once finished (s)")},
          {"error", nullable("string", "why it failed")},
          {"links", links},
-         {"summary", nullable("object", "GET /v1/runs/{id} only: the CLI's summary.json, once succeeded")},
+         {"summary", {{"description", "GET /v1/runs/{id} only, once succeeded: the CLI's summary.json"},
+                      {"oneOf", {summary_schema(), {{"type", "null"}}}}}},
          {"scenario", nullable("object", "GET /v1/runs/{id} only: the study of this one board")}},
         {"id", "study_id", "board", "board_index", "bed_index", "bed_key", "status", "progress", "phase", "attempts",
          "max_attempts", "cancel_requested", "worker", "created_at", "started_at", "finished_at", "elapsed_s", "error",
