@@ -38,9 +38,10 @@ TINY = {
     "/run/duration_s": "0.1",
     "/run/start_from_uphill_m": "0.3",
 }
-# Requests the page may see refused by a server without the optional routes:
-# the list of studies (the page falls back to the studies this browser submitted).
-ALLOWED_NETWORK = re.compile(r"/v1/studies\?\S* - Failed to load resource: the server responded with a status of 40[45]")
+# Requests the page may see refused by a server without the optional routes: the
+# list of studies (the page falls back to the studies this browser submitted) and
+# a study's cancel (it falls back to cancelling each run).
+ALLOWED_NETWORK = re.compile(r"/v1/studies(\?\S*|/\d+:cancel) - Failed to load resource: the server responded with a status of 40[45]")
 # The study refused on purpose (a field out of range).
 REFUSED_STUDY = re.compile(r"/v1/studies - Failed to load resource: the server responded with a status of 422")
 
@@ -100,25 +101,29 @@ class Page:
         WebDriverWait(self.d, timeout_s).until(lambda d: self.study_badge() in ("succeeded", "failed", "cancelled"))
         return self.study_badge()
 
+    def texts(self, selector):
+        """The text of every element a selector finds, read in one script (the page redraws as events come)."""
+        return self.d.execute_script(
+            "return [...document.querySelectorAll(arguments[0])].map((e) => e.textContent)", selector)
+
     def check_results(self, boards):
-        rows = self.d.find_elements(By.CSS_SELECTOR, "#runs-table tbody tr")
+        # after 'done' the page reads the study once more and redraws: wait for the final rows
+        WebDriverWait(self.d, 20).until(lambda d: len(self.texts("#stats-table tbody tr")) == boards and all(
+            "succeeded" in t and "100 %" in t for t in self.texts("#runs-table tbody tr")))
+        rows = self.texts("#runs-table tbody tr")
         assert len(rows) == boards, f"{len(rows)} run rows, expected {boards}"
-        for r in rows:
-            assert "succeeded" in r.text and "100 %" in r.text, f"run row not done: {r.text}"
-        stats = self.d.find_elements(By.CSS_SELECTOR, "#stats-table tbody tr")
-        assert len(stats) == boards, f"{len(stats)} table rows, expected {boards}"
-        assert re.search(r"\d", stats[0].find_elements(By.TAG_NAME, "td")[0].text), "the table holds no number"
-        comparisons = self.d.find_elements(By.CSS_SELECTOR, "#comparisons-table tbody tr")
-        assert comparisons, "no comparison row"
-        verdicts = {e.text for e in self.d.find_elements(By.CSS_SELECTOR, "#comparisons-table .verdict")}
-        assert verdicts <= {"greater", "less", "equivalent", "unresolved"} and verdicts, f"verdicts {verdicts}"
+        stats = self.texts("#stats-table tbody tr td:first-of-type")
+        assert len(stats) == boards and all(re.search(r"\d", t) for t in stats), f"the table holds no number: {stats}"
+        assert self.texts("#comparisons-table tbody tr"), "no comparison row"
+        verdicts = set(self.texts("#comparisons-table .verdict"))
+        assert verdicts and verdicts <= {"greater", "less", "equivalent", "unresolved"}, f"verdicts {verdicts}"
         # the frame player shows a decoded PNG
-        img = self.wait.until(ec.visibility_of_element_located((By.ID, "player-image")))
-        self.wait.until(lambda d: d.execute_script("return arguments[0].complete && arguments[0].naturalWidth > 0", img))
+        WebDriverWait(self.d, 20).until(lambda d: d.execute_script(
+            "const i = document.getElementById('player-image'); return !i.hidden && i.complete && i.naturalWidth > 0"))
         # every chart either drawn or explained
-        WebDriverWait(self.d, 30).until(lambda d: all(
-            f.find_elements(By.TAG_NAME, "img") or f.find_elements(By.CSS_SELECTOR, "p.hint")
-            for f in d.find_elements(By.CSS_SELECTOR, "#charts figure")))
+        WebDriverWait(self.d, 30).until(lambda d: d.execute_script(
+            "const f = [...document.querySelectorAll('#charts figure')];"
+            "return f.length === 4 && f.every((x) => x.querySelector('img') || x.querySelector('p.hint'))"))
 
 
 def start_server(args, tmp):
@@ -208,6 +213,15 @@ def desktop(args, base):
         assert p.field("/name").get_attribute("value") == "browser-tiny"
         assert p.field("/boards/1/name").get_attribute("value") == "R5"
         assert p.field("/bed/length_m").get_attribute("value") == "0.6"
+        # a study of 8 runs (one worker: about a second each), cancelled while the first runs
+        p.set("/name", "browser-cancel")
+        p.set("/bed_count", "4")
+        d.find_element(By.ID, "submit-study").click()
+        p.wait.until(lambda d: re.match(r".*#/studies/\d+$", d.current_url))
+        p.wait.until(lambda d: p.study_badge() in ("queued", "running"))
+        p.wait.until(ec.element_to_be_clickable((By.ID, "study-cancel"))).click()
+        assert p.wait_study_done(60) == "cancelled", f"the cancelled study ended {p.study_badge()}"
+        p.shot("1280-study-cancelled")
         errors = console_errors(d)
         assert not errors, f"console errors: {errors}"
     finally:

@@ -215,12 +215,13 @@ export class StudyPage {
     const box = document.getElementById("charts");
     box.replaceChildren();
     for (const [name, caption] of kCharts) {
-      const fig = el("figure", {}, el("figcaption", {}, caption));
+      const pending = el("p", { class: "pending" }, "Drawing…");
+      const fig = el("figure", { "aria-busy": "true" }, pending, el("figcaption", {}, caption));
       box.append(fig);
       api.blob(`/v1/studies/${view.id}/charts/${name}.png`).then((b) => {
-        const img = el("img", { src: URL.createObjectURL(b), alt: caption, loading: "lazy" });
-        fig.prepend(img);
-      }).catch((err) => fig.append(el("p", { class: "hint" }, `Not available: ${err.message}`)));
+        pending.replaceWith(el("img", { src: URL.createObjectURL(b), alt: caption }));
+      }).catch((err) => pending.replaceWith(el("p", { class: "hint" }, `Not available: ${err.message}`)))
+        .finally(() => fig.removeAttribute("aria-busy"));
     }
   }
 
