@@ -13,7 +13,7 @@
 #include "service/api/page_token.h"
 #include "service/api/routes.h"
 #include "service/api/service_context.h"
-#include "service/store/store.h"
+#include "service/store/store_pool.h"
 
 #include <nlohmann/json.hpp>
 

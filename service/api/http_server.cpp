@@ -4,6 +4,7 @@
 #include "service/api/problem.h"
 #include "service/common/log.h"
 #include "service/store/sqlite.h"
+#include "service/store/store.h"
 
 #include <httplib.h>
 
@@ -136,6 +137,11 @@ ApiResponse HttpServer::Impl::dispatch(ApiRequest req) const {
         } else {
             res = problem(500, "store-error", "Internal Server Error", e.what());
         }
+        log_line("http", req.method + " " + req.path + ": " + e.what());
+    } catch (const StoreUnavailable& e) {
+        res = problem(503, "store-unavailable", "Service Unavailable",
+                      std::string("the store cannot answer now; retry later (") + e.what() + ")");
+        res.headers.emplace_back("Retry-After", std::to_string(options.retry_after_s));
         log_line("http", req.method + " " + req.path + ": " + e.what());
     } catch (const std::exception& e) {
         res = problem(500, "internal", "Internal Server Error", e.what());

@@ -1,7 +1,6 @@
 #include "service/api/json_views.h"
 
 #include "service/common/clock.h"
-#include "service/store/run_result_rows.h"
 #include "schema/results_codec.h"
 #include "schema/scenario_codec.h"
 #include "solver/study.h"
@@ -47,7 +46,7 @@ json run_view(Store& store, const RunRow& r, bool with_details) {
     };
     if (r.study_id) j["links"]["study"] = "/v1/studies/" + std::to_string(*r.study_id);
     if (with_details) {
-        const auto summary = r.status == RunStatus::succeeded ? read_summary(store.db(), r.id) : std::nullopt;
+        const auto summary = r.status == RunStatus::succeeded ? store.read_summary(r.id) : std::nullopt;
         j["summary"] = summary ? schema::encode_summary(*summary) : json(nullptr);
         j["scenario"] = parse_or_null(r.scenario_json);
     }
@@ -83,7 +82,7 @@ json study_view(Store& store, const StudyRow& s, std::string* table_text) {
         std::vector<solver::RunRecord> records;
         for (const RunRow& r : rows)
             if (r.status == RunStatus::succeeded)
-                if (auto rec = read_record(store.db(), r.id, /*with_samples=*/false)) records.push_back(*rec);
+                if (auto rec = store.read_record(r.id, /*with_samples=*/false)) records.push_back(*rec);
         if (decoded.ok()) {
             const auto stats = solver::study_table(*decoded.value, records);
             table = schema::encode_table(stats);

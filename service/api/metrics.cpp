@@ -3,6 +3,7 @@
 #include "service/common/clock.h"
 
 #include <sstream>
+#include <vector>
 
 namespace snowdem::service {
 
@@ -27,19 +28,15 @@ std::string label(const std::string& v) {
 }
 
 void job_seconds_histogram(Store& store, std::ostringstream& o) {
-    static const double kBuckets[] = {1, 5, 15, 60, 300, 900, 3600};
-    std::string sql = "SELECT count(*), coalesce(sum(d), 0)";
-    for (double b : kBuckets) sql += ", coalesce(sum(d <= " + std::to_string(b) + "), 0)";
-    sql += " FROM (SELECT finished_at - started_at AS d FROM runs WHERE status = 'succeeded' AND started_at IS NOT NULL)";
-    auto st = store.db().prepare(sql);
-    st.step();
+    static const std::vector<double> kBounds_s = {1, 5, 15, 60, 300, 900, 3600};
+    const JobSeconds h = store.job_seconds(kBounds_s);
     o << "# HELP snowdem_job_seconds Wall time of succeeded runs, from claim to results.\n"
          "# TYPE snowdem_job_seconds histogram\n";
-    int i = 2;
-    for (double b : kBuckets) o << "snowdem_job_seconds_bucket{le=\"" << b << "\"} " << st.int64(i++) << "\n";
-    o << "snowdem_job_seconds_bucket{le=\"+Inf\"} " << st.int64(0) << "\n";
-    o << "snowdem_job_seconds_sum " << st.real(1) << "\n";
-    o << "snowdem_job_seconds_count " << st.int64(0) << "\n";
+    for (std::size_t i = 0; i < kBounds_s.size(); ++i)
+        o << "snowdem_job_seconds_bucket{le=\"" << kBounds_s[i] << "\"} " << h.at_most[i] << "\n";
+    o << "snowdem_job_seconds_bucket{le=\"+Inf\"} " << h.count << "\n";
+    o << "snowdem_job_seconds_sum " << h.sum_s << "\n";
+    o << "snowdem_job_seconds_count " << h.count << "\n";
 }
 
 }  // namespace
@@ -57,23 +54,12 @@ std::string Metrics::render(Store& store, const Workers& workers) const {
     o << "# HELP snowdem_queue_depth Runs waiting for a worker.\n# TYPE snowdem_queue_depth gauge\n";
     o << "snowdem_queue_depth " << c.queued << "\n";
     job_seconds_histogram(store, o);
-    {
-        auto st = store.db().prepare(
-            "SELECT coalesce(avg(particle_steps_per_s), 0), count(*) FROM (SELECT s.particle_steps_per_s FROM "
-            "summaries s JOIN runs r ON r.id = s.run_id ORDER BY r.finished_at DESC LIMIT 10)");
-        st.step();
-        o << "# HELP snowdem_particle_steps_per_second Mean solver throughput of the last 10 succeeded runs.\n"
-             "# TYPE snowdem_particle_steps_per_second gauge\n";
-        o << "snowdem_particle_steps_per_second " << st.real(0) << "\n";
-    }
-    {
-        auto st = store.db().prepare("SELECT count(*) FROM workers WHERE last_seen_at > ?1");
-        st.bind(1, unix_now_s() - 10.0);
-        st.step();
-        o << "# HELP snowdem_workers_seen Workers (threads and processes) seen in the last 10 s.\n"
-             "# TYPE snowdem_workers_seen gauge\n";
-        o << "snowdem_workers_seen " << st.int64(0) << "\n";
-    }
+    o << "# HELP snowdem_particle_steps_per_second Mean solver throughput of the last 10 succeeded runs.\n"
+         "# TYPE snowdem_particle_steps_per_second gauge\n";
+    o << "snowdem_particle_steps_per_second " << store.recent_particle_steps_per_s(10) << "\n";
+    o << "# HELP snowdem_workers_seen Workers (threads and processes) seen in the last 10 s.\n"
+         "# TYPE snowdem_workers_seen gauge\n";
+    o << "snowdem_workers_seen " << store.workers_seen_since(unix_now_s() - 10.0) << "\n";
     o << "# HELP snowdem_workers_in_process Worker threads of this server, and those alive.\n"
          "# TYPE snowdem_workers_in_process gauge\n";
     o << "snowdem_workers_in_process{state=\"configured\"} " << workers.in_process << "\n";

@@ -170,9 +170,31 @@ json openapi_document(bool auth) {
                                    {"422", problem_response("Invalid field, limit exceeded, or Idempotency-Key reused")},
                                    {"429", problem_response("Queue full; see Retry-After")}});
     submit_study["parameters"] = submit_run["parameters"];
-    paths["/v1/studies"] = {{"post", write_operation(submit_study, auth, ref("Study"))}};
+    json list_studies = operation("listStudies", "Studies with their runs counted by status, one page at a time",
+                                  {{"200", json_response("A page of studies", {{"type", "object"}})},
+                                   {"400", problem_response("Bad filter, sort or page token")}},
+                                  {query("status", {{"type", "string"}, {"enum", {"queued", "running", "succeeded", "failed", "cancelled"}}}, "only studies in this state"),
+                                   query("name", {{"type", "string"}}, "only studies whose name holds this (any case)"),
+                                   query("sort", {{"type", "string"}, {"enum", {"created_at", "-created_at", "name", "-name", "status", "-status"}}}, "order (default -created_at)"),
+                                   query("page_size", {{"type", "integer"}, {"minimum", 1}, {"maximum", 100}}, "studies per page (default 20)"),
+                                   query("page_token", {{"type", "string"}}, "next_page_token of the previous page")});
+    paths["/v1/studies"] = {{"get", list_studies}, {"post", write_operation(submit_study, auth, ref("Study"))}};
+    const json deleted = {{"description", "Deleted with its results and frames"}};
     paths["/v1/studies/{id}"] = {{"get", operation("getStudy", "Runs of a study and the side-by-side table (text/plain: the table)",
-                                                   {{"200", json_response("The study", {{"type", "object"}})}, {"404", not_found}}, {id})}};
+                                                   {{"200", json_response("The study", {{"type", "object"}})}, {"404", not_found}}, {id})},
+                                 {"delete", write_operation(operation("deleteStudy", "Delete a study and its runs (running ones stop)",
+                                                                      {{"204", deleted}, {"404", not_found}}, {id}),
+                                                            auth, nullptr)}};
+    paths["/v1/studies/{id}:cancel"] = {
+        {"post", write_operation(operation("cancelStudy", "Cancel every run: queued at once, running at the next check",
+                                           {{"200", json_response("Every run has ended", {{"type", "object"}})},
+                                            {"202", json_response("Running runs stop at the next check", {{"type", "object"}})},
+                                            {"404", not_found}},
+                                           {id}),
+                                 auth, nullptr)}};
+    paths["/v1/runs/{id}"]["delete"] = write_operation(
+        operation("deleteRun", "Delete a run and its results (a running run stops)", {{"204", deleted}, {"404", not_found}}, {id}),
+        auth, nullptr);
     paths["/healthz"] = {{"get", operation("healthz", "The process is alive", {{"200", json_response("ok", {{"type", "object"}})}})}};
     paths["/readyz"] = {{"get", operation("readyz", "Store reachable and workers alive",
                                           {{"200", json_response("ready", {{"type", "object"}})},

@@ -4,7 +4,6 @@
 #include "service/api/page_token.h"
 #include "service/api/problem.h"
 #include "service/api/routes.h"
-#include "service/store/run_result_rows.h"
 #include "schema/results_codec.h"
 
 #include <variant>
@@ -83,6 +82,17 @@ ApiResponse cancel_run(ServiceContext& ctx, const ApiRequest& req) {
     return json_response(after->status == RunStatus::cancelled ? 200 : 202, run_view(*store, *after, false));
 }
 
+ApiResponse delete_run(ServiceContext& ctx, const ApiRequest& req) {
+    const auto id = parse_id(req.path_params.at(0));
+    if (!id) return not_found(run_name(req));
+    // a running run's worker finds its lease gone at its next renewal and stops
+    if (!ctx.stores->acquire()->delete_run(*id)) return not_found(run_name(req));
+    ApiResponse r;
+    r.status = 204;
+    r.content_type.clear();
+    return r;
+}
+
 /// The run's record when it has succeeded; otherwise the response to give.
 std::variant<solver::RunRecord, ApiResponse> finished_record(ServiceContext& ctx, const ApiRequest& req,
                                                              bool with_samples) {
@@ -95,7 +105,7 @@ std::variant<solver::RunRecord, ApiResponse> finished_record(ServiceContext& ctx
         return problem(409, "run-not-succeeded", "Conflict",
                        "run " + std::to_string(*id) + " is " + std::string(to_string(row->status)) +
                            "; results exist once it has succeeded");
-    auto rec = read_record(store->db(), *id, with_samples);
+    auto rec = store->read_record(*id, with_samples);
     if (!rec) return problem(500, "missing-results", "Internal Server Error", "the run's results are missing");
     return std::move(*rec);
 }
@@ -123,7 +133,7 @@ ApiResponse list_frames_route(ServiceContext& ctx, const ApiRequest& req) {
     const auto row = store->get_run(*id);
     if (!row) return not_found(run_name(req));
     json frames = json::array();
-    for (const FrameInfo& f : list_frames(store->db(), *id))
+    for (const FrameInfo& f : store->list_frames(*id))
         frames.push_back({{"n", f.n}, {"t_s", f.t_s}, {"bytes", f.bytes},
                           {"href", "/v1/runs/" + std::to_string(*id) + "/frames/" + std::to_string(f.n) + ".png"}});
     return json_response(200, {{"run_id", *id}, {"status", to_string(row->status)}, {"frames", frames}});
@@ -137,7 +147,7 @@ ApiResponse get_frame(ServiceContext& ctx, const ApiRequest& req) {
     const auto n = n_text == "0" ? std::optional<std::int64_t>(0) : parse_id(n_text);
     if (!n) return not_found("frame '" + n_text + "' of run " + std::to_string(*id));
     auto store = ctx.stores->acquire();
-    auto png = read_frame(store->db(), *id, *n);
+    auto png = store->read_frame(*id, *n);
     if (!png) return not_found("frame " + std::to_string(*n) + " of run " + std::to_string(*id));
     ApiResponse r;
     r.content_type = "image/png";
@@ -149,7 +159,7 @@ ApiResponse get_file(ServiceContext& ctx, const ApiRequest& req, const std::stri
     const auto id = parse_id(req.path_params.at(0));
     if (!id) return not_found(run_name(req));
     auto store = ctx.stores->acquire();
-    auto file = read_run_file(store->db(), *id, name);
+    auto file = store->read_run_file(*id, name);
     if (!file) return not_found(name + " of run " + std::to_string(*id));
     ApiResponse r;
     r.content_type = file->content_type;
@@ -165,6 +175,7 @@ std::vector<Route> run_routes(ServiceContext& ctx) {
         {"POST", "/v1/runs", true, [c](const ApiRequest& r) { return submit(*c, r, false); }},
         {"GET", "/v1/runs", false, [c](const ApiRequest& r) { return list_runs(*c, r); }},
         {"GET", "/v1/runs/{id}", false, [c](const ApiRequest& r) { return get_run(*c, r); }},
+        {"DELETE", "/v1/runs/{id}", true, [c](const ApiRequest& r) { return delete_run(*c, r); }},
         {"POST", "/v1/runs/{id}:cancel", true, [c](const ApiRequest& r) { return cancel_run(*c, r); }},
         {"GET", "/v1/runs/{id}/timeseries", false, [c](const ApiRequest& r) { return results(*c, r, true); }},
         {"GET", "/v1/runs/{id}/averages", false, [c](const ApiRequest& r) { return results(*c, r, false); }},

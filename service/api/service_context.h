@@ -3,7 +3,7 @@
 // workers' liveness, and the request metrics.
 #include "service/api/limits.h"
 #include "service/api/metrics.h"
-#include "service/store/store.h"
+#include "service/store/store_pool.h"
 
 #include <functional>
 #include <memory>

@@ -1,9 +1,11 @@
-// /v1/studies: several boards on one shared bed, and the side-by-side table.
+// /v1/studies: several boards on one shared bed, and the side-by-side table;
+// the list of studies, a study's cancel and delete.
 #include "service/api/handler_support.h"
 #include "service/api/json_views.h"
+#include "service/api/page_token.h"
 #include "service/api/problem.h"
 #include "service/api/routes.h"
-#include "service/store/run_result_rows.h"
+#include "service/common/clock.h"
 
 #include "render/charts.h"
 #include "schema/scenario_codec.h"
@@ -66,7 +68,7 @@ ApiResponse get_chart(ServiceContext& ctx, const ApiRequest& req) {
         if (!study) return not_found("study " + std::to_string(*id));
         scenario_json = study->scenario_json;
         for (const RunRow& r : store->study_runs(*id))
-            if (auto rec = read_record(store->db(), r.id, /*with_samples=*/true)) records.push_back(std::move(*rec));
+            if (auto rec = store->read_record(r.id, /*with_samples=*/true)) records.push_back(std::move(*rec));
     }
     if (records.empty()) return problem(409, "not-ready", "No run of the study has succeeded yet", "charts need results");
     const auto dir = std::filesystem::temp_directory_path() /
@@ -95,13 +97,97 @@ ApiResponse get_chart(ServiceContext& ctx, const ApiRequest& req) {
     return r;
 }
 
+ApiResponse bad_parameter(const std::string& name, const std::string& message) {
+    return problem(400, "bad-parameter", "Bad Request", name + ": " + message,
+                   nlohmann::json::array({{{"parameter", name}, {"message", message}}}));
+}
+
+nlohmann::json study_list_item(const StudyListItem& s) {
+    const std::string self = "/v1/studies/" + std::to_string(s.id);
+    return {
+        {"id", s.id},
+        {"name", s.name},
+        {"status", s.status},
+        {"bed_count", s.bed_count},
+        {"created_at", format_rfc3339(s.created_at)},
+        {"runs", {{"total", s.runs.total()}, {"queued", s.runs.queued}, {"running", s.runs.running},
+                  {"succeeded", s.runs.succeeded}, {"failed", s.runs.failed}, {"cancelled", s.runs.cancelled}}},
+        {"links", {{"self", self}, {"runs", "/v1/runs?study_id=" + std::to_string(s.id)}}},
+    };
+}
+
+ApiResponse list_studies(ServiceContext& ctx, const ApiRequest& req) {
+    StudyQuery q;
+    if (auto s = req.query_param("status"); s && !s->empty()) {
+        if (!parse_run_status(*s))
+            return bad_parameter("status", "'" + *s + "' is not one of queued, running, succeeded, failed, cancelled");
+        q.status = *s;
+    }
+    if (auto s = req.query_param("name"); s && !s->empty()) q.name_contains = *s;
+    std::string sort_text = "-created_at";
+    if (auto s = req.query_param("sort"); s && !s->empty()) sort_text = *s;
+    const auto sort = parse_study_sort(sort_text);
+    if (!sort)
+        return bad_parameter("sort", "'" + sort_text + "' is not one of created_at, -created_at, name, -name, "
+                                                      "status, -status");
+    q.sort = *sort;
+    q.limit = ctx.limits.default_page_size;
+    if (auto s = req.query_param("page_size"); s && !s->empty()) {
+        const auto n = parse_id(*s);
+        if (!n || *n > ctx.limits.max_page_size)
+            return bad_parameter("page_size", "'" + *s + "' must be an integer from 1 to " +
+                                                  std::to_string(ctx.limits.max_page_size));
+        q.limit = static_cast<int>(*n);
+    }
+    // the token holds the position in this order; a study added or deleted meanwhile shifts it
+    const std::string filter = nlohmann::json::array({q.status.value_or(""), q.name_contains.value_or(""), sort_text}).dump();
+    if (auto s = req.query_param("page_token"); s && !s->empty()) {
+        const auto pos = decode_page_token(*s);
+        if (!pos) return bad_parameter("page_token", "not a page token of this service");
+        if (pos->filter != filter)
+            return bad_parameter("page_token", "the token was made for other filters; repeat the same status, name and sort");
+        q.offset = pos->after_id;
+    }
+    const StudyPage page = ctx.stores->acquire()->list_studies(q);
+    nlohmann::json studies = nlohmann::json::array();
+    for (const StudyListItem& s : page.studies) studies.push_back(study_list_item(s));
+    nlohmann::json body = {{"studies", studies}, {"next_page_token", nullptr}};
+    if (page.next_offset) body["next_page_token"] = encode_page_token({*page.next_offset, filter});
+    return json_response(200, body);
+}
+
+ApiResponse cancel_study(ServiceContext& ctx, const ApiRequest& req) {
+    const auto id = parse_id(req.path_params.at(0));
+    if (!id) return not_found("study '" + req.path_params.at(0) + "'");
+    auto store = ctx.stores->acquire();
+    const auto running = store->cancel_study(*id);
+    if (!running) return not_found("study " + std::to_string(*id));
+    const auto study = store->get_study(*id);
+    if (!study) return not_found("study " + std::to_string(*id));
+    // 200 when every run has ended; 202 while running ones stop at their worker's next check.
+    return json_response(*running > 0 ? 202 : 200, study_view(*store, *study, nullptr));
+}
+
+ApiResponse delete_study(ServiceContext& ctx, const ApiRequest& req) {
+    const auto id = parse_id(req.path_params.at(0));
+    if (!id) return not_found("study '" + req.path_params.at(0) + "'");
+    if (!ctx.stores->acquire()->delete_study(*id)) return not_found("study " + std::to_string(*id));
+    ApiResponse r;
+    r.status = 204;
+    r.content_type.clear();
+    return r;
+}
+
 }  // namespace
 
 std::vector<Route> study_routes(ServiceContext& ctx) {
     ServiceContext* c = &ctx;
     return {
         {"POST", "/v1/studies", true, [c](const ApiRequest& r) { return submit(*c, r, true); }},
+        {"GET", "/v1/studies", false, [c](const ApiRequest& r) { return list_studies(*c, r); }},
         {"GET", "/v1/studies/{id}", false, [c](const ApiRequest& r) { return get_study(*c, r); }},
+        {"DELETE", "/v1/studies/{id}", true, [c](const ApiRequest& r) { return delete_study(*c, r); }},
+        {"POST", "/v1/studies/{id}:cancel", true, [c](const ApiRequest& r) { return cancel_study(*c, r); }},
         {"GET", "/v1/studies/{id}/charts/{name}.png", false, [c](const ApiRequest& r) { return get_chart(*c, r); }},
     };
 }

@@ -6,7 +6,7 @@
 #include "service/cli/shared_options.h"
 #include "service/cli/signals.h"
 #include "service/common/log.h"
-#include "service/store/store.h"
+#include "service/store/open_store.h"
 #include "service/worker/solver_runner.h"
 
 #include <CLI/CLI.hpp>
@@ -38,7 +38,8 @@ struct WorkerFlags {
 };
 
 void add_worker_flags(CLI::App& sub, WorkerFlags& f, const std::string& threads_default) {
-    sub.add_option("--db", f.db_path, "the SQLite store, created and migrated when missing")->type_name("FILE");
+    sub.add_option("--db", f.db_path, "the store: a SQLite file (created and migrated when missing) or a postgresql:// URL")
+        ->type_name("FILE|URL");
     add_bed_cache_option(sub, f.bed_cache);
     sub.add_option("--lease-s", f.worker.lease_s, "a run's lease: a worker silent this long loses its run (s)")
         ->type_name("S")
@@ -100,7 +101,7 @@ int serve(const ServeFlags& f) {
     try {
         ServiceApp app(o, make_solver_runner(bed_cache, threads, f.common.frame_interval_s));
         app_ptr = &app;
-        log_line("serve", "listening on http://" + o.host + ":" + std::to_string(app.port()) + " (db " + o.db_path +
+        log_line("serve", "listening on http://" + o.host + ":" + std::to_string(app.port()) + " (db " + printable_store_spec(o.db_path) +
                               ", " + std::to_string(o.workers) + " worker(s) of " + std::to_string(threads) +
                               " thread(s), bed cache " + bed_cache +
                               (o.token ? ", token required for writes" : "") + ")");
@@ -127,9 +128,9 @@ int work(const WorkerFlags& f) {
         log_line(w.name, "signal: stopping (a running job goes back to the queue)");
         stop.stop();
     });
-    Store(w.db_path, w.busy_timeout_ms);  // migrate and fail early on a bad path
+    open_store(w.db_path, w.busy_timeout_ms);  // migrate and fail early on a bad path
     Worker worker(w, make_solver_runner(f.bed_cache, threads, f.frame_interval_s));
-    log_line(w.name, "working on " + w.db_path + " (bed cache " + f.bed_cache + ")");
+    log_line(w.name, "working on " + printable_store_spec(w.db_path) + " (bed cache " + f.bed_cache + ")");
     worker.run(stop);
     log_line(w.name, "stopped");
     return 0;
@@ -141,7 +142,7 @@ Command add_serve_command(CLI::App& app) {
     auto f = std::make_shared<ServeFlags>();
     ServeOptions& o = f->options;
     Limits& limits = o.limits;
-    CLI::App* sub = app.add_subcommand("serve", "the HTTP API and in-process workers on one SQLite store");
+    CLI::App* sub = app.add_subcommand("serve", "the HTTP API and in-process workers on one store");
     sub->add_option("--listen", f->listen, "address to serve on: HOST:PORT, [V6]:PORT or :PORT (port 0: any free)")
         ->type_name("ADDRESS");
     // two runs at a time where there are two cores: a compact run scales

@@ -1,5 +1,8 @@
 # Generates a C++ file holding schema/sql/*.sql as Migration records.
-# Inputs: SQL_DIR, OUTPUT.
+# Inputs: SQL_DIR, OUTPUT, FUNCTION (default embedded_migrations).
+if(NOT FUNCTION)
+  set(FUNCTION embedded_migrations)
+endif()
 file(GLOB files "${SQL_DIR}/*.sql")
 list(SORT files)
 set(body "")
@@ -18,7 +21,7 @@ file(WRITE "${OUTPUT}.tmp"
 
 namespace snowdem::service {
 
-const std::vector<Migration>& embedded_migrations() {
+const std::vector<Migration>& ${FUNCTION}() {
     static const std::vector<Migration> migrations = {
 ${body}    };
     return migrations;

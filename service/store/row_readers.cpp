@@ -22,6 +22,24 @@ std::optional<RunStatus> parse_run_status(std::string_view s) {
     return std::nullopt;
 }
 
+std::string_view study_status(const StatusCounts& c) {
+    if (c.queued + c.running > 0) return c.running + c.succeeded + c.failed + c.cancelled > 0 ? "running" : "queued";
+    if (c.failed > 0) return "failed";
+    if (c.cancelled > 0) return "cancelled";
+    return "succeeded";
+}
+
+std::optional<StudySort> parse_study_sort(std::string_view s) {
+    static constexpr std::pair<std::string_view, StudySort> kSorts[] = {
+        {"created_at", StudySort::created_at}, {"-created_at", StudySort::created_at_desc},
+        {"name", StudySort::name},             {"-name", StudySort::name_desc},
+        {"status", StudySort::status},         {"-status", StudySort::status_desc},
+    };
+    for (const auto& [text, sort] : kSorts)
+        if (text == s) return sort;
+    return std::nullopt;
+}
+
 RunRow read_run(const Statement& st) {
     RunRow r;
     r.id = st.int64(0);

@@ -1,16 +1,26 @@
 #pragma once
-// The SQLite store of studies and runs: one connection, migrated on open.
-// Not thread-safe: give each thread its own Store (see StorePool).
-#include "service/store/sqlite.h"
+// The store of studies, runs and their results, and the job queue over the
+// runs: every query the service makes, behind one interface with a backend
+// per engine (SqliteStore). Nothing outside service/store speaks SQL.
+// One Store is one connection and is not thread-safe: give each thread its
+// own (see StorePool, open_store).
+#include "service/store/run_results.h"
 #include "service/store/store_types.h"
 
+#include <cstdint>
 #include <functional>
-#include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace snowdem::service {
+
+/// The store cannot answer now (connection lost, server restarting): the API
+/// answers 503 and a worker retries with a new connection.
+struct StoreUnavailable : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
 
 /// What a submission answers, stored with its Idempotency-Key for replay.
 struct StoredResponse {
@@ -40,82 +50,80 @@ struct SubmitOutcome {
 
 class Store {
 public:
-    /// Opens the file (creating it) and applies the migrations unless `migrate_schema`
-    /// is false (a further connection to a file already migrated).
-    explicit Store(const std::string& path, int busy_timeout_ms = 5000, bool migrate_schema = true);
+    virtual ~Store() = default;
 
-    /// Tag of the read-only constructor.
-    struct ReadOnly {};
-    /// Opens an existing file read-only (its file system cannot be written): reads
-    /// work, every write throws SqliteError SQLITE_READONLY. Throws when the file
-    /// is missing or its schema is not this snowdem's newest (it cannot migrate).
-    Store(ReadOnly, const std::string& path, int busy_timeout_ms = 5000);
+    /// True for a connection that refuses writes (a SQLite file that cannot be written).
+    virtual bool read_only() const = 0;
+    /// A cheap read that proves the store answers.
+    virtual void ping() = 0;
 
-    Db& db() { return db_; }
-    bool read_only() const { return db_.read_only(); }
+    // --- submissions and reads of the API ---
 
     /// Enqueues atomically: the idempotency check, the queue bound, every row.
-    SubmitOutcome submit(const Submission& s);
-
-    std::optional<RunRow> get_run(std::int64_t id);
-    std::optional<StudyRow> get_study(std::int64_t id);
+    virtual SubmitOutcome submit(const Submission& s) = 0;
+    virtual std::optional<RunRow> get_run(std::int64_t id) = 0;
+    virtual std::optional<StudyRow> get_study(std::int64_t id) = 0;
     /// Runs of a study in board-major order.
-    std::vector<RunRow> study_runs(std::int64_t study_id);
-    RunPage list_runs(const RunQuery& q);
-    StatusCounts count_by_status();
+    virtual std::vector<RunRow> study_runs(std::int64_t study_id) = 0;
+    virtual RunPage list_runs(const RunQuery& q) = 0;
+    virtual StudyPage list_studies(const StudyQuery& q) = 0;
+    virtual StatusCounts count_by_status() = 0;
+
+    // --- a succeeded run's results ---
+
+    /// The record (samples when asked, averages, summary); nothing when the run has no summary.
+    virtual std::optional<solver::RunRecord> read_record(std::int64_t run_id, bool with_samples) = 0;
+    virtual std::optional<solver::RunSummary> read_summary(std::int64_t run_id) = 0;
+    virtual std::vector<FrameInfo> list_frames(std::int64_t run_id) = 0;
+    virtual std::optional<std::string> read_frame(std::int64_t run_id, std::int64_t n) = 0;
+    virtual std::optional<RunFile> read_run_file(std::int64_t run_id, const std::string& name) = 0;
+
+    // --- changes asked through the API ---
 
     /// queued -> cancelled now; running -> cancel_requested (the worker stops it).
     /// Returns the row after the change, or nothing when there is no such run.
-    std::optional<RunRow> request_cancel(std::int64_t id);
+    virtual std::optional<RunRow> request_cancel(std::int64_t id) = 0;
+    /// request_cancel of every run of the study in one transaction; returns the
+    /// runs still running (to stop at their worker's next renewal), nothing when
+    /// there is no such study.
+    virtual std::optional<long> cancel_study(std::int64_t id) = 0;
+    /// Removes the run with its results, frames, files and attempts; a worker
+    /// running it loses its lease at the next renewal and cannot commit. False
+    /// when there is no such run.
+    virtual bool delete_run(std::int64_t id) = 0;
+    /// Removes the study and every run of it (as delete_run).
+    virtual bool delete_study(std::int64_t id) = 0;
 
-    /// A cheap read that proves the file answers.
-    void ping();
+    // --- the job queue ---
 
-private:
-    Db db_;
-};
+    /// Claims the oldest queued job with a lease of `lease_s`; the attempt it
+    /// returns fences every later write of the job.
+    virtual std::optional<ClaimedJob> claim(const std::string& owner, double lease_s) = 0;
+    /// Extends the lease and records progress (0..1) and phase.
+    virtual LeaseState renew(const ClaimedJob& job, const std::string& owner, double lease_s, double progress,
+                             const std::string& phase) = 0;
+    /// Jobs whose lease expired: back to queued, or failed once attempts reached
+    /// max_attempts, or cancelled when a cancel was asked. Returns the count.
+    virtual int reap_expired() = 0;
+    /// Writes the results and marks succeeded in one transaction; a study run
+    /// until resolved gets its next look's runs there too. False (nothing
+    /// written) unless `owner` still holds the job at `job.attempt`.
+    virtual bool succeed(const ClaimedJob& job, const std::string& owner, const RunResults& results) = 0;
+    virtual bool fail(const ClaimedJob& job, const std::string& owner, const std::string& error) = 0;
+    virtual bool cancel(const ClaimedJob& job, const std::string& owner) = 0;
+    /// Shutdown: back to queued, the attempt not counted.
+    virtual bool release(const ClaimedJob& job, const std::string& owner) = 0;
+    /// Records that worker `name` is alive.
+    virtual void heartbeat(const std::string& name, long pid, double started_at) = 0;
 
-/// Stores for the HTTP handler threads: one connection per concurrent user.
-///
-/// A file that cannot be written at start (read-only file system or file)
-/// puts the pool in read-only mode: it lends read-only Stores, so reads are
-/// served and writes fail with SQLITE_READONLY (the API answers 503). While in
-/// that mode, acquire() tries a writable connection again at most every
-/// `kReopenInterval_s`; once one opens (and migrates) the pool is writable
-/// again and its read-only Stores are dropped, without a restart.
-class StorePool {
-public:
-    /// Seconds between two tries to open the file writable while read-only.
-    static constexpr double kReopenInterval_s = 0.5;
+    // --- figures for /metrics ---
 
-    explicit StorePool(std::string path, int busy_timeout_ms = 5000);
-    ~StorePool();
-
-    /// RAII loan of a Store; returned to the pool on destruction.
-    class Lease {
-    public:
-        Lease(StorePool& pool, std::unique_ptr<Store> store) : pool_(&pool), store_(std::move(store)) {}
-        Lease(Lease&&) = default;
-        ~Lease();
-        Store& operator*() { return *store_; }
-        Store* operator->() { return store_.get(); }
-
-    private:
-        StorePool* pool_;
-        std::unique_ptr<Store> store_;
-    };
-    Lease acquire();
-    const std::string& path() const { return path_; }
-    /// True while the file cannot be written (see the class comment).
-    bool read_only() const;
-
-private:
-    struct Impl;
-    void try_writable();
-
-    std::string path_;
-    int busy_timeout_ms_;
-    std::unique_ptr<Impl> impl_;
+    /// Succeeded runs' wall time against the bucket bounds (s).
+    virtual JobSeconds job_seconds(const std::vector<double>& bounds_s) = 0;
+    /// Mean particle steps per second of the last `runs` succeeded runs (0: none).
+    virtual double recent_particle_steps_per_s(int runs) = 0;
+    /// Workers whose heartbeat is later than `unix_s`.
+    virtual long workers_seen_since(double unix_s) = 0;
 };
 
 }  // namespace snowdem::service

@@ -71,6 +71,63 @@ struct RunPage {
 /// Count of runs per status.
 struct StatusCounts {
     long queued = 0, running = 0, succeeded = 0, failed = 0, cancelled = 0;
+    long total() const { return queued + running + succeeded + failed + cancelled; }
+};
+
+/// A study's status from its runs' counts: queued while none has started,
+/// running while any is queued or running, then failed, cancelled or succeeded.
+std::string_view study_status(const StatusCounts& c);
+
+/// Orders of GET /v1/studies; ties are broken by id.
+enum class StudySort { created_at, created_at_desc, name, name_desc, status, status_desc };
+/// "created_at", "-created_at", "name", "-name", "status", "-status".
+std::optional<StudySort> parse_study_sort(std::string_view s);
+
+/// Filter, order and position of one page of GET /v1/studies.
+struct StudyQuery {
+    std::optional<std::string> status;         ///< a study status (see study_status)
+    std::optional<std::string> name_contains;  ///< case-insensitive substring of the name
+    StudySort sort = StudySort::created_at_desc;
+    std::int64_t offset = 0;                   ///< studies skipped in this order
+    int limit = 20;
+};
+
+/// One study of the list, without its bodies.
+struct StudyListItem {
+    std::int64_t id = 0;
+    std::string name;
+    std::string status;  ///< study_status of `runs`
+    int bed_count = 1;
+    double created_at = 0;  ///< unix s
+    StatusCounts runs;
+};
+
+struct StudyPage {
+    std::vector<StudyListItem> studies;
+    std::optional<std::int64_t> next_offset;  ///< set when more rows follow
+};
+
+/// A job a worker now holds.
+struct ClaimedJob {
+    std::int64_t run_id = 0;
+    std::string scenario_json;  ///< resolved study holding exactly this run's board
+    std::string board_name;
+    int bed_index = 0;
+    int attempt = 0;  ///< 1 for the first claim; the fencing token every later write of the job must match
+    double started_at = 0;
+};
+
+/// What a lease renewal found.
+struct LeaseState {
+    bool held = false;              ///< false: the job was taken away (expired and reaped, or deleted)
+    bool cancel_requested = false;
+};
+
+/// Wall time of succeeded runs, claim to results: a cumulative histogram.
+struct JobSeconds {
+    long count = 0;
+    double sum_s = 0;
+    std::vector<long> at_most;  ///< runs with duration <= each bucket bound
 };
 
 }  // namespace snowdem::service

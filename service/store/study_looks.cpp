@@ -48,6 +48,17 @@ std::vector<std::int64_t> insert_runs(Db& db, std::optional<std::int64_t> study_
     return ids;
 }
 
+std::optional<NextLook> plan_next_look(const std::string& scenario_json, int beds,
+                                       const std::vector<solver::RunRecord>& records) {
+    const auto decoded = schema::decode_study(nlohmann::json::parse(scenario_json));
+    if (!decoded.ok()) return std::nullopt;
+    const solver::Study& study = *decoded.value;
+    if (study.compare.max_bed_count <= study.bed_count) return std::nullopt;  // a fixed study
+    const int next = solver::next_bed_count(study, beds, solver::compare_boards(study, records));
+    if (next <= beds) return std::nullopt;
+    return NextLook{next, runs_for_beds(study, beds, next)};
+}
+
 int add_next_look(Db& db, std::int64_t study_id, int max_attempts) {
     std::string scenario_json;
     int beds = 0;
@@ -58,10 +69,6 @@ int add_next_look(Db& db, std::int64_t study_id, int max_attempts) {
         scenario_json = st.text(0);
         beds = static_cast<int>(st.int64(1));
     }
-    const auto decoded = schema::decode_study(nlohmann::json::parse(scenario_json));
-    if (!decoded.ok()) return 0;
-    const solver::Study& study = *decoded.value;
-    if (study.compare.max_bed_count <= study.bed_count) return 0;  // a fixed study
     std::vector<solver::RunRecord> records;
     {
         auto st = db.prepare("SELECT id, status FROM runs WHERE study_id = ?1");
@@ -74,14 +81,13 @@ int add_next_look(Db& db, std::int64_t study_id, int max_attempts) {
         for (std::int64_t id : succeeded)
             if (auto r = read_record(db, id, /*with_samples=*/false)) records.push_back(std::move(*r));
     }
-    const int next = solver::next_bed_count(study, beds, solver::compare_boards(study, records));
-    if (next <= beds) return 0;
-    const std::vector<NewRun> runs = runs_for_beds(study, beds, next);
-    insert_runs(db, study_id, runs, max_attempts, unix_now_s());
+    const auto look = plan_next_look(scenario_json, beds, records);
+    if (!look) return 0;
+    insert_runs(db, study_id, look->runs, max_attempts, unix_now_s());
     auto up = db.prepare("UPDATE studies SET bed_count = ?2 WHERE id = ?1");
-    up.bind(1, study_id).bind(2, next);
+    up.bind(1, study_id).bind(2, look->bed_count);
     up.run();
-    return static_cast<int>(runs.size());
+    return static_cast<int>(look->runs.size());
 }
 
 }  // namespace snowdem::service

@@ -1,6 +1,5 @@
 # Claiming runs from the store's queue, keeping their leases, and running the solver.
 add_library(snowdem_service_worker STATIC
-  job_queue.cpp
   lease_keeper.cpp
   worker.cpp
   solver_runner.cpp

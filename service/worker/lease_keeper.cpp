@@ -2,6 +2,7 @@
 
 #include "service/common/clock.h"
 #include "service/common/log.h"
+#include "service/store/open_store.h"
 
 #include <chrono>
 
@@ -30,7 +31,7 @@ void LeaseKeeper::report(double fraction, const std::string& phase) {
 }
 
 void LeaseKeeper::loop() {
-    std::unique_ptr<Db> db;
+    std::unique_ptr<Store> store;
     std::unique_lock lock(mutex_);
     while (!stopping_) {
         cv_.wait_for(lock, std::chrono::duration<double>(renew_interval_s_), [this] { return stopping_; });
@@ -39,15 +40,15 @@ void LeaseKeeper::loop() {
         const std::string phase = phase_;
         lock.unlock();
         try {
-            if (!db) db = std::make_unique<Db>(db_path_, busy_timeout_ms_);
-            const LeaseState s = JobQueue(*db).renew(job_.run_id, owner_, lease_s_, fraction, phase);
+            if (!store) store = open_store(db_path_, busy_timeout_ms_, /*migrate_schema=*/false);
+            const LeaseState s = store->renew(job_, owner_, lease_s_, fraction, phase);
             alive_ = unix_now_s();
             if (!s.held) lease_lost_ = true;
             if (s.cancel_requested) cancel_requested_ = true;
         } catch (const std::exception& e) {
             // The store is unavailable for now; the lease may expire and the job be re-run.
             log_line(owner_, std::string("lease renewal of run ") + std::to_string(job_.run_id) + " failed: " + e.what());
-            db.reset();
+            store.reset();
         }
         lock.lock();
         if (lease_lost_) break;

@@ -2,7 +2,7 @@
 // Renews a claimed job's lease on its own thread and connection while the
 // job runs, writes the latest progress, and learns of cancel requests and of
 // a lost lease. RAII: the thread is joined on destruction.
-#include "service/worker/job_queue.h"
+#include "service/store/store.h"
 
 #include <atomic>
 #include <condition_variable>

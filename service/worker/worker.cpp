@@ -2,9 +2,10 @@
 
 #include "service/common/clock.h"
 #include "service/common/log.h"
+#include "service/store/sqlite.h"
 #include "service/worker/lease_keeper.h"
 #include "solver/errors.h"
-#include "service/store/store.h"
+#include "service/store/open_store.h"
 
 #include <unistd.h>
 
@@ -44,16 +45,15 @@ void Worker::run(StopSignal& stop) {
     while (!stop.stopped()) {
         last_alive_ = unix_now_s();
         try {
-            if (!store) store = std::make_unique<Store>(options_.db_path, options_.busy_timeout_ms);
-            JobQueue queue(store->db());
+            if (!store) store = open_store(options_.db_path, options_.busy_timeout_ms);
             if (unix_now_s() - last_heartbeat > 2.0) {
-                queue.heartbeat(options_.name, static_cast<long>(getpid()), started);
+                store->heartbeat(options_.name, static_cast<long>(getpid()), started);
                 last_heartbeat = unix_now_s();
             }
-            if (const int n = queue.reap_expired())
+            if (const int n = store->reap_expired())
                 log_line(options_.name, std::to_string(n) + " job(s) with an expired lease put back or ended");
-            if (auto job = queue.claim(options_.name, options_.lease_s)) {
-                run_job(queue, *job, stop);
+            if (auto job = store->claim(options_.name, options_.lease_s)) {
+                run_job(*store, *job, stop);
                 continue;  // look for the next job at once
             }
         } catch (const std::exception& e) {
@@ -64,7 +64,7 @@ void Worker::run(StopSignal& stop) {
     }
 }
 
-void Worker::run_job(JobQueue& queue, const ClaimedJob& job, StopSignal& stop) {
+void Worker::run_job(Store& store, const ClaimedJob& job, StopSignal& stop) {
     const std::string id = "run " + std::to_string(job.run_id) + " (" + job.board_name + ", bed " +
                            std::to_string(job.bed_index) + ", attempt " + std::to_string(job.attempt) + ")";
     log_line(options_.name, "claimed " + id);
@@ -79,7 +79,7 @@ void Worker::run_job(JobQueue& queue, const ClaimedJob& job, StopSignal& stop) {
         RunResults results = runner_(job, control);
         if (keeper.lease_lost()) {
             log_line(options_.name, id + ": lease lost while running; results dropped (another worker re-runs it)");
-        } else if (queue.succeed(job, options_.name, results)) {
+        } else if (store.succeed(job, options_.name, results)) {
             log_line(options_.name, id + " succeeded");
         } else {
             log_line(options_.name, id + ": lease lost before results were written; dropped");
@@ -89,26 +89,29 @@ void Worker::run_job(JobQueue& queue, const ClaimedJob& job, StopSignal& stop) {
         if (keeper.lease_lost()) {
             log_line(options_.name, id + ": stopped, the lease was lost");
         } else if (stop.stopped() && !keeper.cancel_requested()) {
-            queue.release(job, options_.name);
+            store.release(job, options_.name);
             log_line(options_.name, id + ": shutting down, put back in the queue");
         } else {
-            queue.cancel(job, options_.name);
+            store.cancel(job, options_.name);
             log_line(options_.name, id + " cancelled");
         }
         return;
     } catch (const solver::NumericalFailure& e) {
-        queue.fail(job, options_.name, std::string("numerical failure: ") + e.what());
+        store.fail(job, options_.name, std::string("numerical failure: ") + e.what());
     } catch (const solver::InvalidScenario& e) {
-        queue.fail(job, options_.name, std::string("invalid scenario: ") + e.what());
+        store.fail(job, options_.name, std::string("invalid scenario: ") + e.what());
     } catch (const SqliteError& e) {
         // Writing the results failed (disk full, read-only): leave the job running
         // so its lease expires and it is re-run; nothing is marked complete.
         log_line(options_.name, id + ": store error, the job will be re-run: " + e.what());
         throw;
+    } catch (const StoreUnavailable& e) {
+        log_line(options_.name, id + ": store unavailable, the job will be re-run: " + e.what());
+        throw;
     } catch (const std::exception& e) {
-        queue.fail(job, options_.name, std::string("error: ") + e.what());
+        store.fail(job, options_.name, std::string("error: ") + e.what());
     } catch (...) {
-        queue.fail(job, options_.name, "unknown error");
+        store.fail(job, options_.name, "unknown error");
     }
     log_line(options_.name, id + " failed");
 }

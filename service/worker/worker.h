@@ -2,8 +2,7 @@
 // The worker loop: reap expired leases, claim a job, run it while a second
 // thread renews the lease, and end it in the store. The same loop runs as
 // in-process threads of `snowdem serve` and as `snowdem worker` processes.
-#include "service/store/run_result_rows.h"
-#include "service/worker/job_queue.h"
+#include "service/store/store.h"
 
 #include <atomic>
 #include <condition_variable>
@@ -26,7 +25,7 @@ struct JobControl {
 using JobRunner = std::function<RunResults(const ClaimedJob& job, const JobControl& control)>;
 
 struct WorkerOptions {
-    std::string db_path;
+    std::string db_path;             ///< a SQLite file or a postgresql:// URL
     std::string name = "worker";     ///< lease owner; unique per worker
     double lease_s = 15.0;           ///< a lease not renewed for this long expires (s)
     double renew_interval_s = 2.0;   ///< lease renewal and progress write period (s)
@@ -60,7 +59,7 @@ public:
     const std::string& name() const { return options_.name; }
 
 private:
-    void run_job(JobQueue& queue, const ClaimedJob& job, StopSignal& stop);
+    void run_job(Store& store, const ClaimedJob& job, StopSignal& stop);
 
     WorkerOptions options_;
     JobRunner runner_;

@@ -248,9 +248,9 @@ std::vector<Hostile> hostile_table() {
     {
         Parts p;
         p.method = "DELETE";
-        p.target = "/v1/runs/1";
+        p.target = "/v1/runs";  // a run may be deleted, the list may not
         p.content_type = "";
-        t.push_back({"DELETE a run", build(p), 405});
+        t.push_back({"DELETE the run list", build(p), 405});
         p.method = "PUT";
         p.target = "/v1/runs";
         p.body = "{}";

@@ -142,9 +142,10 @@ TEST_F(QueryTest, EveryOpenApiRouteAnswers) {
     for (const auto& [path, item] : doc["paths"].items()) {
         const std::string concrete = std::regex_replace(path, std::regex("\\{[a-z_]+\\}"), "1");
         for (const auto& [method, op] : item.items()) {
-            httplib::Result res = method == "get"
-                                      ? http().Get(concrete.c_str())
-                                      : http().Post(concrete.c_str(), tiny_run().dump(), "application/json");
+            // a delete names a missing id: the seeded run must stay for the paths after it
+            httplib::Result res = method == "get"      ? http().Get(concrete.c_str())
+                                  : method == "delete" ? http().Delete(std::regex_replace(path, std::regex("\\{[a-z_]+\\}"), "999999").c_str())
+                                                       : http().Post(concrete.c_str(), tiny_run().dump(), "application/json");
             ASSERT_TRUE(res) << method << " " << concrete;
             EXPECT_LT(res->status, 500) << method << " " << concrete << ": " << res->body;
             if (res->status == 404) {

@@ -144,7 +144,7 @@ TEST_F(SubmitTest, StopPutsARunningJobBackInTheQueue) {
     const long id = json::parse(res->body)["id"];
     ASSERT_TRUE(wait_run(id, "running", 30));
     stop_server();
-    service::Store store(db());
+    service::SqliteStore store(db());
     const auto row = store.get_run(id);
     ASSERT_TRUE(row);
     EXPECT_EQ(row->status, service::RunStatus::queued);

@@ -119,7 +119,7 @@ TEST_F(ProcessTest, TwoWorkerProcessesNeverClaimTheSameJob) {
     Child a(worker_args("wa")), b(worker_args("wb"));
     for (const auto& id : ids) ASSERT_TRUE(wait_run(id.get<long>(), "succeeded", 90)) << "run " << id;
 
-    service::Store store(db());
+    service::SqliteStore store(db());
     std::set<std::string> workers;
     for (const auto& id : ids) {
         auto st = store.db().prepare("SELECT worker, outcome FROM attempts WHERE run_id = ?1");
@@ -240,7 +240,7 @@ TEST_F(ProcessTest, SigtermStopsTheServerAndRequeuesItsRunningJob) {
     }, 30));
     serve.signal(SIGTERM);
     EXPECT_EQ(serve.wait(20), 0);
-    service::Store store(db());
+    service::SqliteStore store(db());
     const auto row = store.get_run(id);
     ASSERT_TRUE(row);
     EXPECT_EQ(row->status, service::RunStatus::queued);

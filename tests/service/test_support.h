@@ -3,6 +3,7 @@
 // fixture on a free loopback port, child processes, polling.
 // httplib.h comes last in every test file (its <resolv.h> `_res` breaks Eigen).
 #include "service/app/service_app.h"
+#include "service/store/sqlite_store.h"
 #include "service/store/store.h"
 
 #include <nlohmann/json.hpp>

@@ -1,23 +1,20 @@
-#include "service/store/store.h"
+#include "service/store/sqlite_store.h"
 
 #include "service/common/clock.h"
-#include "service/common/log.h"
 #include "service/store/migrations.h"
 #include "service/store/row_readers.h"
+#include "service/store/run_result_rows.h"
 #include "service/store/study_looks.h"
 
-#include <atomic>
-#include <chrono>
-#include <mutex>
 #include <stdexcept>
 
 namespace snowdem::service {
 
-Store::Store(const std::string& path, int busy_timeout_ms, bool migrate_schema) : db_(path, busy_timeout_ms) {
+SqliteStore::SqliteStore(const std::string& path, int busy_timeout_ms, bool migrate_schema) : db_(path, busy_timeout_ms) {
     if (migrate_schema) migrate(db_);
 }
 
-Store::Store(ReadOnly, const std::string& path, int busy_timeout_ms)
+SqliteStore::SqliteStore(ReadOnly, const std::string& path, int busy_timeout_ms)
     : db_(path, busy_timeout_ms, OpenMode::read_only) {
     const auto& migrations = embedded_migrations();
     const int newest = migrations.empty() ? 0 : migrations.back().version;
@@ -28,7 +25,7 @@ Store::Store(ReadOnly, const std::string& path, int busy_timeout_ms)
                                  " and cannot migrate a file it cannot write");
 }
 
-void Store::ping() {
+void SqliteStore::ping() {
     auto st = db_.prepare("SELECT count(*) FROM sqlite_schema");
     st.step();
 }
@@ -54,7 +51,7 @@ long queued_count(Db& db) {
 
 }  // namespace
 
-SubmitOutcome Store::submit(const Submission& s) {
+SubmitOutcome SqliteStore::submit(const Submission& s) {
     Transaction tx(db_);
     SubmitOutcome out;
     if (s.idempotency_key) {
@@ -100,21 +97,21 @@ SubmitOutcome Store::submit(const Submission& s) {
     return out;
 }
 
-std::optional<RunRow> Store::get_run(std::int64_t id) {
+std::optional<RunRow> SqliteStore::get_run(std::int64_t id) {
     auto st = db_.prepare(std::string("SELECT ") + kRunColumns + " FROM runs WHERE id = ?1");
     st.bind(1, id);
     if (!st.step()) return std::nullopt;
     return read_run(st);
 }
 
-std::optional<StudyRow> Store::get_study(std::int64_t id) {
+std::optional<StudyRow> SqliteStore::get_study(std::int64_t id) {
     auto st = db_.prepare(std::string("SELECT ") + kStudyColumns + " FROM studies WHERE id = ?1");
     st.bind(1, id);
     if (!st.step()) return std::nullopt;
     return read_study(st);
 }
 
-std::vector<RunRow> Store::study_runs(std::int64_t study_id) {
+std::vector<RunRow> SqliteStore::study_runs(std::int64_t study_id) {
     auto st = db_.prepare(std::string("SELECT ") + kRunColumns +
                           " FROM runs WHERE study_id = ?1 ORDER BY board_index, bed_index");
     st.bind(1, study_id);
@@ -123,7 +120,7 @@ std::vector<RunRow> Store::study_runs(std::int64_t study_id) {
     return rows;
 }
 
-RunPage Store::list_runs(const RunQuery& q) {
+RunPage SqliteStore::list_runs(const RunQuery& q) {
     // ?2/?3 NULL means "any": one statement for every filter combination.
     auto st = db_.prepare(std::string("SELECT ") + kRunColumns +
                           " FROM runs WHERE id > ?1 AND (?2 IS NULL OR status = ?2) "
@@ -141,7 +138,7 @@ RunPage Store::list_runs(const RunQuery& q) {
     return page;
 }
 
-StatusCounts Store::count_by_status() {
+StatusCounts SqliteStore::count_by_status() {
     auto st = db_.prepare("SELECT status, count(*) FROM runs GROUP BY status");
     StatusCounts c;
     while (st.step()) {
@@ -159,7 +156,7 @@ StatusCounts Store::count_by_status() {
     return c;
 }
 
-std::optional<RunRow> Store::request_cancel(std::int64_t id) {
+std::optional<RunRow> SqliteStore::request_cancel(std::int64_t id) {
     // One statement: SET expressions all read the row as it was before.
     auto st = db_.prepare(
         "UPDATE runs SET "
@@ -172,99 +169,52 @@ std::optional<RunRow> Store::request_cancel(std::int64_t id) {
     return get_run(id);
 }
 
-struct StorePool::Impl {
-    std::mutex mutex;
-    std::vector<std::unique_ptr<Store>> idle;
-    std::atomic<bool> read_only{false};
-    std::atomic<bool> reopening{false};      ///< one try_writable() at a time
-    std::atomic<double> next_reopen_s{0.0};  ///< steady seconds of the next try
-};
-
-namespace {
-
-double steady_now_s() {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+std::optional<solver::RunRecord> SqliteStore::read_record(std::int64_t run_id, bool with_samples) {
+    return service::read_record(db_, run_id, with_samples);
 }
 
-/// Errors of a file that exists but cannot be written now: serve it read-only.
-bool cannot_write(const SqliteError& e) {
-    switch (e.code & 0xff) {
-        case SQLITE_READONLY:
-        case SQLITE_CANTOPEN:
-        case SQLITE_PERM:
-        case SQLITE_IOERR:
-        case SQLITE_FULL:
-            return true;
-        default:
-            return false;
-    }
+std::optional<solver::RunSummary> SqliteStore::read_summary(std::int64_t run_id) {
+    return service::read_summary(db_, run_id);
 }
 
-}  // namespace
+std::vector<FrameInfo> SqliteStore::list_frames(std::int64_t run_id) { return service::list_frames(db_, run_id); }
 
-StorePool::StorePool(std::string path, int busy_timeout_ms)
-    : path_(std::move(path)), busy_timeout_ms_(busy_timeout_ms), impl_(std::make_unique<Impl>()) {
-    try {
-        impl_->idle.push_back(std::make_unique<Store>(path_, busy_timeout_ms_));  // migrates once, fails early
-    } catch (const SqliteError& e) {
-        if (!cannot_write(e)) throw;
-        try {
-            impl_->idle.push_back(std::make_unique<Store>(Store::ReadOnly{}, path_, busy_timeout_ms_));
-        } catch (const std::exception& ro) {
-            throw SqliteError(e.code, std::string(e.what()) + "; read-only neither: " + ro.what());
-        }
-        impl_->read_only = true;
-        impl_->next_reopen_s = steady_now_s() + kReopenInterval_s;
-        log_line("store", std::string("'") + path_ + "' cannot be written (" + e.what() +
-                              "): serving reads, answering writes 503 until it can");
-    }
+std::optional<std::string> SqliteStore::read_frame(std::int64_t run_id, std::int64_t n) {
+    return service::read_frame(db_, run_id, n);
 }
 
-StorePool::~StorePool() = default;
-
-bool StorePool::read_only() const { return impl_->read_only; }
-
-void StorePool::try_writable() {
-    if (steady_now_s() < impl_->next_reopen_s || impl_->reopening.exchange(true)) return;
-    // Outside the mutex: the migration's BEGIN IMMEDIATE may wait up to the busy timeout.
-    std::unique_ptr<Store> writable;
-    try {
-        writable = std::make_unique<Store>(path_, busy_timeout_ms_);
-    } catch (const SqliteError& e) {
-        if (!cannot_write(e) && (e.code & 0xff) != SQLITE_BUSY) log_line("store", std::string("reopen: ") + e.what());
-    }
-    if (writable) {
-        std::lock_guard lock(impl_->mutex);
-        impl_->idle.clear();  // the read-only ones; those on loan are dropped on return
-        impl_->idle.push_back(std::move(writable));
-        impl_->read_only = false;
-        log_line("store", "'" + path_ + "' can be written again: accepting writes");
-    }
-    impl_->next_reopen_s = steady_now_s() + kReopenInterval_s;
-    impl_->reopening = false;
+std::optional<RunFile> SqliteStore::read_run_file(std::int64_t run_id, const std::string& name) {
+    return service::read_run_file(db_, run_id, name);
 }
 
-StorePool::Lease StorePool::acquire() {
-    if (impl_->read_only) try_writable();
-    {
-        std::lock_guard lock(impl_->mutex);
-        if (!impl_->idle.empty()) {
-            auto s = std::move(impl_->idle.back());
-            impl_->idle.pop_back();
-            return Lease(*this, std::move(s));
-        }
-    }
-    if (impl_->read_only)
-        return Lease(*this, std::make_unique<Store>(Store::ReadOnly{}, path_, busy_timeout_ms_));
-    return Lease(*this, std::make_unique<Store>(path_, busy_timeout_ms_, /*migrate_schema=*/false));
+JobSeconds SqliteStore::job_seconds(const std::vector<double>& bounds_s) {
+    std::string sql = "SELECT count(*), coalesce(sum(d), 0)";
+    for (std::size_t i = 0; i < bounds_s.size(); ++i) sql += ", coalesce(sum(d <= ?" + std::to_string(i + 1) + "), 0)";
+    sql += " FROM (SELECT finished_at - started_at AS d FROM runs WHERE status = 'succeeded' AND started_at IS NOT NULL)";
+    auto st = db_.prepare(sql);
+    for (std::size_t i = 0; i < bounds_s.size(); ++i) st.bind(static_cast<int>(i + 1), bounds_s[i]);
+    st.step();
+    JobSeconds out;
+    out.count = static_cast<long>(st.int64(0));
+    out.sum_s = st.real(1);
+    for (std::size_t i = 0; i < bounds_s.size(); ++i) out.at_most.push_back(static_cast<long>(st.int64(static_cast<int>(i + 2))));
+    return out;
 }
 
-StorePool::Lease::~Lease() {
-    if (!store_) return;
-    std::lock_guard lock(pool_->impl_->mutex);
-    // a read-only Store lent before the file became writable again is dropped
-    if (store_->read_only() != pool_->impl_->read_only.load()) return;
-    pool_->impl_->idle.push_back(std::move(store_));
+double SqliteStore::recent_particle_steps_per_s(int runs) {
+    auto st = db_.prepare(
+        "SELECT coalesce(avg(particle_steps_per_s), 0) FROM (SELECT s.particle_steps_per_s FROM "
+        "summaries s JOIN runs r ON r.id = s.run_id ORDER BY r.finished_at DESC LIMIT ?1)");
+    st.bind(1, runs);
+    st.step();
+    return st.real(0);
+}
+
+long SqliteStore::workers_seen_since(double unix_s) {
+    auto st = db_.prepare("SELECT count(*) FROM workers WHERE last_seen_at > ?1");
+    st.bind(1, unix_s);
+    st.step();
+    return static_cast<long>(st.int64(0));
 }
 
 }  // namespace snowdem::service

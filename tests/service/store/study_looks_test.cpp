@@ -1,11 +1,9 @@
-// A study run until resolved on a real SQLite file: the look's last run to
+// A study run until resolved, on each backend: the look's last run to
 // succeed enqueues the next look's runs, in the same transaction.
-#include "service/store/store.h"
 #include "service/store/study_looks.h"
-#include "service/worker/job_queue.h"
+#include "store_backend.h"
 #include "schema/scenario_codec.h"
 #include "solver/snow_bed.h"
-#include "test_support.h"
 
 #include <gtest/gtest.h>
 
@@ -14,8 +12,8 @@
 namespace snowdem::test {
 namespace {
 
-using service::JobQueue;
 using service::Store;
+using StudyLooksOn = StoreBackend;
 
 solver::Study two_boards(int max_bed_count) {
     auto d = schema::decode_study(nlohmann::json::parse(R"({"bed_count": 2, "boards": [{"name": "a"}, {"name": "b"}]})"));
@@ -37,7 +35,7 @@ void submit(Store& store, const solver::Study& study) {
 
 /// Claims and succeeds every queued run, its final Y from `final_y(board, bed)`.
 int run_all(Store& store, const std::function<double(const std::string&, int)>& final_y) {
-    JobQueue q(store.db());
+    Store& q = store;
     int n = 0;
     while (auto job = q.claim("w", 60)) {
         service::RunResults r;
@@ -55,9 +53,8 @@ int run_all(Store& store, const std::function<double(const std::string&, int)>& 
 // noise larger than the difference: unresolved at every look
 double noisy(const std::string& board, int bed) { return 0.30 + (board == "b" ? 0.001 : 0.0) + 0.05 * ((bed * 7 + board[0]) % 5); }
 
-TEST(StudyLooks, AnUnresolvedLookEnqueuesTheNextUntilTheLastLook) {
-    TempDir dir;
-    Store store(dir.file("s.db"));
+TEST_P(StudyLooksOn, AnUnresolvedLookEnqueuesTheNextUntilTheLastLook) {
+    Store& store = StoreBackend::store();
     submit(store, two_boards(6));
     EXPECT_EQ(run_all(store, noisy), 12);  // looks of 2, 4 and 6 beds, two boards each
     const auto runs = store.study_runs(1);
@@ -66,9 +63,8 @@ TEST(StudyLooks, AnUnresolvedLookEnqueuesTheNextUntilTheLastLook) {
     EXPECT_EQ(store.get_study(1)->bed_count, 6);
 }
 
-TEST(StudyLooks, ADecidedLookAddsNothing) {
-    TempDir dir;
-    Store store(dir.file("s.db"));
+TEST_P(StudyLooksOn, ADecidedLookAddsNothing) {
+    Store& store = StoreBackend::store();
     submit(store, two_boards(6));
     // b turns 5 cm more on every bed, 1 mm of spread: greater at the first look
     EXPECT_EQ(run_all(store, [](const std::string& b, int bed) { return b == "b" ? 0.35 + 0.001 * bed : 0.30; }), 4);
@@ -76,9 +72,8 @@ TEST(StudyLooks, ADecidedLookAddsNothing) {
     EXPECT_EQ(store.get_study(1)->bed_count, 2);
 }
 
-TEST(StudyLooks, AFixedStudyAddsNothing) {
-    TempDir dir;
-    Store store(dir.file("s.db"));
+TEST_P(StudyLooksOn, AFixedStudyAddsNothing) {
+    Store& store = StoreBackend::store();
     submit(store, two_boards(0));
     EXPECT_EQ(run_all(store, noisy), 4);
     EXPECT_EQ(store.get_study(1)->bed_count, 2);
@@ -95,6 +90,9 @@ TEST(StudyLooks, RunsForBedsAreBoardMajorWithTheirBedKeys) {
     EXPECT_EQ(runs[0].bed_key, solver::bed_key(s.snow, s.bed, s.bed.seed + 2));
     EXPECT_NE(runs[0].bed_key, runs[1].bed_key);
 }
+
+INSTANTIATE_TEST_SUITE_P(Backends, StudyLooksOn, ::testing::ValuesIn(test_backends()),
+                         [](const auto& info) { return info.param; });
 
 }  // namespace
 }  // namespace snowdem::test

@@ -1,11 +1,14 @@
-#include "service/worker/job_queue.h"
+// The job queue over the runs table on SQLite. Every write of a claimed job
+// checks its owner and its attempt (the fencing token).
+#include "service/store/run_result_rows.h"
+#include "service/store/sqlite_store.h"
 
 #include "service/common/clock.h"
 #include "service/store/study_looks.h"
 
 namespace snowdem::service {
 
-std::optional<ClaimedJob> JobQueue::claim(const std::string& owner, double lease_s) {
+std::optional<ClaimedJob> SqliteStore::claim(const std::string& owner, double lease_s) {
     const double now = unix_now_s();
     Transaction tx(db_);
     // The claim itself is this one statement; the attempts row only audits it.
@@ -31,12 +34,12 @@ std::optional<ClaimedJob> JobQueue::claim(const std::string& owner, double lease
     return job;
 }
 
-LeaseState JobQueue::renew(std::int64_t run_id, const std::string& owner, double lease_s, double progress,
-                           const std::string& phase) {
+LeaseState SqliteStore::renew(const ClaimedJob& job, const std::string& owner, double lease_s, double progress,
+                              const std::string& phase) {
     auto st = db_.prepare(
         "UPDATE runs SET lease_expires_at = ?3, progress = max(progress, min(1.0, max(0.0, ?4))), phase = ?5 "
-        "WHERE id = ?1 AND lease_owner = ?2 AND status = 'running' RETURNING cancel_requested");
-    st.bind(1, run_id).bind(2, owner).bind(3, unix_now_s() + lease_s).bind_finite(4, progress).bind(5, phase);
+        "WHERE id = ?1 AND lease_owner = ?2 AND attempts = ?6 AND status = 'running' RETURNING cancel_requested");
+    st.bind(1, job.run_id).bind(6, job.attempt).bind(2, owner).bind(3, unix_now_s() + lease_s).bind_finite(4, progress).bind(5, phase);
     LeaseState s;
     if (st.step()) {
         s.held = true;
@@ -46,7 +49,7 @@ LeaseState JobQueue::renew(std::int64_t run_id, const std::string& owner, double
     return s;
 }
 
-int JobQueue::reap_expired() {
+int SqliteStore::reap_expired() {
     const double now = unix_now_s();
     Transaction tx(db_);
     auto audit = db_.prepare(
@@ -72,22 +75,22 @@ int JobQueue::reap_expired() {
     return n;
 }
 
-void JobQueue::end_attempt(const ClaimedJob& job, const char* outcome, double now) {
+void SqliteStore::end_attempt(const ClaimedJob& job, const char* outcome, double now) {
     auto st = db_.prepare(
         "UPDATE attempts SET ended_at = ?4, outcome = ?5 WHERE run_id = ?1 AND attempt = ?2 AND started_at = ?3");
     st.bind(1, job.run_id).bind(2, job.attempt).bind(3, job.started_at).bind(4, now).bind(5, outcome);
     st.run();
 }
 
-bool JobQueue::end(const ClaimedJob& job, const std::string& owner, const char* status, const std::string* error,
+bool SqliteStore::end(const ClaimedJob& job, const std::string& owner, const char* status, const std::string* error,
                    const char* outcome) {
     const double now = unix_now_s();
     Transaction tx(db_);
     auto st = db_.prepare(
         "UPDATE runs SET status = ?3, error = ?4, finished_at = ?5, lease_expires_at = NULL, "
         "progress = CASE WHEN ?3 = 'succeeded' THEN 1.0 ELSE progress END "
-        "WHERE id = ?1 AND lease_owner = ?2 AND status = 'running'");
-    st.bind(1, job.run_id).bind(2, owner).bind(3, status);
+        "WHERE id = ?1 AND lease_owner = ?2 AND attempts = ?6 AND status = 'running'");
+    st.bind(1, job.run_id).bind(2, owner).bind(3, status).bind(6, job.attempt);
     if (error) st.bind(4, *error); else st.bind_null(4);
     st.bind(5, now);
     st.run();
@@ -97,14 +100,14 @@ bool JobQueue::end(const ClaimedJob& job, const std::string& owner, const char* 
     return true;
 }
 
-bool JobQueue::succeed(const ClaimedJob& job, const std::string& owner, const RunResults& results) {
+bool SqliteStore::succeed(const ClaimedJob& job, const std::string& owner, const RunResults& results) {
     const double now = unix_now_s();
     Transaction tx(db_);
     // Results and the status change commit together: no partial result looks complete.
     auto st = db_.prepare(
         "UPDATE runs SET status = 'succeeded', progress = 1.0, error = NULL, finished_at = ?3, "
-        "lease_expires_at = NULL WHERE id = ?1 AND lease_owner = ?2 AND status = 'running'");
-    st.bind(1, job.run_id).bind(2, owner).bind(3, now);
+        "lease_expires_at = NULL WHERE id = ?1 AND lease_owner = ?2 AND attempts = ?4 AND status = 'running'");
+    st.bind(1, job.run_id).bind(2, owner).bind(3, now).bind(4, job.attempt);
     st.run();
     if (db_.changes() != 1) return false;
     write_results(db_, job.run_id, results);
@@ -117,23 +120,23 @@ bool JobQueue::succeed(const ClaimedJob& job, const std::string& owner, const Ru
     return true;
 }
 
-bool JobQueue::fail(const ClaimedJob& job, const std::string& owner, const std::string& error) {
+bool SqliteStore::fail(const ClaimedJob& job, const std::string& owner, const std::string& error) {
     return end(job, owner, "failed", &error, "failed");
 }
 
-bool JobQueue::cancel(const ClaimedJob& job, const std::string& owner) {
+bool SqliteStore::cancel(const ClaimedJob& job, const std::string& owner) {
     return end(job, owner, "cancelled", nullptr, "cancelled");
 }
 
-bool JobQueue::release(const ClaimedJob& job, const std::string& owner) {
+bool SqliteStore::release(const ClaimedJob& job, const std::string& owner) {
     const double now = unix_now_s();
     Transaction tx(db_);
     auto st = db_.prepare(
         "UPDATE runs SET status = CASE WHEN cancel_requested THEN 'cancelled' ELSE 'queued' END, "
         "finished_at = CASE WHEN cancel_requested THEN ?3 ELSE NULL END, "
         "attempts = max(0, attempts - 1), lease_owner = NULL, lease_expires_at = NULL, progress = 0, phase = NULL "
-        "WHERE id = ?1 AND lease_owner = ?2 AND status = 'running'");
-    st.bind(1, job.run_id).bind(2, owner).bind(3, now);
+        "WHERE id = ?1 AND lease_owner = ?2 AND attempts = ?4 AND status = 'running'");
+    st.bind(1, job.run_id).bind(2, owner).bind(3, now).bind(4, job.attempt);
     st.run();
     if (db_.changes() != 1) return false;
     end_attempt(job, "released", now);
@@ -141,7 +144,7 @@ bool JobQueue::release(const ClaimedJob& job, const std::string& owner) {
     return true;
 }
 
-void JobQueue::heartbeat(const std::string& name, long pid, double started_at) {
+void SqliteStore::heartbeat(const std::string& name, long pid, double started_at) {
     auto st = db_.prepare(
         "INSERT INTO workers (name, pid, started_at, last_seen_at) VALUES (?1, ?2, ?3, ?4) "
         "ON CONFLICT(name) DO UPDATE SET pid = excluded.pid, last_seen_at = excluded.last_seen_at");

@@ -1,0 +1,42 @@
+#pragma once
+// The study list's query, shared by both backends: each study with its runs
+// counted by status and its status derived as study_status() does.
+#include "service/store/store_types.h"
+
+#include <string>
+
+namespace snowdem::service {
+
+/// Columns: id, name, bed_count, created_at, queued, running, succeeded,
+/// failed, cancelled, status. Append WHERE / ORDER BY / LIMIT over them.
+inline constexpr const char* kStudyListSelect =
+    "SELECT * FROM (SELECT id, name, bed_count, created_at, queued, running, succeeded, failed, cancelled, "
+    "CASE WHEN queued + running > 0 THEN "
+    "       CASE WHEN running + succeeded + failed + cancelled > 0 THEN 'running' ELSE 'queued' END "
+    "     WHEN failed > 0 THEN 'failed' WHEN cancelled > 0 THEN 'cancelled' ELSE 'succeeded' END AS status "
+    "FROM (SELECT s.id, s.name, s.bed_count, s.created_at, "
+    "count(r.id) FILTER (WHERE r.status = 'queued') AS queued, "
+    "count(r.id) FILTER (WHERE r.status = 'running') AS running, "
+    "count(r.id) FILTER (WHERE r.status = 'succeeded') AS succeeded, "
+    "count(r.id) FILTER (WHERE r.status = 'failed') AS failed, "
+    "count(r.id) FILTER (WHERE r.status = 'cancelled') AS cancelled "
+    "FROM studies s LEFT JOIN runs r ON r.study_id = s.id "
+    "GROUP BY s.id, s.name, s.bed_count, s.created_at) AS counted) AS listed";
+
+/// ORDER BY of a sort, ties broken by id in the same direction. Names sort by
+/// their lower case in byte order (`byte_order`: the engine's clause for it),
+/// the same on every backend whatever the server's locale.
+inline std::string study_order_by(StudySort sort, const std::string& byte_order = "") {
+    const std::string name = "lower(name)" + byte_order;
+    switch (sort) {
+        case StudySort::created_at: return "created_at, id";
+        case StudySort::created_at_desc: return "created_at DESC, id DESC";
+        case StudySort::name: return name + ", id";
+        case StudySort::name_desc: return name + " DESC, id DESC";
+        case StudySort::status: return "status, id";
+        case StudySort::status_desc: return "status DESC, id DESC";
+    }
+    return "id";
+}
+
+}  // namespace snowdem::service
