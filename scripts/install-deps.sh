@@ -4,6 +4,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libeigen3-dev libsqlite3-dev sqlite3 libcpp-httplib-dev nlohmann-json3-dev libcli11-dev
+  libpqxx-dev postgresql-15  # the PostgreSQL store; the server runs the store tests on it
   libosmesa6-dev libstb-dev libgtest-dev libbenchmark-dev
   gnuplot-nox ffmpeg curl
   clang libclang-rt-dev libomp-dev  # the sanitizer stage: ASan/UBSan/libFuzzer runtimes, OpenMP for clang

@@ -1,5 +1,6 @@
 #include "service/store/open_store.h"
 
+#include "service/store/pg_store.h"
 #include "service/store/sqlite_store.h"
 
 namespace snowdem::service {
@@ -9,6 +10,7 @@ bool is_postgres_url(const std::string& spec) {
 }
 
 std::unique_ptr<Store> open_store(const std::string& spec, int busy_timeout_ms, bool migrate_schema) {
+    if (is_postgres_url(spec)) return std::make_unique<PgStore>(spec, migrate_schema);
     return std::make_unique<SqliteStore>(spec, busy_timeout_ms, migrate_schema);
 }
 

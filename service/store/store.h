@@ -1,7 +1,7 @@
 #pragma once
 // The store of studies, runs and their results, and the job queue over the
 // runs: every query the service makes, behind one interface with a backend
-// per engine (SqliteStore). Nothing outside service/store speaks SQL.
+// per engine (SqliteStore, PgStore). Nothing outside service/store speaks SQL.
 // One Store is one connection and is not thread-safe: give each thread its
 // own (see StorePool, open_store).
 #include "service/store/run_results.h"

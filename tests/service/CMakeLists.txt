@@ -25,6 +25,23 @@ gtest_discover_tests(store_tests
   PROPERTIES LABELS "service;store" TIMEOUT 120
   DISCOVERY_TIMEOUT 30)
 
+# The same store tests on a real PostgreSQL 15 server: a fixture starts it in
+# its own data directory (unix socket only, an unprivileged user) and stops it
+# after. In CI (CI=true) a server that cannot start fails the run.
+string(MD5 pg_dir_hash "${CMAKE_CURRENT_BINARY_DIR}")
+string(SUBSTRING "${pg_dir_hash}" 0 8 pg_dir_hash)
+set(SNOWDEM_TEST_PG_DIR "/tmp/snowdem-pg-${pg_dir_hash}")
+set(pg_server ${CMAKE_CURRENT_SOURCE_DIR}/store/pg_test_server.sh)
+add_test(NAME postgresql_server_start COMMAND bash ${pg_server} start ${SNOWDEM_TEST_PG_DIR})
+add_test(NAME postgresql_server_stop COMMAND bash ${pg_server} stop ${SNOWDEM_TEST_PG_DIR})
+add_test(NAME store_tests_postgresql COMMAND store_tests --gtest_filter=*/postgresql)
+set_tests_properties(postgresql_server_start PROPERTIES FIXTURES_SETUP postgresql SKIP_RETURN_CODE 77
+                     LABELS "service;store" TIMEOUT 120)
+set_tests_properties(postgresql_server_stop PROPERTIES FIXTURES_CLEANUP postgresql LABELS "service;store" TIMEOUT 120)
+set_tests_properties(store_tests_postgresql PROPERTIES FIXTURES_REQUIRED postgresql LABELS "service;store" TIMEOUT 300
+                     ENVIRONMENT "SNOWDEM_TEST_BACKENDS=postgresql;SNOWDEM_TEST_POSTGRESQL_URL_FILE=${SNOWDEM_TEST_PG_DIR}/url"
+                     SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+
 add_executable(service_tests
   api_submit_test.cpp
   api_study_admin_test.cpp

@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <thread>
+#include <vector>
 
 namespace snowdem::test {
 namespace {
@@ -136,6 +138,26 @@ TEST_P(JobQueue, AnEarlierAttemptOfTheSameOwnerCannotCommit) {
     EXPECT_EQ(q.get_run(1)->status, RunStatus::running);
     EXPECT_TRUE(q.succeed(*second, "w", results_of(3)));
     EXPECT_EQ(count("samples"), 3);
+}
+
+TEST_P(JobQueue, ConcurrentClaimsOnSeparateConnectionsTakeEachRunOnce) {
+    constexpr int kRuns = 40, kWorkers = 4;
+    enqueue_runs(store(), kRuns);
+    std::vector<std::vector<std::int64_t>> claimed(kWorkers);
+    std::vector<std::thread> threads;
+    for (int w = 0; w < kWorkers; ++w)
+        threads.emplace_back([&, w] {
+            auto mine = open();
+            const std::string name = "w" + std::to_string(w);
+            while (auto job = mine->claim(name, 30)) claimed[w].push_back(job->run_id);
+        });
+    for (auto& t : threads) t.join();
+    std::vector<std::int64_t> all;
+    for (const auto& c : claimed) all.insert(all.end(), c.begin(), c.end());
+    std::sort(all.begin(), all.end());
+    ASSERT_EQ(all.size(), static_cast<std::size_t>(kRuns));
+    for (int i = 0; i < kRuns; ++i) EXPECT_EQ(all[i], i + 1);  // every run once, none twice
+    EXPECT_EQ(count("attempts"), kRuns);
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, JobQueue, ::testing::ValuesIn(test_backends()),
