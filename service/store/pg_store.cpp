@@ -6,6 +6,8 @@
 #include "service/store/pg_transact.h"
 #include "service/store/row_readers.h"
 
+#include <algorithm>
+
 namespace snowdem::service {
 namespace {
 
@@ -14,12 +16,37 @@ constexpr std::int64_t kMigrationLock = 0x736e6f7764656d01;  // "snowdem" 1
 
 }  // namespace
 
+class PgStore::WorkListener final : public pqxx::notification_receiver {
+public:
+    explicit WorkListener(pqxx::connection& c) : pqxx::notification_receiver(c, "snowdem_runs") {}
+    void operator()(const std::string&, int) override { news = true; }
+    bool news = false;
+};
+
 PgStore::PgStore(std::string url, bool migrate_schema) : url_(std::move(url)) {
     connection();  // fail early on a bad URL
     if (migrate_schema) migrate();
 }
 
-PgStore::~PgStore() = default;
+PgStore::~PgStore() { drop_connection(); }
+
+void PgStore::drop_connection() {
+    listener_.reset();  // unregisters from conn_
+    conn_.reset();
+}
+
+std::optional<bool> PgStore::await_work(double timeout_s) {
+    try {
+        if (!listener_) listener_ = std::make_unique<WorkListener>(connection());  // issues LISTEN
+        listener_->news = false;
+        const long us = static_cast<long>(std::max(0.0, timeout_s) * 1e6);
+        conn_->await_notification(us / 1000000, us % 1000000);
+        return listener_->news;
+    } catch (const pqxx::broken_connection& e) {
+        drop_connection();
+        throw StoreUnavailable(std::string("PostgreSQL connection lost: ") + e.what());
+    }
+}
 
 pqxx::connection& PgStore::connection() {
     if (!conn_) {

@@ -4,7 +4,7 @@
 // pg_store.cpp (submissions, reads), pg_queue.cpp (the job queue: claims
 // with FOR UPDATE SKIP LOCKED, the attempt as fencing token),
 // pg_results.cpp (a run's results) and pg_study_admin.cpp (the study list,
-// cancel and delete). A lost connection throws StoreUnavailable and is
+// cancel and delete). Idle workers wait on LISTEN/NOTIFY. A lost connection throws StoreUnavailable and is
 // opened again by the next call.
 #include "service/store/store.h"
 
@@ -53,6 +53,8 @@ public:
     bool cancel(const ClaimedJob& job, const std::string& owner) override;
     bool release(const ClaimedJob& job, const std::string& owner) override;
     void heartbeat(const std::string& name, long pid, double started_at) override;
+    /// LISTEN snowdem_runs: submissions, put-back and reaped runs NOTIFY it.
+    std::optional<bool> await_work(double timeout_s) override;
 
     JobSeconds job_seconds(const std::vector<double>& bounds_s) override;
     double recent_particle_steps_per_s(int runs) override;
@@ -68,8 +70,13 @@ private:
     bool end(const ClaimedJob& job, const std::string& owner, const char* status,
              const std::optional<std::string>& error, const char* outcome);
 
+    /// Drops the connection (after it broke); the next call connects again.
+    void drop_connection();
+
+    class WorkListener;
     std::string url_;
     std::unique_ptr<pqxx::connection> conn_;
+    std::unique_ptr<WorkListener> listener_;  ///< on conn_, dropped before it
 };
 
 // Shared by the pg_*.cpp files: rows to structs, results to rows.

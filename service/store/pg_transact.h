@@ -19,7 +19,7 @@ auto PgStore::transact(F&& body) {
             return out;
         }
     } catch (const pqxx::broken_connection& e) {
-        conn_.reset();  // the next call connects again
+        drop_connection();
         throw StoreUnavailable(std::string("PostgreSQL connection lost: ") + e.what());
     }
 }

@@ -115,6 +115,13 @@ public:
     virtual bool release(const ClaimedJob& job, const std::string& owner) = 0;
     /// Records that worker `name` is alive.
     virtual void heartbeat(const std::string& name, long pid, double started_at) = 0;
+    /// Waits up to `timeout_s` for news that a run was queued or put back:
+    /// true on news, false when the time ran out, nothing at once when this
+    /// backend cannot wait so (the caller polls instead).
+    virtual std::optional<bool> await_work(double timeout_s) {
+        (void)timeout_s;
+        return std::nullopt;
+    }
 
     // --- figures for /metrics ---
 

@@ -9,6 +9,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 
 namespace snowdem::service {
@@ -60,8 +61,27 @@ void Worker::run(StopSignal& stop) {
             log_line(options_.name, std::string("store error, retrying: ") + e.what());
             store.reset();
         }
-        stop.wait_for(options_.poll_interval_s);
+        wait_for_work(store, stop);
     }
+}
+
+void Worker::wait_for_work(std::unique_ptr<Store>& store, StopSignal& stop) {
+    // short slices of a LISTEN wait keep stop() prompt; the poll interval
+    // still bounds the wait, so expired leases are reaped in time
+    constexpr double kSlice_s = 0.05;
+    const double until = unix_now_s() + options_.poll_interval_s;
+    try {
+        while (store && !stop.stopped() && unix_now_s() < until) {
+            const auto news = store->await_work(std::min(kSlice_s, until - unix_now_s()));
+            if (!news) break;  // this store cannot wait: poll
+            if (*news) return;
+        }
+        if (store && !stop.stopped() && unix_now_s() >= until) return;
+    } catch (const std::exception& e) {
+        log_line(options_.name, std::string("store error while idle, reconnecting: ") + e.what());
+        store.reset();
+    }
+    stop.wait_for(options_.poll_interval_s);
 }
 
 void Worker::run_job(Store& store, const ClaimedJob& job, StopSignal& stop) {

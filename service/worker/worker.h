@@ -60,6 +60,9 @@ public:
 
 private:
     void run_job(Store& store, const ClaimedJob& job, StopSignal& stop);
+    /// Idle: waits for news of work where the store can tell (else for the
+    /// poll interval), waking at once on stop or poke.
+    void wait_for_work(std::unique_ptr<Store>& store, StopSignal& stop);
 
     WorkerOptions options_;
     JobRunner runner_;

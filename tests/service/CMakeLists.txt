@@ -14,6 +14,7 @@ target_compile_definitions(service_test_support PUBLIC
 
 # The store and its queue, once per backend (store/store_backend.h).
 add_executable(store_tests
+  store/pg_test_schema.cpp
   store/store_backend.cpp
   store/store_test.cpp
   store/job_queue_test.cpp
@@ -40,6 +41,15 @@ set_tests_properties(postgresql_server_start PROPERTIES FIXTURES_SETUP postgresq
 set_tests_properties(postgresql_server_stop PROPERTIES FIXTURES_CLEANUP postgresql LABELS "service;store" TIMEOUT 120)
 set_tests_properties(store_tests_postgresql PROPERTIES FIXTURES_REQUIRED postgresql LABELS "service;store" TIMEOUT 300
                      ENVIRONMENT "SNOWDEM_TEST_BACKENDS=postgresql;SNOWDEM_TEST_POSTGRESQL_URL_FILE=${SNOWDEM_TEST_PG_DIR}/url"
+                     SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+
+# serve and `snowdem worker` processes on the PostgreSQL test server, with faults.
+add_executable(cluster_tests cluster/cluster_test.cpp store/pg_test_schema.cpp)
+target_link_libraries(cluster_tests PRIVATE service_test_support PkgConfig::HTTPLIB GTest::gtest_main)
+add_dependencies(cluster_tests snowdem)
+add_test(NAME cluster_tests_postgresql COMMAND cluster_tests)
+set_tests_properties(cluster_tests_postgresql PROPERTIES FIXTURES_REQUIRED postgresql LABELS "service;cluster" TIMEOUT 600
+                     ENVIRONMENT "SNOWDEM_TEST_POSTGRESQL_URL_FILE=${SNOWDEM_TEST_PG_DIR}/url"
                      SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 
 add_executable(service_tests

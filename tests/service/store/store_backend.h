@@ -6,6 +6,7 @@
 // SNOWDEM_TEST_BACKENDS (default "sqlite").
 #include "service/store/store.h"
 #include "../test_support.h"
+#include "pg_test_schema.h"
 
 #include <gtest/gtest.h>
 
@@ -35,7 +36,7 @@ protected:
 private:
     TempDir dir_;
     std::string spec_;
-    std::string schema_;  ///< postgresql: this test's schema
+    std::unique_ptr<PgTestSchema> pg_;  ///< postgresql: this test's schema
     std::unique_ptr<service::Store> store_;
 };
 

@@ -1,0 +1,117 @@
+// A cluster on one PostgreSQL store: the server in-process, `snowdem worker`
+// processes beside it, and the faults a worker on another machine meets
+// (killed, paused past its lease). Runs only on the test server
+// (ctest's cluster_tests_postgresql).
+#include "../store/pg_test_schema.h"
+#include "../server_fixture.h"
+
+#include <signal.h>
+
+#include <thread>
+
+namespace snowdem::test {
+namespace {
+
+using nlohmann::json;
+
+class ClusterTest : public ServerTest {
+protected:
+    void SetUp() override {
+        const std::string url = postgres_test_url();
+        if (url.empty()) {
+            if (postgres_required()) FAIL() << "no PostgreSQL test server in CI: every backend must be tested";
+            GTEST_SKIP() << "no PostgreSQL test server (ctest's cluster_tests_postgresql starts one)";
+        }
+        pg_ = std::make_unique<PgTestSchema>(url);
+        start_server(test_serve_options(pg_->spec(), 0));
+    }
+    void TearDown() override {
+        stop_server();
+        pg_.reset();
+    }
+    std::vector<std::string> worker_args(const std::string& id, double lease_s = 1.5, double poll_s = 0.05) {
+        return {"worker", "--db", pg_->spec(), "--bed-cache", shared_bed_cache(), "--id", id, "--threads", "1",
+                "--lease-s", std::to_string(lease_s), "--renew-s", "0.1", "--poll-s", std::to_string(poll_s)};
+    }
+    long submit_run(const json& body) {
+        auto res = post_json("/v1/runs", body);
+        if (!res || res->status != 202) {
+            ADD_FAILURE() << "POST /v1/runs: " << (res ? res->body : "no response");
+            return -1;
+        }
+        return json::parse(res->body)["id"].get<long>();
+    }
+    std::string worker_of(long id) {
+        const json r = get_json("/v1/runs/" + std::to_string(id));
+        return r["worker"].is_string() ? r["worker"].get<std::string>() : "";
+    }
+    long attempts(long id, const std::string& worker, const std::string& outcome) {
+        return pg_->count("attempts", "run_id = " + std::to_string(id) + " AND worker = '" + worker +
+                                          "' AND outcome = '" + outcome + "'");
+    }
+
+    std::unique_ptr<PgTestSchema> pg_;
+};
+
+TEST_F(ClusterTest, TwoWorkerProcessesFinishAStudyWithEachRunCommittedOnce) {
+    auto res = post_json("/v1/studies", tiny_study(4));
+    ASSERT_TRUE(res);
+    ASSERT_EQ(res->status, 202) << res->body;
+    const json ids = json::parse(res->body)["run_ids"];
+    Child a(worker_args("wa")), b(worker_args("wb"));
+    for (const auto& id : ids) ASSERT_TRUE(wait_run(id.get<long>(), "succeeded", 120)) << "run " << id;
+    EXPECT_EQ(pg_->count("attempts", "outcome = 'succeeded'"), 4);
+    EXPECT_EQ(pg_->count("attempts"), 4);  // no run claimed twice
+    EXPECT_EQ(pg_->count("summaries"), 4);
+    EXPECT_GT(pg_->count("frames"), 0);
+}
+
+TEST_F(ClusterTest, AWorkerPausedPastItsLeaseCannotCommitWhenItContinues) {
+    const long id = submit_run(long_run());
+    Child paused(worker_args("paused"));
+    ASSERT_TRUE(wait_run(id, "running", 60));
+    ASSERT_EQ(worker_of(id), "paused");
+    paused.signal(SIGSTOP);  // as a partitioned machine: alive, silent
+    std::this_thread::sleep_for(std::chrono::milliseconds(2500));  // past its 1.5 s lease
+    Child rescuer(worker_args("rescuer"));
+    ASSERT_TRUE(wait_run(id, "succeeded", 120));
+    EXPECT_EQ(worker_of(id), "rescuer");
+    const long samples = pg_->count("samples", "run_id = " + std::to_string(id));
+    ASSERT_GT(samples, 0);
+    paused.signal(SIGCONT);
+    // its renewal and any commit carry attempt 1; the run is at attempt 2
+    std::this_thread::sleep_for(std::chrono::milliseconds(2000));
+    EXPECT_TRUE(paused.running()) << "the paused worker must survive losing its run";
+    EXPECT_EQ(attempts(id, "paused", "lease_expired"), 1);
+    EXPECT_EQ(attempts(id, "paused", "succeeded"), 0);
+    EXPECT_EQ(attempts(id, "rescuer", "succeeded"), 1);
+    EXPECT_EQ(pg_->count("summaries", "run_id = " + std::to_string(id)), 1);
+    EXPECT_EQ(pg_->count("samples", "run_id = " + std::to_string(id)), samples);
+    EXPECT_EQ(get_json("/v1/runs/" + std::to_string(id))["status"], "succeeded");
+}
+
+TEST_F(ClusterTest, AKilledWorkersRunIsReleasedAfterItsLeaseAndCommittedOnce) {
+    const long id = submit_run(long_run());
+    Child doomed(worker_args("doomed"));
+    ASSERT_TRUE(wait_run(id, "running", 60));
+    doomed.signal(SIGKILL);
+    ASSERT_FALSE(doomed.wait(10));  // died by the signal
+    Child rescuer(worker_args("rescuer"));
+    ASSERT_TRUE(wait_run(id, "succeeded", 120));
+    EXPECT_EQ(attempts(id, "doomed", "lease_expired"), 1);
+    EXPECT_EQ(attempts(id, "rescuer", "succeeded"), 1);
+    EXPECT_EQ(pg_->count("summaries", "run_id = " + std::to_string(id)), 1);
+}
+
+TEST_F(ClusterTest, AnIdleWorkerIsWokenByNotifyLongBeforeItsPoll) {
+    Child idle(worker_args("idle", 15.0, /*poll_s=*/20.0));
+    ASSERT_TRUE(wait_for([&] { return pg_->count("workers", "name = 'idle'") == 1; }, 20));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1000));  // past its first claim: now LISTENing
+    const long id = submit_run(tiny_run());
+    // polling would leave the run queued for up to 20 s
+    EXPECT_TRUE(wait_for([&] { return run_status(id) != "queued"; }, 5.0));
+    EXPECT_TRUE(wait_run(id, "succeeded", 60));
+}
+
+}  // namespace
+}  // namespace snowdem::test
