@@ -6,7 +6,9 @@
 #include "../server_fixture.h"
 
 #include <signal.h>
+#include <unistd.h>
 
+#include <cstdlib>
 #include <thread>
 
 namespace snowdem::test {
@@ -111,6 +113,56 @@ TEST_F(ClusterTest, AnIdleWorkerIsWokenByNotifyLongBeforeItsPoll) {
     // polling would leave the run queued for up to 20 s
     EXPECT_TRUE(wait_for([&] { return run_status(id) != "queued"; }, 5.0));
     EXPECT_TRUE(wait_run(id, "succeeded", 60));
+}
+
+/// A PostgreSQL server of the test's own (pg_test_server.sh), to crash and restart.
+class OwnServer {
+public:
+    OwnServer() : dir_("/tmp/snowdem-pg-crash-" + std::to_string(::getpid())) { ok_ = script("start"); }
+    ~OwnServer() { script("stop"); }
+    bool ok() const { return ok_; }
+    bool script(const std::string& action) {
+        const std::string cmd = "bash '" SNOWDEM_SOURCE_DIR "/tests/service/store/pg_test_server.sh' " + action + " '" +
+                                dir_ + "' > '" + dir_ + "-" + action + ".log' 2>&1";
+        return std::system(cmd.c_str()) == 0;
+    }
+    std::string url() const { return "postgresql://snowdem@/snowdem_test?host=" + dir_ + "&port=5432"; }
+
+private:
+    std::string dir_;
+    bool ok_ = false;
+};
+
+TEST_F(ClusterTest, ThePostgresqlServerCrashingMidRunLosesNothingAndCommitsTheRunOnce) {
+    OwnServer db;
+    ASSERT_TRUE(db.ok()) << "pg_test_server.sh start failed";
+    stop_server();  // this test's server works on its own database
+    auto own = std::make_unique<PgTestSchema>(db.url());
+    start_server(test_serve_options(own->spec(), 0));
+    const long running = submit_run(long_run());
+    const long queued = submit_run(tiny_run());
+    std::vector<std::string> args = worker_args("w");
+    args[2] = own->spec();
+    Child worker(args);
+    ASSERT_TRUE(wait_run(running, "running", 60));
+    ASSERT_TRUE(db.script("crash"));
+    auto down = http().Get(("/v1/runs/" + std::to_string(running)).c_str());
+    ASSERT_TRUE(down);
+    EXPECT_EQ(down->status, 503) << down->body;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+    ASSERT_TRUE(db.script("resume"));
+    ASSERT_TRUE(wait_run(running, "succeeded", 120));
+    ASSERT_TRUE(wait_run(queued, "succeeded", 120));
+    EXPECT_TRUE(worker.running());
+    for (long id : {running, queued}) {
+        EXPECT_EQ(own->count("summaries", "run_id = " + std::to_string(id)), 1) << "run " << id;
+        EXPECT_EQ(own->count("attempts", "run_id = " + std::to_string(id) + " AND outcome = 'succeeded'"), 1)
+            << "run " << id;
+    }
+    worker.signal(SIGTERM);
+    EXPECT_EQ(worker.wait(20), 0);
+    stop_server();
+    own.reset();
 }
 
 }  // namespace

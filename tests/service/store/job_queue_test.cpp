@@ -160,6 +160,30 @@ TEST_P(JobQueue, ConcurrentClaimsOnSeparateConnectionsTakeEachRunOnce) {
     EXPECT_EQ(count("attempts"), kRuns);
 }
 
+TEST_P(JobQueue, MetricsFiguresCountSucceededRunsAndLiveWorkers) {
+    auto& q = store();
+    enqueue_runs(q, 2);
+    const auto job = q.claim("w", 10);
+    ASSERT_TRUE(job);
+    auto results = results_of(3);
+    results.record.summary.particle_steps_per_s = 250.0;
+    ASSERT_TRUE(q.succeed(*job, "w", results));
+    const auto h = q.job_seconds({1e-9, 3600});
+    EXPECT_EQ(h.count, 1);
+    ASSERT_EQ(h.at_most.size(), 2u);
+    EXPECT_EQ(h.at_most[1], 1);
+    EXPECT_LE(h.at_most[0], h.at_most[1]);
+    EXPECT_GE(h.sum_s, 0.0);
+    EXPECT_DOUBLE_EQ(q.recent_particle_steps_per_s(10), 250.0);
+    EXPECT_EQ(q.workers_seen_since(0), 0);
+    q.heartbeat("w", 42, 1.0);
+    EXPECT_EQ(q.workers_seen_since(0), 1);
+    EXPECT_EQ(q.workers_seen_since(1e12), 0);
+    const auto c = q.count_by_status();
+    EXPECT_EQ(c.succeeded, 1);
+    EXPECT_EQ(c.queued, 1);
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, JobQueue, ::testing::ValuesIn(test_backends()),
                          [](const auto& info) { return info.param; });
 

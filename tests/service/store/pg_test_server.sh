@@ -5,6 +5,8 @@
 # system user snowdem-test, created when missing).
 #   pg_test_server.sh start DIR   initdb + start; DIR/url holds the test database's URL
 #   pg_test_server.sh stop DIR    stop and remove DIR
+#   pg_test_server.sh crash DIR   stop at once, as a crash (pg_ctl -m immediate: recovery at the next start)
+#   pg_test_server.sh resume DIR  start again on the same data
 # Without the server's binaries it exits 77 (skipped) unless CI=true, where
 # every test must run: then it fails.
 set -euo pipefail
@@ -15,6 +17,14 @@ port=${SNOWDEM_PG_PORT:-5432}
 
 as_owner() {
     if [ "$(id -u)" -eq 0 ]; then runuser -u snowdem-test -- "$@"; else "$@"; fi
+}
+
+# unix socket only; fsync off: safe against a crash of the server (its commits
+# reach the kernel before they are acknowledged), not of the machine
+start_server() {
+    as_owner "$bin/pg_ctl" -D "$dir/data" -l "$dir/server.log" -w -t 60 \
+        -o "-c listen_addresses='' -k $dir -p $port -c fsync=off -c full_page_writes=off -c max_connections=200" \
+        start >/dev/null || { cat "$dir/server.log" >&2; exit 1; }
 }
 
 case "$action" in
@@ -34,14 +44,17 @@ start)
     [ "$(id -u)" -eq 0 ] && chown snowdem-test "$dir"
     as_owner "$bin/initdb" -D "$dir/data" -U snowdem -A trust -E UTF8 --locale=C.UTF-8 --no-sync >"$dir/initdb.log" 2>&1 ||
         { cat "$dir/initdb.log" >&2; exit 1; }
-    # unix socket only; durability off: a test server's data may be lost
-    as_owner "$bin/pg_ctl" -D "$dir/data" -l "$dir/server.log" -w -t 60 \
-        -o "-c listen_addresses='' -k $dir -p $port -c fsync=off -c synchronous_commit=off -c full_page_writes=off -c max_connections=200" \
-        start >/dev/null || { cat "$dir/server.log" >&2; exit 1; }
+    start_server
     as_owner "$bin/createdb" -h "$dir" -p "$port" -U snowdem snowdem_test
     echo "postgresql://snowdem@/snowdem_test?host=$dir&port=$port" >"$dir/url"
     chmod a+r "$dir/url"
     echo "pg_test_server: started, $(cat "$dir/url")"
+    ;;
+crash)
+    as_owner "$bin/pg_ctl" -D "$dir/data" -m immediate -w stop >/dev/null
+    ;;
+resume)
+    start_server
     ;;
 stop)
     if [ -f "$dir/data/postmaster.pid" ]; then as_owner "$bin/pg_ctl" -D "$dir/data" -m fast -w stop >/dev/null; fi
