@@ -43,6 +43,7 @@ void Worker::run(StopSignal& stop) {
     const double started = unix_now_s();
     double last_heartbeat = 0;
     std::unique_ptr<Store> store;
+    int failures = 0;  // store errors in a row
     while (!stop.stopped()) {
         last_alive_ = unix_now_s();
         try {
@@ -54,12 +55,21 @@ void Worker::run(StopSignal& stop) {
             if (const int n = store->reap_expired())
                 log_line(options_.name, std::to_string(n) + " job(s) with an expired lease put back or ended");
             if (auto job = store->claim(options_.name, options_.lease_s)) {
+                failures = 0;
                 run_job(*store, *job, stop);
                 continue;  // look for the next job at once
             }
+            failures = 0;
         } catch (const std::exception& e) {
-            log_line(options_.name, std::string("store error, retrying: ") + e.what());
+            // back off while the store is away (a restarting server): the poll
+            // interval doubled at each error in a row, up to kMaxBackoff times it
+            constexpr int kMaxBackoff = 8;
+            const double wait_s = options_.poll_interval_s * std::min(kMaxBackoff, 1 << std::min(failures, 3));
+            ++failures;
+            log_line(options_.name, std::string("store error, retrying in ") + std::to_string(wait_s) + " s: " + e.what());
             store.reset();
+            stop.wait_for(wait_s);
+            continue;
         }
         wait_for_work(store, stop);
     }
