@@ -8,6 +8,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <thread>
 
@@ -119,7 +120,10 @@ TEST_F(ClusterTest, AnIdleWorkerIsWokenByNotifyLongBeforeItsPoll) {
 class OwnServer {
 public:
     OwnServer() : dir_("/tmp/snowdem-pg-crash-" + std::to_string(::getpid())) { ok_ = script("start"); }
-    ~OwnServer() { script("stop"); }
+    ~OwnServer() {
+        script("stop");
+        for (const char* action : {"start", "crash", "resume", "stop"}) std::remove((dir_ + "-" + action + ".log").c_str());
+    }
     bool ok() const { return ok_; }
     bool script(const std::string& action) {
         const std::string cmd = "bash '" SNOWDEM_SOURCE_DIR "/tests/service/store/pg_test_server.sh' " + action + " '" +
