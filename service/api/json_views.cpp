@@ -1,7 +1,6 @@
 #include "service/api/json_views.h"
 
 #include "service/common/clock.h"
-#include "service/store/run_result_rows.h"
 #include "schema/results_codec.h"
 #include "schema/scenario_codec.h"
 #include "solver/study.h"
@@ -47,31 +46,11 @@ json run_view(Store& store, const RunRow& r, bool with_details) {
     };
     if (r.study_id) j["links"]["study"] = "/v1/studies/" + std::to_string(*r.study_id);
     if (with_details) {
-        const auto summary = r.status == RunStatus::succeeded ? read_summary(store.db(), r.id) : std::nullopt;
+        const auto summary = r.status == RunStatus::succeeded ? store.read_summary(r.id) : std::nullopt;
         j["summary"] = summary ? schema::encode_summary(*summary) : json(nullptr);
         j["scenario"] = parse_or_null(r.scenario_json);
     }
     return j;
-}
-
-RunCounts count_runs(const std::vector<RunRow>& rows) {
-    RunCounts c;
-    for (const RunRow& r : rows) {
-        ++c.total;
-        switch (r.status) {
-            case RunStatus::succeeded: ++c.succeeded; break;
-            case RunStatus::queued: ++c.queued; break;
-            case RunStatus::running: ++c.running; break;
-            case RunStatus::failed: ++c.failed; break;
-            case RunStatus::cancelled: ++c.cancelled; break;
-        }
-    }
-    return c;
-}
-
-const char* study_status(const RunCounts& c) {
-    if (c.queued + c.running > 0) return c.running + c.succeeded + c.failed + c.cancelled ? "running" : "queued";
-    return c.failed ? "failed" : c.cancelled ? "cancelled" : "succeeded";
 }
 
 json study_view(Store& store, const StudyRow& s, std::string* table_text) {
@@ -84,9 +63,9 @@ json study_view(Store& store, const StudyRow& s, std::string* table_text) {
                         {"status", to_string(r.status)}, {"progress", r.progress},
                         {"href", "/v1/runs/" + std::to_string(r.id)}});
     }
-    const RunCounts counts = count_runs(rows);
-    const int succeeded = counts.succeeded, active = counts.queued + counts.running;
-    const char* status = study_status(counts);
+    const StatusCounts counts = count_runs(rows);
+    const long succeeded = counts.succeeded, active = counts.queued + counts.running;
+    const std::string status(study_status(counts));
     // The table over the succeeded runs, in board-major order.
     json table = nullptr, comparisons = nullptr, sweep = nullptr;
     if (succeeded > 0) {
@@ -94,7 +73,7 @@ json study_view(Store& store, const StudyRow& s, std::string* table_text) {
         std::vector<solver::RunRecord> records;
         for (const RunRow& r : rows)
             if (r.status == RunStatus::succeeded)
-                if (auto rec = read_record(store.db(), r.id, /*with_samples=*/false)) records.push_back(*rec);
+                if (auto rec = store.read_record(r.id, /*with_samples=*/false)) records.push_back(*rec);
         if (decoded.ok()) {
             const auto stats = solver::study_table(*decoded.value, records);
             table = schema::encode_table(stats);

@@ -87,9 +87,15 @@ void add_run_paths(json& paths, bool auth) {
                              {"429", problem_response("Queue full; see Retry-After")}},
                             {idempotency_key()});
     paths["/v1/runs"] = {{"get", list}, {"post", write_operation(submit, auth, ref("RunRequest"))}};
-    paths["/v1/runs/{id}"] = {{"get", operation("getRun", "runs", "Read a run",
-                                                "Status, progress, phase, attempts, timings, and the summary once succeeded.",
-                                                {{"200", json_response("The run", ref("Run"))}, {"404", not_found}}, {id})}};
+    paths["/v1/runs/{id}"] = {
+        {"get", operation("getRun", "runs", "Read a run",
+                          "Status, progress, phase, attempts, timings, and the summary once succeeded.",
+                          {{"200", json_response("The run", ref("Run"))}, {"404", not_found}}, {id})},
+        {"delete", write_operation(operation("deleteRun", "runs", "Delete a run",
+                                             "The run with its results, frames and files. A running run's worker loses "
+                                             "its lease at its next renewal and stops; whatever it commits later is refused.",
+                                             {{"204", {{"description", "Deleted"}}}, {"404", not_found}}, {id}),
+                                   auth, nullptr)}};
     paths["/v1/runs/{id}:cancel"] = {
         {"post", write_operation(operation("cancelRun", "runs", "Cancel a run",
                                            "A queued run is cancelled at once; a running one stops at its worker's next check.",
@@ -136,7 +142,19 @@ void add_study_paths(json& paths, bool auth) {
                              {"422", problem_response("Invalid field, limit exceeded, or Idempotency-Key reused")},
                              {"429", problem_response("Queue full; see Retry-After")}},
                             {idempotency_key()});
-    paths["/v1/studies"] = {{"post", write_operation(submit, auth, ref("Study"))}};
+    json list = operation(
+        "listStudies", "studies", "List studies",
+        "Studies with their runs counted by status, newest first by default, one page at a time. A page token "
+        "belongs to its filters and sort; a parameter not listed here answers 400.",
+        {{"200", json_response("A page of studies", ref("StudyList"))},
+         {"400", problem_response("Bad filter, sort, page size, page token or unknown query parameter")}},
+        {query("status", ref("RunStatus"), "only studies in this state (a study's status, from its runs)"),
+         query("name", {{"type", "string"}}, "only studies whose name holds this, in any case"),
+         query("sort", {{"type", "string"}, {"enum", {"created_at", "-created_at", "name", "-name", "status", "-status"}}},
+               "the order, '-' for descending (default -created_at)"),
+         query("page_size", {{"type", "integer"}, {"minimum", 1}, {"maximum", 100}}, "studies per page (default 20)"),
+         query("page_token", {{"type", "string"}}, "next_page_token of the previous page")});
+    paths["/v1/studies"] = {{"get", list}, {"post", write_operation(submit, auth, ref("Study"))}};
     paths["/v1/studies/{id}"] = {
         {"get", operation("getStudy", "studies", "Read a study",
                           "Its runs, the table over the beds and the comparisons; Accept: text/plain gives progress lines "
@@ -146,7 +164,21 @@ void add_study_paths(json& paths, bool auth) {
                                                  {"text/plain", {{"schema", {{"type", "string"}}}}}}}}},
                            {"404", not_found},
                            {"406", problem_response("Accept names neither JSON nor text")}},
-                          {id})}};
+                          {id})},
+        {"delete", write_operation(operation("deleteStudy", "studies", "Delete a study",
+                                             "The study and every run of it, with their results, frames and files; "
+                                             "running runs stop at their worker's next renewal.",
+                                             {{"204", {{"description", "Deleted"}}}, {"404", not_found}}, {id}),
+                                   auth, nullptr)}};
+    paths["/v1/studies/{id}:cancel"] = {
+        {"post", write_operation(operation("cancelStudy", "studies", "Cancel a study",
+                                           "Every run: queued ones are cancelled at once, running ones stop at their "
+                                           "worker's next check. Finished runs keep their results.",
+                                           {{"200", json_response("Every run has ended", ref("StudyView"))},
+                                            {"202", json_response("Running runs stop at their next check", ref("StudyView"))},
+                                            {"404", not_found}},
+                                           {id}),
+                                 auth, nullptr)}};
     paths["/v1/studies/{id}/events"] = {
         {"get", operation("getStudyEvents", "studies", "Follow a study",
                           "Server-sent events: 'progress' (every run's status, progress, phase and ETA in s, and the "

@@ -201,6 +201,24 @@ json study_view_schema(const json& status) {
         "A study's runs, its table over the beds and its comparisons");
 }
 
+/// One study of GET /v1/studies: its runs counted, not listed.
+json study_list_item_schema(const json& status) {
+    json counts = object(json::object(), {"total", "queued", "running", "succeeded", "failed", "cancelled"}, "Its runs by status");
+    counts["properties"]["total"] = typed("integer", "every run of the study");
+    for (const char* s : {"queued", "running", "succeeded", "failed", "cancelled"})
+        counts["properties"][s] = typed("integer", std::string("runs ") + s);
+    return object(
+        {{"id", typed("integer", "study id")},
+         {"name", typed("string", "study name")},
+         {"status", status},
+         {"bed_count", typed("integer", "beds each board runs on")},
+         {"created_at", {{"type", "string"}, {"format", "date-time"}, {"description", "when it was queued"}}},
+         {"runs", counts},
+         {"links", object({{"self", typed("string", "this study")}, {"runs", typed("string", "its runs")}},
+                          {"self", "runs"}, "Related resources")}},
+        {"id", "name", "status", "bed_count", "created_at", "runs", "links"}, "A study of the list");
+}
+
 }  // namespace
 
 json openapi_components() {
@@ -252,6 +270,10 @@ json openapi_components() {
                                                    {"self", "runs"}, "Related resources")}},
                                  {"id", "status", "run_ids", "links"}, "A queued study")},
         {"StudyView", study_view_schema(ref("RunStatus"))},
+        {"StudyList", object({{"studies", {{"type", "array"}, {"items", study_list_item_schema(ref("RunStatus"))},
+                                           {"description", "in the order asked"}}},
+                              {"next_page_token", nullable("string", "pass as page_token for the next page; null on the last")}},
+                             {"studies", "next_page_token"}, "A page of studies")},
         {"RunRequest", {{"type", "object"},
                         {"description", "One board, and optionally the study's other settings"},
                         {"required", {"board"}},

@@ -52,12 +52,12 @@ json snapshot(const StudyRow& study, const std::vector<RunRow>& rows, double now
                         {"phase", r.phase ? json(*r.phase) : json(nullptr)},
                         {"eta_s", eta ? json(*eta) : json(nullptr)}});
     }
-    const RunCounts c = count_runs(rows);
+    const StatusCounts c = count_runs(rows);
     json eta = nullptr;
     if (c.queued + c.running == 0) eta = 0.0;
     else if (known && (queued == 0 || seen > 0))
-        eta = (left_s + queued * (seen ? seen_s / seen : 0.0)) / std::max(1, c.running);
-    return {{"id", study.id}, {"status", study_status(c)}, {"complete", c.queued + c.running == 0},
+        eta = (left_s + queued * (seen ? seen_s / seen : 0.0)) / std::max(1L, c.running);
+    return {{"id", study.id}, {"status", std::string(study_status(c))}, {"complete", c.queued + c.running == 0},
             {"succeeded", c.succeeded}, {"eta_s", eta}, {"runs", runs}};
 }
 

@@ -73,6 +73,11 @@ protected:
         const json& op = doc_["paths"][path_template][method];
         const std::string status = std::to_string(res->status);
         ASSERT_TRUE(op["responses"].contains(status)) << method << " " << path_template << " answered " << status;
+        if (res->status == 204) {  // no body, and the document promises none
+            EXPECT_TRUE(res->body.empty()) << method << " " << path_template;
+            EXPECT_FALSE(op["responses"][status].contains("content")) << method << " " << path_template;
+            return;
+        }
         const std::string type = res->get_header_value("Content-Type");
         const json& content = op["responses"][status]["content"];
         ASSERT_TRUE(content.contains(type)) << method << " " << path_template << " " << status << " as " << type;
@@ -107,6 +112,14 @@ TEST_F(OpenApiAnswers, EveryJsonAnswerIsOfItsDocumentedSchema) {
     expect_documented("/v1/runs/{id}/timeseries", "get", http().Get("/v1/runs/1/timeseries"));
     expect_documented("/v1/runs/{id}/averages", "get", http().Get("/v1/runs/1/averages"));
     expect_documented("/v1/runs/{id}:cancel", "post", http().Post("/v1/runs/1:cancel"));
+    expect_documented("/v1/studies", "get", http().Get("/v1/studies"));
+    expect_documented("/v1/studies", "get", http().Get("/v1/studies?limit=5"));
+    expect_documented("/v1/studies", "get", http().Get("/v1/studies?sort=size"));
+    expect_documented("/v1/studies/{id}:cancel", "post", http().Post("/v1/studies/1:cancel"));
+    expect_documented("/v1/studies/{id}:cancel", "post", http().Post("/v1/studies/9:cancel"));
+    expect_documented("/v1/runs/{id}", "delete", http().Delete("/v1/runs/3"));
+    expect_documented("/v1/runs/{id}", "delete", http().Delete("/v1/runs/3"));
+    expect_documented("/v1/studies/{id}", "delete", http().Delete("/v1/studies/1"));
     expect_documented("/healthz", "get", http().Get("/healthz"));
     expect_documented("/readyz", "get", http().Get("/readyz"));
     json bad = tiny_study(1);

@@ -5,8 +5,10 @@ Starts the server on a free loopback port with a fresh SQLite file, then, at
 1280x720: designs a study with one bad field and sees the server's error beside
 it, fixes it, submits a tiny study, sees every run reach succeeded, the table,
 the comparisons and a frame image; at 390 px wide: submits the same design by
-keyboard alone (Tab to the button, Enter), follows it to the end, and opens it
-again from the past studies. Fails on any JavaScript console error. Screenshots
+keyboard alone (Tab to the button, Enter), follows it to the end, finds every
+study in the server's list of past studies with its runs counted, filters it by
+name, deletes the cancelled study from its page, and opens its own study again
+from the list. Fails on any JavaScript console error, a failed request among them. Screenshots
 go to --artifacts.
 """
 import argparse
@@ -17,6 +19,7 @@ import subprocess
 import sys
 import tempfile
 import time
+import urllib.error
 import urllib.request
 
 from selenium import webdriver
@@ -38,11 +41,7 @@ TINY = {
     "/run/duration_s": "0.1",
     "/run/start_from_uphill_m": "0.3",
 }
-# Requests the page may see refused by a server without the optional routes: the
-# list of studies (the page falls back to the studies this browser submitted) and
-# a study's cancel (it falls back to cancelling each run).
-ALLOWED_NETWORK = re.compile(r"/v1/studies(\?\S*|/\d+:cancel) - Failed to load resource: the server responded with a status of 40[45]")
-# The study refused on purpose (a field out of range).
+# The study refused on purpose (a field out of range); no other request may fail.
 REFUSED_STUDY = re.compile(r"/v1/studies - Failed to load resource: the server responded with a status of 422")
 
 
@@ -89,6 +88,14 @@ class Page:
         e.clear()
         if value:
             e.send_keys(value)
+
+    def set_filter(self, name):
+        """Filters the past studies by name (Apply)."""
+        box = self.d.find_element(By.CSS_SELECTOR, "#studies-filter input[name=name]")
+        box.clear()
+        if name:
+            box.send_keys(name)
+        self.d.find_element(By.CSS_SELECTOR, "#studies-filter button[type=submit]").click()
 
     def error_of(self, pointer):
         return self.d.find_element(By.ID, field_id(pointer) + "-err")
@@ -156,13 +163,13 @@ def make_driver(args, width, height):
     return d
 
 
-def console_errors(driver, allowed=ALLOWED_NETWORK):
+def console_errors(driver, allowed=None):
     """The console's errors since the last call, less the network ones `allowed` matches."""
     bad = []
     for entry in driver.get_log("browser"):
         if entry["level"] != "SEVERE":
             continue
-        if entry.get("source") == "network" and (ALLOWED_NETWORK.search(entry["message"]) or allowed.search(entry["message"])):
+        if entry.get("source") == "network" and allowed and allowed.search(entry["message"]):
             continue
         bad.append(entry["message"])
     return bad
@@ -262,10 +269,38 @@ def phone(args, base):
         p.check_results(boards=2)
         assert d.execute_script("return document.documentElement.scrollWidth") <= 390, "the study page scrolls sideways"
         p.shot("390-study-done")
-        # the past studies, and this one opened again from there
+        # the past studies as the server lists them: the other browser's studies too, newest first
         p.load("#/studies")
-        link = p.wait.until(ec.element_to_be_clickable((By.CSS_SELECTOR, f"#studies-list a[href='#/studies/{study_id}']")))
+        p.wait.until(ec.element_to_be_clickable((By.CSS_SELECTOR, f"#studies-list a[href='#/studies/{study_id}']")))
+        assert not p.texts("#studies-list p.hint"), f"the page fell back: {p.texts('#studies-list p.hint')}"
+        names = p.texts("#studies-list tbody tr td:nth-child(2)")
+        assert names == ["browser-phone", "browser-cancel", "browser-tiny"], f"listed {names}"
+        statuses = p.texts("#studies-list tbody tr td:nth-child(3)")
+        assert statuses == ["succeeded", "cancelled", "succeeded"], f"statuses {statuses}"
+        counts = p.texts("#studies-list tbody tr td:nth-child(5)")
+        assert counts[0] == counts[2] == "2 runs: 2 succeeded", f"counts {counts}"
+        assert re.fullmatch(r"8 runs: (\d succeeded, )?\d cancelled", counts[1]), f"the cancelled study's counts {counts[1]}"
+        assert d.execute_script("return document.documentElement.scrollWidth") <= 390, "the list scrolls sideways"
         p.shot("390-studies")
+        # filtered by name: only the cancelled study; deleted from its page, it leaves the list
+        p.set_filter("cancel")
+        p.wait.until(lambda d: p.texts("#studies-list tbody tr td:nth-child(2)") == ["browser-cancel"])
+        cancelled = d.find_element(By.CSS_SELECTOR, "#studies-list tbody a").get_attribute("href").rsplit("/", 1)[1]
+        d.find_element(By.CSS_SELECTOR, "#studies-list tbody a").click()
+        p.wait.until(lambda d: p.study_badge() == "cancelled")
+        p.wait.until(ec.element_to_be_clickable((By.ID, "study-delete"))).click()
+        p.wait.until(ec.alert_is_present()).accept()
+        p.wait.until(lambda d: d.current_url.endswith("#/studies"))
+        p.wait.until(lambda d: "No study matches." in d.find_element(By.ID, "studies-list").text)
+        try:
+            urllib.request.urlopen(f"{p.base}/v1/studies/{cancelled}")
+            raise AssertionError(f"study {cancelled} is still there after its delete")
+        except urllib.error.HTTPError as e:
+            assert e.code == 404, f"GET the deleted study answered {e.code}"
+        # and this one opened again from the whole list
+        p.set_filter("")
+        link = p.wait.until(ec.element_to_be_clickable((By.CSS_SELECTOR, f"#studies-list a[href='#/studies/{study_id}']")))
+        assert p.texts("#studies-list tbody tr td:nth-child(2)") == ["browser-phone", "browser-tiny"]
         link.click()
         p.wait.until(lambda d: p.study_badge() == "succeeded")
         errors = console_errors(d)

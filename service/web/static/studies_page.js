@@ -40,7 +40,7 @@ export class StudiesPage {
 
   async load() {
     const f = new FormData(this.form);
-    const q = new URLSearchParams({ limit: String(kPageSize), sort: f.get("sort") });
+    const q = new URLSearchParams({ page_size: String(kPageSize), sort: f.get("sort") });
     if (f.get("status")) q.set("status", f.get("status"));
     if (f.get("name")) q.set("name", f.get("name"));
     if (this.tokens.at(-1)) q.set("page_token", this.tokens.at(-1));
