@@ -10,6 +10,7 @@
 #include "service/api/json_views.h"
 #include "service/api/problem.h"
 #include "service/common/clock.h"
+#include "service/common/log.h"
 
 #include <algorithm>
 #include <chrono>
@@ -108,7 +109,7 @@ ApiResponse study_events(ServiceContext& ctx, const ApiRequest& req) {
         double quiet_s = 0;
         while (!stopping()) {
             json now;
-            {
+            try {
                 auto store = stores->acquire();
                 const auto study = store->get_study(study_id);
                 if (!study) {
@@ -116,6 +117,11 @@ ApiResponse study_events(ServiceContext& ctx, const ApiRequest& req) {
                     return;
                 }
                 now = snapshot(*study, store->study_runs(study_id), unix_now_s());
+            } catch (const std::exception& e) {
+                // outside the dispatcher's handlers: the store away (StoreUnavailable) or failing
+                // ends the stream here, and the client reconnects after `retry`
+                log_line("http", "events of study " + std::to_string(study_id) + ": " + e.what());
+                return;
             }
             std::string out;
             for (const auto& run : now["runs"]) {
