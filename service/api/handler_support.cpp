@@ -26,6 +26,15 @@ ApiResponse bad_parameter(const std::string& name, const std::string& message) {
                    json::array({{{"parameter", name}, {"message", message}}}));
 }
 
+std::variant<int, ApiResponse> page_size(const ServiceContext& ctx, const ApiRequest& req) {
+    const auto s = req.query_param("page_size");
+    if (!s || s->empty()) return ctx.limits.default_page_size;
+    const auto n = parse_id(*s);
+    if (!n || *n > ctx.limits.max_page_size)
+        return bad_parameter("page_size", "'" + *s + "' must be an integer from 1 to " + std::to_string(ctx.limits.max_page_size));
+    return static_cast<int>(*n);
+}
+
 std::optional<ApiResponse> reject_unknown_query(const ApiRequest& req, std::initializer_list<std::string_view> known) {
     std::string names, allowed;
     json errors = json::array();

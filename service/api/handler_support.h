@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <variant>
 
 namespace snowdem::service {
 
@@ -17,6 +18,9 @@ ApiResponse not_found(const std::string& what);
 
 /// 400 bad-parameter naming the query parameter and what is wrong with it.
 ApiResponse bad_parameter(const std::string& name, const std::string& message);
+/// The page_size query parameter of a list: ctx.limits.default_page_size when
+/// absent, else an integer from 1 to ctx.limits.max_page_size; a 400 otherwise.
+std::variant<int, ApiResponse> page_size(const ServiceContext& ctx, const ApiRequest& req);
 /// 400 naming every query parameter not in `known`: a misspelt filter must not
 /// silently answer everything.
 std::optional<ApiResponse> reject_unknown_query(const ApiRequest& req, std::initializer_list<std::string_view> known);

@@ -146,6 +146,17 @@ json run_schema(const json& status) {
         "A run: one board on one bed");
 }
 
+/// The fields a study's view and its entry in the list share.
+json study_fields(const json& status) {
+    return {{"id", typed("integer", "study id")},
+            {"name", typed("string", "study name")},
+            {"status", status},
+            {"bed_count", typed("integer", "beds each board runs on")},
+            {"created_at", {{"type", "string"}, {"format", "date-time"}, {"description", "when it was queued"}}},
+            {"links", object({{"self", typed("string", "this study")}, {"runs", typed("string", "its runs")}},
+                             {"self", "runs"}, "Related resources")}};
+}
+
 json study_view_schema(const json& status) {
     json stat = object({{"mean", nullable("number", "mean over the beds")},
                         {"stddev", nullable("number", "spread over the beds")},
@@ -180,25 +191,21 @@ json study_view_schema(const json& status) {
                              {"progress", {{"type", "number"}, {"minimum", 0}, {"maximum", 1}, {"description", "0 to 1"}}},
                              {"href", typed("string", "the run")}},
                             {"id", "board", "bed_index", "status", "progress", "href"}, "One run of the study");
-    return object(
-        {{"id", typed("integer", "study id")},
-         {"name", typed("string", "study name")},
-         {"status", status},
-         {"bed_count", typed("integer", "beds each board runs on")},
-         {"created_at", {{"type", "string"}, {"format", "date-time"}, {"description", "when it was queued"}}},
-         {"run_ids", {{"type", "array"}, {"items", {{"type", "integer"}}}, {"description", "board-major order"}}},
-         {"runs", {{"type", "array"}, {"items", study_run}, {"description", "board-major order"}}},
-         {"complete", typed("boolean", "no run is queued or running")},
-         {"succeeded", typed("integer", "runs that succeeded")},
-         {"table", {{"type", {"array", "null"}}, {"items", board_stats}, {"description", "null until a run succeeded"}}},
-         {"comparisons", {{"type", {"array", "null"}}, {"items", comparison}, {"description", "null until a run succeeded"}}},
-         {"sweep", nullable("object", "a sweep's response of each metric to the swept field")},
-         {"scenario", {{"description", "the study as submitted"}, {"oneOf", {ref("Study"), {{"type", "null"}}}}}},
-         {"links", object({{"self", typed("string", "this study")}, {"runs", typed("string", "its runs")}},
-                          {"self", "runs"}, "Related resources")}},
-        {"id", "name", "status", "bed_count", "created_at", "run_ids", "runs", "complete", "succeeded", "table",
-         "comparisons", "sweep", "scenario", "links"},
-        "A study's runs, its table over the beds and its comparisons");
+    json properties = study_fields(status);
+    properties.update({
+        {"run_ids", {{"type", "array"}, {"items", {{"type", "integer"}}}, {"description", "board-major order"}}},
+        {"runs", {{"type", "array"}, {"items", study_run}, {"description", "board-major order"}}},
+        {"complete", typed("boolean", "no run is queued or running")},
+        {"succeeded", typed("integer", "runs that succeeded")},
+        {"table", {{"type", {"array", "null"}}, {"items", board_stats}, {"description", "null until a run succeeded"}}},
+        {"comparisons", {{"type", {"array", "null"}}, {"items", comparison}, {"description", "null until a run succeeded"}}},
+        {"sweep", nullable("object", "a sweep's response of each metric to the swept field")},
+        {"scenario", {{"description", "the study as submitted"}, {"oneOf", {ref("Study"), {{"type", "null"}}}}}},
+    });
+    return object(std::move(properties),
+                  {"id", "name", "status", "bed_count", "created_at", "run_ids", "runs", "complete", "succeeded", "table",
+                   "comparisons", "sweep", "scenario", "links"},
+                  "A study's runs, its table over the beds and its comparisons");
 }
 
 /// One study of GET /v1/studies: its runs counted, not listed.
@@ -207,16 +214,10 @@ json study_list_item_schema(const json& status) {
     counts["properties"]["total"] = typed("integer", "every run of the study");
     for (const char* s : {"queued", "running", "succeeded", "failed", "cancelled"})
         counts["properties"][s] = typed("integer", std::string("runs ") + s);
-    return object(
-        {{"id", typed("integer", "study id")},
-         {"name", typed("string", "study name")},
-         {"status", status},
-         {"bed_count", typed("integer", "beds each board runs on")},
-         {"created_at", {{"type", "string"}, {"format", "date-time"}, {"description", "when it was queued"}}},
-         {"runs", counts},
-         {"links", object({{"self", typed("string", "this study")}, {"runs", typed("string", "its runs")}},
-                          {"self", "runs"}, "Related resources")}},
-        {"id", "name", "status", "bed_count", "created_at", "runs", "links"}, "A study of the list");
+    json properties = study_fields(status);
+    properties["runs"] = counts;
+    return object(std::move(properties), {"id", "name", "status", "bed_count", "created_at", "runs", "links"},
+                  "A study of the list");
 }
 
 }  // namespace

@@ -28,14 +28,9 @@ ApiResponse list_runs(ServiceContext& ctx, const ApiRequest& req) {
         q.study_id = parse_id(*s);
         if (!q.study_id) return bad_parameter("study_id", "'" + *s + "' is not a study id (a positive integer)");
     }
-    q.limit = ctx.limits.default_page_size;
-    if (auto s = req.query_param("page_size"); s && !s->empty()) {
-        const auto n = parse_id(*s);
-        if (!n || *n > ctx.limits.max_page_size)
-            return bad_parameter("page_size", "'" + *s + "' must be an integer from 1 to " +
-                                                  std::to_string(ctx.limits.max_page_size));
-        q.limit = static_cast<int>(*n);
-    }
+    const auto size = page_size(ctx, req);
+    if (const auto* r = std::get_if<ApiResponse>(&size)) return *r;
+    q.limit = std::get<int>(size);
     const std::string filter = std::string(q.status ? to_string(*q.status) : "") + "/" +
                                (q.study_id ? std::to_string(*q.study_id) : "");
     if (auto s = req.query_param("page_token"); s && !s->empty()) {

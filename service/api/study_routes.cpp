@@ -128,14 +128,9 @@ ApiResponse list_studies(ServiceContext& ctx, const ApiRequest& req) {
         return bad_parameter("sort", "'" + sort_text + "' is not one of created_at, -created_at, name, -name, "
                                                       "status, -status");
     q.sort = *sort;
-    q.limit = ctx.limits.default_page_size;
-    if (auto s = req.query_param("page_size"); s && !s->empty()) {
-        const auto n = parse_id(*s);
-        if (!n || *n > ctx.limits.max_page_size)
-            return bad_parameter("page_size", "'" + *s + "' must be an integer from 1 to " +
-                                                  std::to_string(ctx.limits.max_page_size));
-        q.limit = static_cast<int>(*n);
-    }
+    const auto size = page_size(ctx, req);
+    if (const auto* r = std::get_if<ApiResponse>(&size)) return *r;
+    q.limit = std::get<int>(size);
     // the token holds the position in this order; a study added or deleted meanwhile shifts it
     const std::string filter = nlohmann::json::array({q.status.value_or(""), q.name_contains.value_or(""), sort_text}).dump();
     if (auto s = req.query_param("page_token"); s && !s->empty()) {
