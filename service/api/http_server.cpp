@@ -4,9 +4,11 @@
 #include "service/api/problem.h"
 #include "service/common/log.h"
 #include "service/store/sqlite.h"
+#include "service/store/store.h"
 
 #include <httplib.h>
 
+#include <atomic>
 #include <chrono>
 
 namespace snowdem::service {
@@ -16,6 +18,7 @@ struct HttpServer::Impl {
     HttpOptions options;
     std::shared_ptr<Metrics> metrics;
     httplib::Server server;
+    std::atomic<bool> stopping{false};  ///< streamed bodies end when set
 
     ApiResponse route(ApiRequest& req, std::string* matched) const;
     ApiResponse dispatch(ApiRequest req) const;
@@ -82,6 +85,7 @@ int HttpServer::bind() {
 
 bool HttpServer::listen() { return impl_->server.listen_after_bind(); }
 void HttpServer::stop() {
+    impl_->stopping = true;
     if (impl_->server.is_running()) impl_->server.stop();
 }
 bool HttpServer::is_running() const { return impl_->server.is_running(); }
@@ -137,6 +141,11 @@ ApiResponse HttpServer::Impl::dispatch(ApiRequest req) const {
             res = problem(500, "store-error", "Internal Server Error", e.what());
         }
         log_line("http", req.method + " " + req.path + ": " + e.what());
+    } catch (const StoreUnavailable& e) {
+        res = problem(503, "store-unavailable", "Service Unavailable",
+                      std::string("the store cannot answer now; retry later (") + e.what() + ")");
+        res.headers.emplace_back("Retry-After", std::to_string(options.retry_after_s));
+        log_line("http", req.method + " " + req.path + ": " + e.what());
     } catch (const std::exception& e) {
         res = problem(500, "internal", "Internal Server Error", e.what());
         log_line("http", req.method + " " + req.path + ": " + e.what());
@@ -163,6 +172,16 @@ void HttpServer::Impl::serve(const httplib::Request& in, httplib::Response& out)
     const ApiResponse res = dispatch(std::move(req));
     out.status = res.status;
     for (const auto& [name, value] : res.headers) out.set_header(name, value);
+    if (res.stream) {
+        // httplib calls the provider on this connection's thread; it writes until the producer returns
+        out.set_chunked_content_provider(res.content_type, [stream = res.stream, this](std::size_t, httplib::DataSink& sink) {
+            stream([&sink](const std::string& chunk) { return sink.is_writable() && sink.write(chunk.data(), chunk.size()); },
+                   [this] { return stopping.load(); });
+            sink.done();
+            return true;
+        });
+        return;
+    }
     out.set_content(res.body, res.content_type.c_str());
 }
 

@@ -1,7 +1,6 @@
 #include "service/api/json_views.h"
 
 #include "service/common/clock.h"
-#include "service/store/run_result_rows.h"
 #include "schema/results_codec.h"
 #include "schema/scenario_codec.h"
 #include "solver/study.h"
@@ -28,7 +27,7 @@ json run_view(Store& store, const RunRow& r, bool with_details) {
         {"study_id", r.study_id ? json(*r.study_id) : json(nullptr)},
         {"board", r.board_name},
         {"board_index", r.board_index},
-        {"bed_index", r.bed_index},
+        {"bed_index", r.bed_index + 1},  // from 1, as the CLI's outputs count beds
         {"bed_key", r.bed_key},
         {"status", to_string(r.status)},
         {"progress", r.progress},
@@ -47,7 +46,7 @@ json run_view(Store& store, const RunRow& r, bool with_details) {
     };
     if (r.study_id) j["links"]["study"] = "/v1/studies/" + std::to_string(*r.study_id);
     if (with_details) {
-        const auto summary = r.status == RunStatus::succeeded ? read_summary(store.db(), r.id) : std::nullopt;
+        const auto summary = r.status == RunStatus::succeeded ? store.read_summary(r.id) : std::nullopt;
         j["summary"] = summary ? schema::encode_summary(*summary) : json(nullptr);
         j["scenario"] = parse_or_null(r.scenario_json);
     }
@@ -58,24 +57,15 @@ json study_view(Store& store, const StudyRow& s, std::string* table_text) {
     const std::vector<RunRow> rows = store.study_runs(s.id);
     json runs = json::array();
     json run_ids = json::array();
-    int succeeded = 0, active = 0, running = 0, failed = 0, cancelled = 0;
     for (const RunRow& r : rows) {
         run_ids.push_back(r.id);
-        runs.push_back({{"id", r.id}, {"board", r.board_name}, {"bed_index", r.bed_index},
+        runs.push_back({{"id", r.id}, {"board", r.board_name}, {"bed_index", r.bed_index + 1},
                         {"status", to_string(r.status)}, {"progress", r.progress},
                         {"href", "/v1/runs/" + std::to_string(r.id)}});
-        switch (r.status) {
-            case RunStatus::succeeded: ++succeeded; break;
-            case RunStatus::queued: ++active; break;
-            case RunStatus::running: ++active, ++running; break;
-            case RunStatus::failed: ++failed; break;
-            case RunStatus::cancelled: ++cancelled; break;
-        }
     }
-    const char* status = active ? (running + succeeded + failed + cancelled ? "running" : "queued")
-                         : failed ? "failed"
-                         : cancelled ? "cancelled"
-                                     : "succeeded";
+    const StatusCounts counts = count_runs(rows);
+    const long succeeded = counts.succeeded, active = counts.queued + counts.running;
+    const std::string status(study_status(counts));
     // The table over the succeeded runs, in board-major order.
     json table = nullptr, comparisons = nullptr, sweep = nullptr;
     if (succeeded > 0) {
@@ -83,7 +73,7 @@ json study_view(Store& store, const StudyRow& s, std::string* table_text) {
         std::vector<solver::RunRecord> records;
         for (const RunRow& r : rows)
             if (r.status == RunStatus::succeeded)
-                if (auto rec = read_record(store.db(), r.id, /*with_samples=*/false)) records.push_back(*rec);
+                if (auto rec = store.read_record(r.id, /*with_samples=*/false)) records.push_back(*rec);
         if (decoded.ok()) {
             const auto stats = solver::study_table(*decoded.value, records);
             table = schema::encode_table(stats);

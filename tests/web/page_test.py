@@ -1,0 +1,337 @@
+#!/usr/bin/python3
+"""The designers' page in headless Chromium against a real `snowdem serve`.
+
+Starts the server on a free loopback port with a fresh SQLite file, then, at
+1280x720: designs a study with one bad field and sees the server's error beside
+it, fixes it, submits a tiny study, sees every run reach succeeded, the table,
+the comparisons and a frame image; at 390 px wide: submits the same design by
+keyboard alone (Tab to the button, Enter), follows it to the end, finds every
+study in the server's list of past studies with its runs counted, filters it by
+name, deletes the cancelled study from its page, and opens its own study again
+from the list. Fails on any JavaScript console error, a failed request among them. Screenshots
+go to --artifacts.
+"""
+import argparse
+import json
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import time
+import urllib.error
+import urllib.request
+
+from selenium import webdriver
+from selenium.webdriver.chrome.service import Service
+from selenium.webdriver.common.by import By
+from selenium.webdriver.common.keys import Keys
+from selenium.webdriver.support import expected_conditions as ec
+from selenium.webdriver.support.ui import WebDriverWait
+
+# The smallest study the schema allows that still moves a board over snow: a
+# 0.6 m x 0.5 m bed of one layer of 3 cm grains, 0.1 s of simulated time.
+TINY = {
+    "/snow/particle_diameter_m": "0.03",
+    "/snow/normal_stiffness_N_m": "10000",
+    "/bed/length_m": "0.6",
+    "/bed/width_m": "0.5",
+    "/bed/layers": "1",
+    "/bed/settle_max_time_s": "0.1",
+    "/run/duration_s": "0.1",
+    "/run/start_from_uphill_m": "0.3",
+}
+# The study refused on purpose (a field out of range); no other request may fail.
+REFUSED_STUDY = re.compile(r"/v1/studies - Failed to load resource: the server responded with a status of 422")
+
+
+def field_id(pointer):
+    return "f" + re.sub(r"[^A-Za-z0-9_]", "-", pointer)
+
+
+class Page:
+    def __init__(self, driver, base, artifacts):
+        self.d = driver
+        self.base = base
+        self.artifacts = artifacts
+        self.wait = WebDriverWait(driver, 20)
+
+    def shot(self, name):
+        """A screenshot of the whole page, not just the viewport."""
+        height = self.d.execute_script("return document.documentElement.scrollHeight")
+        width = self.d.execute_script("return document.documentElement.clientWidth")
+        png = self.d.execute_cdp_cmd("Page.captureScreenshot", {
+            "format": "png", "captureBeyondViewport": True,
+            "clip": {"x": 0, "y": 0, "width": width, "height": height, "scale": 1}})["data"]
+        import base64
+        with open(os.path.join(self.artifacts, name + ".png"), "wb") as f:
+            f.write(base64.b64decode(png))
+
+    def load(self, fragment="#/design"):
+        self.d.get(self.base + "/" + fragment)
+        try:
+            self.wait.until(lambda d: d.execute_script("return document.body.dataset.ready === 'true'"))
+        except Exception:
+            raise AssertionError("the page did not start: " + json.dumps(self.d.get_log("browser")) + " notice: " +
+                                 self.d.find_element(By.ID, "notice").text)
+
+    def field(self, pointer):
+        return self.d.find_element(By.ID, field_id(pointer))
+
+    def open_groups(self):
+        for details in self.d.find_elements(By.CSS_SELECTOR, "#form-fields details.group:not([open])"):
+            self.d.execute_script("arguments[0].open = true", details)
+
+    def set(self, pointer, value):
+        e = self.field(pointer)
+        self.d.execute_script("arguments[0].scrollIntoView({block: 'center'})", e)
+        e.clear()
+        if value:
+            e.send_keys(value)
+
+    def set_filter(self, name):
+        """Filters the past studies by name (Apply)."""
+        box = self.d.find_element(By.CSS_SELECTOR, "#studies-filter input[name=name]")
+        box.clear()
+        if name:
+            box.send_keys(name)
+        self.d.find_element(By.CSS_SELECTOR, "#studies-filter button[type=submit]").click()
+
+    def error_of(self, pointer):
+        return self.d.find_element(By.ID, field_id(pointer) + "-err")
+
+    def study_badge(self):
+        """The study's status as the page shows it (read in one script: the page redraws it each poll)."""
+        return self.d.execute_script("return document.querySelector('#study-status .badge')?.textContent ?? ''")
+
+    def wait_study_done(self, timeout_s=120):
+        WebDriverWait(self.d, timeout_s).until(lambda d: self.study_badge() in ("succeeded", "failed", "cancelled"))
+        return self.study_badge()
+
+    def texts(self, selector):
+        """The text of every element a selector finds, read in one script (the page redraws as events come)."""
+        return self.d.execute_script(
+            "return [...document.querySelectorAll(arguments[0])].map((e) => e.textContent)", selector)
+
+    def check_results(self, boards):
+        # after 'done' the page reads the study once more and redraws: wait for the final rows
+        WebDriverWait(self.d, 20).until(lambda d: len(self.texts("#stats-table tbody tr")) == boards and all(
+            "succeeded" in t and "100 %" in t for t in self.texts("#runs-table tbody tr")))
+        rows = self.texts("#runs-table tbody tr")
+        assert len(rows) == boards, f"{len(rows)} run rows, expected {boards}"
+        stats = self.texts("#stats-table tbody tr td:first-of-type")
+        assert len(stats) == boards and all(re.search(r"\d", t) for t in stats), f"the table holds no number: {stats}"
+        assert self.texts("#comparisons-table tbody tr"), "no comparison row"
+        verdicts = set(self.texts("#comparisons-table .verdict"))
+        assert verdicts and verdicts <= {"greater", "less", "equivalent", "unresolved"}, f"verdicts {verdicts}"
+        # the frame player shows a decoded PNG
+        WebDriverWait(self.d, 20).until(lambda d: d.execute_script(
+            "const i = document.getElementById('player-image'); return !i.hidden && i.complete && i.naturalWidth > 0"))
+        # every chart either drawn or explained
+        WebDriverWait(self.d, 30).until(lambda d: d.execute_script(
+            "const f = [...document.querySelectorAll('#charts figure')];"
+            "return f.length === 4 && f.every((x) => x.querySelector('img') || x.querySelector('p.hint'))"))
+
+
+def start_server(args, tmp):
+    log = open(os.path.join(tmp, "serve.log"), "w+")
+    proc = subprocess.Popen([args.snowdem, "serve", "--listen", "127.0.0.1:0", "--db", os.path.join(tmp, "snowdem.db"),
+                             "--workers", "1", "--threads", "1", "--bed-cache", args.bed_cache],
+                            stdout=log, stderr=subprocess.STDOUT)
+    deadline = time.time() + 20
+    while time.time() < deadline:
+        log.seek(0)
+        m = re.search(r"listening on (http://127\.0\.0\.1:\d+)", log.read())
+        if m:
+            return proc, m.group(1)
+        if proc.poll() is not None:
+            break
+        time.sleep(0.1)
+    log.seek(0)
+    raise RuntimeError("snowdem serve did not start:\n" + log.read())
+
+
+def make_driver(args, width, height):
+    o = webdriver.ChromeOptions()
+    o.binary_location = args.chromium
+    for a in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
+              f"--window-size={width},{height}", "--force-device-scale-factor=1"):
+        o.add_argument(a)
+    o.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    d = webdriver.Chrome(service=Service(executable_path=args.chromedriver), options=o)
+    d.set_window_size(width, height)
+    return d
+
+
+def console_errors(driver, allowed=None):
+    """The console's errors since the last call, less the network ones `allowed` matches."""
+    bad = []
+    for entry in driver.get_log("browser"):
+        if entry["level"] != "SEVERE":
+            continue
+        if entry.get("source") == "network" and allowed and allowed.search(entry["message"]):
+            continue
+        bad.append(entry["message"])
+    return bad
+
+
+def desktop(args, base):
+    d = make_driver(args, 1280, 720)
+    try:
+        p = Page(d, base, args.artifacts)
+        p.load()
+        assert d.find_element(By.ID, "view-design").is_displayed()
+        p.open_groups()
+        p.set("/name", "browser-tiny")
+        for pointer, value in TINY.items():
+            p.set(pointer, value)
+        p.set("/boards/0/name", "R10")
+        p.set("/boards/0/sidecut_radius_m", "10")
+        p.set("/boards/0/length_m", "9")  # above the schema's 2.5 m
+        add = d.find_element(By.XPATH, "//button[normalize-space()='Add a board']")
+        d.execute_script("arguments[0].scrollIntoView({block: 'center'})", add)
+        add.click()
+        p.set("/boards/1/name", "R5")
+        p.set("/boards/1/sidecut_radius_m", "5")
+        d.find_element(By.ID, "submit-study").click()
+        err = p.wait.until(ec.visibility_of_element_located((By.ID, field_id("/boards/0/length_m") + "-err")))
+        assert "2.5" in err.text, f"error beside the field: {err.text!r}"
+        assert p.field("/boards/0/length_m").get_attribute("aria-invalid") == "true"
+        summary = d.find_element(By.ID, "form-errors")
+        assert summary.is_displayed() and "/boards/0/length_m" in summary.text, summary.text
+        assert not p.error_of("/boards/0/width_m").is_displayed(), "an error beside a field the server did not name"
+        p.shot("1280-design-error")
+        errors = console_errors(d, REFUSED_STUDY)
+        assert not errors, f"console errors: {errors}"
+        # board 1 copied board 0's bad length: fix both, submit
+        p.set("/boards/0/length_m", "")
+        p.set("/boards/1/length_m", "")
+        d.find_element(By.ID, "submit-study").click()
+        p.wait.until(lambda d: re.match(r".*#/studies/\d+$", d.current_url))
+        p.wait.until(ec.visibility_of_element_located((By.CSS_SELECTOR, "#runs-table tbody tr")))
+        p.shot("1280-study-progress")
+        status = p.wait_study_done()
+        assert status == "succeeded", f"study ended {status}"
+        p.check_results(boards=2)
+        p.shot("1280-study-done")
+        # a new design from this study: the form holds its settings
+        d.find_element(By.ID, "study-reuse").click()
+        p.wait.until(lambda d: d.find_element(By.ID, "view-design").is_displayed())
+        assert p.field("/name").get_attribute("value") == "browser-tiny"
+        assert p.field("/boards/1/name").get_attribute("value") == "R5"
+        assert p.field("/bed/length_m").get_attribute("value") == "0.6"
+        # a study of 8 runs (one worker: about a second each), cancelled while the first runs
+        p.set("/name", "browser-cancel")
+        p.set("/bed_count", "4")
+        d.find_element(By.ID, "submit-study").click()
+        p.wait.until(lambda d: re.match(r".*#/studies/\d+$", d.current_url))
+        p.wait.until(lambda d: p.study_badge() in ("queued", "running"))
+        p.wait.until(ec.element_to_be_clickable((By.ID, "study-cancel"))).click()
+        assert p.wait_study_done(60) == "cancelled", f"the cancelled study ended {p.study_badge()}"
+        p.shot("1280-study-cancelled")
+        errors = console_errors(d)
+        assert not errors, f"console errors: {errors}"
+    finally:
+        d.quit()
+
+
+def phone(args, base):
+    d = make_driver(args, 390, 844)
+    try:
+        p = Page(d, base, args.artifacts)
+        p.load()  # a new tab: the form starts fresh
+        assert d.execute_script("return document.documentElement.scrollWidth") <= 390, "the design page scrolls sideways"
+        p.open_groups()
+        p.set("/name", "browser-phone")
+        for pointer, value in TINY.items():
+            p.set(pointer, value)
+        p.set("/boards/0/sidecut_radius_m", "10")
+        add = d.find_element(By.XPATH, "//button[normalize-space()='Add a board']")
+        d.execute_script("arguments[0].scrollIntoView({block: 'center'})", add)
+        add.click()
+        p.set("/boards/1/sidecut_radius_m", "5")
+        p.shot("390-design")
+        # keyboard alone: from the top of the page, Tab to the submit button and press Enter
+        d.find_element(By.TAG_NAME, "body").click()
+        d.execute_script("document.activeElement.blur(); window.scrollTo(0, 0)")
+        active = None
+        for _ in range(400):
+            webdriver.ActionChains(d).send_keys(Keys.TAB).perform()
+            active = d.switch_to.active_element
+            if active.get_attribute("id") == "submit-study":
+                break
+        assert active is not None and active.get_attribute("id") == "submit-study", "Tab never reached the submit button"
+        webdriver.ActionChains(d).send_keys(Keys.ENTER).perform()
+        p.wait.until(lambda d: re.match(r".*#/studies/\d+$", d.current_url))
+        study_id = d.current_url.rsplit("/", 1)[1]
+        status = p.wait_study_done()
+        assert status == "succeeded", f"study ended {status}"
+        p.check_results(boards=2)
+        assert d.execute_script("return document.documentElement.scrollWidth") <= 390, "the study page scrolls sideways"
+        p.shot("390-study-done")
+        # the past studies as the server lists them: the other browser's studies too, newest first
+        p.load("#/studies")
+        p.wait.until(ec.element_to_be_clickable((By.CSS_SELECTOR, f"#studies-list a[href='#/studies/{study_id}']")))
+        assert not p.texts("#studies-list p.hint"), f"the page fell back: {p.texts('#studies-list p.hint')}"
+        names = p.texts("#studies-list tbody tr td:nth-child(2)")
+        assert names == ["browser-phone", "browser-cancel", "browser-tiny"], f"listed {names}"
+        statuses = p.texts("#studies-list tbody tr td:nth-child(3)")
+        assert statuses == ["succeeded", "cancelled", "succeeded"], f"statuses {statuses}"
+        counts = p.texts("#studies-list tbody tr td:nth-child(5)")
+        assert counts[0] == counts[2] == "2 runs: 2 succeeded", f"counts {counts}"
+        assert re.fullmatch(r"8 runs: (\d succeeded, )?\d cancelled", counts[1]), f"the cancelled study's counts {counts[1]}"
+        assert d.execute_script("return document.documentElement.scrollWidth") <= 390, "the list scrolls sideways"
+        p.shot("390-studies")
+        # filtered by name: only the cancelled study; deleted from its page, it leaves the list
+        p.set_filter("cancel")
+        p.wait.until(lambda d: p.texts("#studies-list tbody tr td:nth-child(2)") == ["browser-cancel"])
+        cancelled = d.find_element(By.CSS_SELECTOR, "#studies-list tbody a").get_attribute("href").rsplit("/", 1)[1]
+        d.find_element(By.CSS_SELECTOR, "#studies-list tbody a").click()
+        p.wait.until(lambda d: p.study_badge() == "cancelled")
+        p.wait.until(ec.element_to_be_clickable((By.ID, "study-delete"))).click()
+        p.wait.until(ec.alert_is_present()).accept()
+        p.wait.until(lambda d: d.current_url.endswith("#/studies"))
+        p.wait.until(lambda d: "No study matches." in d.find_element(By.ID, "studies-list").text)
+        try:
+            urllib.request.urlopen(f"{p.base}/v1/studies/{cancelled}")
+            raise AssertionError(f"study {cancelled} is still there after its delete")
+        except urllib.error.HTTPError as e:
+            assert e.code == 404, f"GET the deleted study answered {e.code}"
+        # and this one opened again from the whole list
+        p.set_filter("")
+        link = p.wait.until(ec.element_to_be_clickable((By.CSS_SELECTOR, f"#studies-list a[href='#/studies/{study_id}']")))
+        assert p.texts("#studies-list tbody tr td:nth-child(2)") == ["browser-phone", "browser-tiny"]
+        link.click()
+        p.wait.until(lambda d: p.study_badge() == "succeeded")
+        errors = console_errors(d)
+        assert not errors, f"console errors: {errors}"
+    finally:
+        d.quit()
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    for a in ("--snowdem", "--chromium", "--chromedriver", "--artifacts", "--bed-cache"):
+        ap.add_argument(a, required=True)
+    args = ap.parse_args()
+    os.makedirs(args.artifacts, exist_ok=True)
+    os.makedirs(args.bed_cache, exist_ok=True)
+    with tempfile.TemporaryDirectory(prefix="snowdem-web-") as tmp:
+        proc, base = start_server(args, tmp)
+        try:
+            with urllib.request.urlopen(base + "/") as r:
+                assert r.status == 200 and "text/html" in r.headers["Content-Type"]
+            desktop(args, base)
+            phone(args, base)
+        finally:
+            proc.terminate()
+            proc.wait(timeout=30)
+            with open(os.path.join(tmp, "serve.log")) as f:
+                log = f.read()
+            with open(os.path.join(args.artifacts, "serve.log"), "w") as f:
+                f.write(log)
+    print("page test: ok; screenshots in", args.artifacts)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
