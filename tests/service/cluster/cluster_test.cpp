@@ -74,6 +74,14 @@ TEST_F(ClusterTest, AWorkerPausedPastItsLeaseCannotCommitWhenItContinues) {
     Child paused(worker_args("paused"));
     ASSERT_TRUE(wait_run(id, "running", 60));
     ASSERT_EQ(worker_of(id), "paused");
+    // paused once past its bed: a worker stopped while it builds a bed holds
+    // that bed's lock file, and its host's other workers wait on it
+    ASSERT_TRUE(wait_for(
+        [&] {
+            const json run = get_json("/v1/runs/" + std::to_string(id));
+            return run["phase"].is_string() && run["phase"].get<std::string>().rfind("run ", 0) == 0;
+        },
+        60));
     paused.signal(SIGSTOP);  // as a partitioned machine: alive, silent
     std::this_thread::sleep_for(std::chrono::milliseconds(2500));  // past its 1.5 s lease
     Child rescuer(worker_args("rescuer"));
