@@ -202,14 +202,7 @@ StatusCounts PgStore::count_by_status() {
         for (const auto& row : tx.exec("SELECT status, count(*) FROM runs GROUP BY status")) {
             const auto s = parse_run_status(row[0].as<std::string>());
             const long n = row[1].as<long>();
-            if (!s) continue;
-            switch (*s) {
-                case RunStatus::queued: c.queued = n; break;
-                case RunStatus::running: c.running = n; break;
-                case RunStatus::succeeded: c.succeeded = n; break;
-                case RunStatus::failed: c.failed = n; break;
-                case RunStatus::cancelled: c.cancelled = n; break;
-            }
+            if (s) c.of(*s) = n;
         }
         return c;
     });

@@ -29,17 +29,20 @@ std::string_view study_status(const StatusCounts& c) {
     return "succeeded";
 }
 
+long& StatusCounts::of(RunStatus s) {
+    switch (s) {
+        case RunStatus::queued: return queued;
+        case RunStatus::running: return running;
+        case RunStatus::succeeded: return succeeded;
+        case RunStatus::failed: return failed;
+        case RunStatus::cancelled: return cancelled;
+    }
+    throw std::logic_error("StatusCounts::of: no such status");
+}
+
 StatusCounts count_runs(const std::vector<RunRow>& rows) {
     StatusCounts c;
-    for (const RunRow& r : rows) {
-        switch (r.status) {
-            case RunStatus::queued: ++c.queued; break;
-            case RunStatus::running: ++c.running; break;
-            case RunStatus::succeeded: ++c.succeeded; break;
-            case RunStatus::failed: ++c.failed; break;
-            case RunStatus::cancelled: ++c.cancelled; break;
-        }
-    }
+    for (const RunRow& r : rows) ++c.of(r.status);
     return c;
 }
 

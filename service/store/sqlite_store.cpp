@@ -144,14 +144,7 @@ StatusCounts SqliteStore::count_by_status() {
     while (st.step()) {
         const auto s = parse_run_status(st.text(0));
         const long n = static_cast<long>(st.int64(1));
-        if (!s) continue;
-        switch (*s) {
-            case RunStatus::queued: c.queued = n; break;
-            case RunStatus::running: c.running = n; break;
-            case RunStatus::succeeded: c.succeeded = n; break;
-            case RunStatus::failed: c.failed = n; break;
-            case RunStatus::cancelled: c.cancelled = n; break;
-        }
+        if (s) c.of(*s) = n;
     }
     return c;
 }

@@ -72,6 +72,8 @@ struct RunPage {
 struct StatusCounts {
     long queued = 0, running = 0, succeeded = 0, failed = 0, cancelled = 0;
     long total() const { return queued + running + succeeded + failed + cancelled; }
+    /// The count of one status.
+    long& of(RunStatus s);
 };
 
 /// A study's status from its runs' counts: queued while none has started,
