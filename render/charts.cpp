@@ -234,9 +234,10 @@ std::filesystem::path write_sweep_chart(const std::vector<solver::SweepResponse>
     {
         auto out = open_for_writing(data);
         out << "# " << sweep.field << " mean ci_low ci_high, one block a metric: final Y (m), max |F_Y| (N), attack (deg)\n";
-        for (const auto& [key, label] : panels) {
+        for (const auto& panel : panels) {
+            const char* key = panel.first;
             const auto it = std::find_if(responses.begin(), responses.end(),
-                                         [&](const solver::SweepResponse& r) { return r.metric == key; });
+                                         [key](const solver::SweepResponse& r) { return r.metric == key; });
             if (it == responses.end()) throw std::invalid_argument(std::string("write_sweep_chart: no response of ") + key);
             shown.push_back(&*it);
             for (const solver::SweepPoint& p : it->points) {
