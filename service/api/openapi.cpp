@@ -39,11 +39,13 @@ json query(const std::string& name, const json& schema, const std::string& descr
 }
 
 /// One operation: operationId in lowerCamelCase, a tag, a summary and a description.
+// The parameters as a vector: a braced list of one json value would copy that
+// value rather than make an array of it on some compilers (clang).
 json operation(const std::string& id, const std::string& tag, const std::string& summary, const std::string& description,
-               json responses, json parameters = json::array()) {
-    json op = {{"operationId", id}, {"tags", {tag}}, {"summary", summary}, {"description", description},
+               json responses, const std::vector<json>& parameters = {}) {
+    json op = {{"operationId", id}, {"tags", json::array({tag})}, {"summary", summary}, {"description", description},
                {"responses", std::move(responses)}};
-    if (!parameters.empty()) op["parameters"] = std::move(parameters);
+    if (!parameters.empty()) op["parameters"] = parameters;
     return op;
 }
 

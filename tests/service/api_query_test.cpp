@@ -95,7 +95,8 @@ TEST_F(QueryTest, BedsCountFromOneAsInTheCliOutputs) {
     std::multiset<int> beds;
     for (const auto& r : view["runs"]) beds.insert(r["bed_index"].get<int>());
     EXPECT_EQ(beds, (std::multiset<int>{1, 1, 2, 2}));
-    for (const auto& r : get_json("/v1/runs?study_id=1")["runs"]) {
+    const json listed = get_json("/v1/runs?study_id=1");  // held: a loop over a temporary's member dangles
+    for (const auto& r : listed["runs"]) {
         EXPECT_GE(r["bed_index"].get<int>(), 1);
         EXPECT_LE(r["bed_index"].get<int>(), 2);
     }
