@@ -6,7 +6,10 @@ add_library(snowdem_schema STATIC
   json_text.cpp
   value_checks.cpp
   profile_codec.cpp
-  scenario_codec.cpp
+  study_decoder.cpp
+  study_checks.cpp
+  scenario_decode.cpp
+  scenario_encode.cpp
   results_codec.cpp
 )
 target_include_directories(snowdem_schema PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -6,7 +6,9 @@ include(GoogleTest)
 
 add_executable(schema_tests
   json_text_test.cpp
-  scenario_codec_test.cpp
+  study_decoder_test.cpp
+  study_checks_test.cpp
+  scenario_encode_test.cpp
   board_flex_codec_test.cpp
   scenario_examples_test.cpp
   run_request_test.cpp
