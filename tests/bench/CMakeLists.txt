@@ -1,5 +1,5 @@
 # Benchmarks and validation programs: executables, not tests.
-add_executable(active_region_validation active_region_validation.cpp)
+add_executable(active_region_validation active_region_validation.cpp run_metrics.cpp mode_comparison.cpp mode_series_csv.cpp)
 target_link_libraries(active_region_validation PRIVATE snowdem_solver snowdem_schema)
 
 # The active region against full stepping on the quick study (30 mm, 3 layers;

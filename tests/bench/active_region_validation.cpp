@@ -72,13 +72,16 @@
 // quiet cores):
 //   OMP_WAIT_POLICY=passive OMP_NUM_THREADS=2 build/tests/bench/active_region_validation
 //       tests/paper/paper_validation.json bed-cache
+#include "mode_comparison.h"
+#include "mode_series_csv.h"
+#include "run_metrics.h"
+
 #include "schema/scenario_codec.h"
 #include "solver/board_run.h"
 #include "solver/snow_bed.h"
 
 #include <omp.h>
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -91,205 +94,10 @@
 
 namespace {
 
+using namespace snowdem::bench;
 using snowdem::solver::RunRecord;
 
-constexpr double kDeg = 180.0 / 3.14159265358979323846;
 constexpr double kNudge_m = 1e-9;  ///< --compare nudge: the second mode's extra start offset (m)
-
-// Lateral displacement Y(t) - Y(0) at the sample nearest t (m).
-double lateral_at(const RunRecord& r, double t_s) {
-    const auto& s = r.samples;
-    if (s.empty()) return NAN;  // a run not made (--active-only)
-    std::size_t best = 0;
-    for (std::size_t k = 0; k < s.size(); ++k)
-        if (std::abs(s[k].t_s - t_s) < std::abs(s[best].t_s - t_s)) best = k;
-    return s[best].position_m.y() - s.front().position_m.y();
-}
-
-// Largest |Y_a(t) - Y_b(t)| over the samples both runs have (m): how far apart
-// the paths get at any time, not only at the three instants of the table.
-double max_path_gap(const RunRecord& a, const RunRecord& b) {
-    const std::size_t n = std::min(a.samples.size(), b.samples.size());
-    double gap = 0;
-    for (std::size_t k = 0; k < n; ++k)
-        gap = std::max(gap, std::abs((a.samples[k].position_m.y() - a.samples.front().position_m.y()) -
-                                     (b.samples[k].position_m.y() - b.samples.front().position_m.y())));
-    return gap;
-}
-
-// Counts, at every frame, the mobile particles that move at all: a sleeping
-// particle has exactly zero velocity and spin, an integrated one practically
-// never. The mean over the frames is the awake fraction (1 for full stepping).
-struct AwakeMeter {
-    double sum = 0;
-    int frames = 0;
-
-    snowdem::solver::Observer observer() {
-        snowdem::solver::Observer o;
-        o.frame_interval_s = 0.02;
-        o.on_frame = [this](const snowdem::solver::FrameView& v) {
-            const auto& p = *v.particles;
-            long mobile = 0, moving = 0;
-            for (std::size_t i = 0; i < p.size(); ++i) {
-                if (p.flag[i] != snowdem::solver::kMobile) continue;
-                ++mobile;
-                bool zero = true;
-                for (int d = 0; d < 3; ++d)
-                    zero = zero && p.velocity_m_s[3 * i + d] == 0 && p.angular_velocity_rad_s[3 * i + d] == 0;
-                moving += !zero;
-            }
-            if (v.t_s > 0 && mobile > 0) {  // at t = 0 the bed is at rest in both modes
-                sum += static_cast<double>(moving) / mobile;
-                ++frames;
-            }
-        };
-        return o;
-    }
-    double mean() const { return frames ? sum / frames : NAN; }
-};
-
-// The judged metrics of one run, in the order of kMetrics.
-constexpr int kMetricCount = 7;
-struct MetricInfo {
-    const char* name;
-    double tolerance_abs;  // pass: |diff| <= 2 % of |full| or <= this
-};
-constexpr MetricInfo kMetrics[kMetricCount] = {
-    {"Y(0.6 s) (m)", 0.002},          {"Y(0.8 s) (m)", 0.002},        {"final Y (m)", 0.002},
-    {"max |F_Y| (N)", 2.0},           {"mean attack angle (deg)", 0.1}, {"mean edge angle (deg)", 0.1},
-    {"sink (m)", 0.001},
-};
-
-std::vector<double> metrics_of(const RunRecord& r) {
-    const auto& m = r.summary;
-    return {lateral_at(r, 0.6),
-            lateral_at(r, 0.8),
-            m.final_lateral_m,
-            m.max_abs_force_Y_N,
-            m.mean_attack_angle_rad * kDeg,
-            m.mean_edge_angle_rad * kDeg,
-            m.sink_m};
-}
-
-double mean_of(const std::vector<double>& v) {
-    double sum = 0;
-    for (double x : v) sum += x;
-    return v.empty() ? NAN : sum / v.size();
-}
-
-// Sample standard deviation (NaN for fewer than two values).
-double sd_of(const std::vector<double>& v) {
-    if (v.size() < 2) return NAN;
-    const double m = mean_of(v);
-    double sum = 0;
-    for (double x : v) sum += (x - m) * (x - m);
-    return std::sqrt(sum / (v.size() - 1));
-}
-
-// What an ensemble's means can say about one metric's difference d with
-// standard error se against the tolerance t: |d| + 2 se <= t, within;
-// |d| - 2 se > t, outside; else the members cannot tell.
-enum class Resolved { kWithin, kOutside, kUnresolved };
-
-Resolved resolve(double diff, double se, double tolerance) {
-    if (std::abs(diff) + 2 * se <= tolerance) return Resolved::kWithin;
-    if (std::abs(diff) - 2 * se > tolerance) return Resolved::kOutside;
-    return Resolved::kUnresolved;
-}
-
-const char* resolved_name(Resolved r) {
-    return r == Resolved::kWithin ? "within" : r == Resolved::kOutside ? "OUTSIDE" : "unresolved";
-}
-
-struct Verdicts {
-    bool all_ok = true;            ///< every mean difference within tolerance (the validation's test)
-    bool none_outside = true;      ///< no difference outside it by more than 2 se (--judge-resolved)
-    int unresolved = 0;            ///< metrics whose 2-se interval straddles the tolerance
-};
-
-// One metric: the means of the full and active members side by side; with
-// members, each mode's spread, the standard error of the difference and what
-// it resolves at 2 se.
-void print_row(const MetricInfo& info, const std::vector<double>& full, const std::vector<double>& active,
-               Verdicts& v) {
-    if (full.empty()) {  // --active-only: no first-mode members here to judge against
-        std::printf("  %-26s %12s %12.5f  (not judged)\n", info.name, "-", mean_of(active));
-        return;
-    }
-    const double f = mean_of(full), a = mean_of(active);
-    const double diff = a - f;
-    const double rel = f != 0 ? diff / std::abs(f) : 0;
-    // 2 % of the full value, or the absolute tolerance near zero
-    const double tolerance = std::max(0.02 * std::abs(f), info.tolerance_abs);
-    const bool ok = std::abs(diff) <= tolerance;
-    v.all_ok = v.all_ok && ok;
-    std::printf("  %-26s %12.5f %12.5f %+11.5f %+8.2f%%  %-7s", info.name, f, a, diff, 100 * rel,
-                ok ? "ok" : "OUTSIDE");
-    if (full.size() > 1) {
-        const double sf = sd_of(full), sa = sd_of(active);
-        const double se = std::sqrt((sf * sf + sa * sa) / full.size());
-        const Resolved r = resolve(diff, se, tolerance);
-        v.none_outside = v.none_outside && r != Resolved::kOutside;
-        v.unresolved += r == Resolved::kUnresolved;
-        std::printf(" %10.5f %10.5f %10.5f (%5.2f%%)  %s", sf, sa, se, f != 0 ? 100 * se / std::abs(f) : 0.0,
-                    resolved_name(r));
-    }
-    std::printf("\n");
-}
-
-// The two runs' series side by side.
-void write_csv(const std::string& path, const RunRecord& full, const RunRecord& active) {
-    std::ofstream out(path);
-    const std::string o = "active";
-    out << "t_s,y_full_m,y_" + o + "_m,F_Y_full_N,F_Y_" + o + "_N,attack_full_deg,attack_" + o +
-               "_deg,edge_full_deg,edge_" + o + "_deg,contacts_full,contacts_" + o + "\n";
-    const std::size_t n = std::min(full.samples.size(), active.samples.size());
-    char line[400];
-    // every digit of a double (%.17g): how two runs part while they still
-    // agree to 1e-9 is what --compare precision and nudge measure with it
-    for (std::size_t k = 0; k < n; ++k) {
-        const auto &a = full.samples[k], &b = active.samples[k];
-        std::snprintf(line, sizeof line, "%.6f,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%d\n", a.t_s,
-                      a.position_m.y() - full.samples.front().position_m.y(),
-                      b.position_m.y() - active.samples.front().position_m.y(), a.snow_force_N.y(),
-                      b.snow_force_N.y(), a.attack_angle_rad * kDeg, b.attack_angle_rad * kDeg,
-                      a.edge_angle_rad * kDeg, b.edge_angle_rad * kDeg, a.contacts, b.contacts);
-        out << line;
-    }
-}
-
-// The averaging bins of every member of both modes: per bin, each mode's
-// mean of F_Y, Y, attack and edge angle, and the difference's standard error.
-void write_bins_csv(const std::string& path, const std::vector<std::vector<snowdem::solver::AverageBin>> (&bins)[2]) {
-    if (bins[1].empty()) return;  // (--active-only leaves bins[0] empty: its columns are written as nan)
-    std::ofstream out(path);
-    out << "t_start_s,t_end_s,F_Y_full_N,F_Y_active_N,F_Y_diff_se_N,y_full_m,y_active_m,y_diff_se_m,"
-           "attack_full_deg,attack_active_deg,attack_diff_se_deg,edge_full_deg,edge_active_deg,edge_diff_se_deg\n";
-    std::size_t n = SIZE_MAX;
-    for (const auto& mode : bins)
-        for (const auto& member : mode) n = std::min(n, member.size());
-    const auto& times = bins[1][0];  // every member has the same bins
-    using Get = double (*)(const snowdem::solver::AverageBin&);
-    const Get fields[4] = {[](const snowdem::solver::AverageBin& b) { return b.snow_force_N.y(); },
-                           [](const snowdem::solver::AverageBin& b) { return b.y_m; },
-                           [](const snowdem::solver::AverageBin& b) { return b.attack_angle_rad * kDeg; },
-                           [](const snowdem::solver::AverageBin& b) { return b.edge_angle_rad * kDeg; }};
-    for (std::size_t k = 0; k < n; ++k) {
-        out << times[k].t_start_s << ',' << times[k].t_end_s;
-        for (const Get get : fields) {
-            double mean[2], var_of_mean[2];
-            for (int mode = 0; mode < 2; ++mode) {
-                std::vector<double> xs;
-                for (const auto& member : bins[mode]) xs.push_back(get(member[k]));
-                const double sd = sd_of(xs);
-                mean[mode] = mean_of(xs);
-                var_of_mean[mode] = sd * sd / xs.size();
-            }
-            out << ',' << mean[0] << ',' << mean[1] << ',' << std::sqrt(var_of_mean[0] + var_of_mean[1]);
-        }
-        out << '\n';
-    }
-}
 
 std::set<std::string> split_names(const std::string& list) {
     std::set<std::string> names;
