@@ -13,21 +13,6 @@
 
 #include <malloc.h>
 
-namespace {
-
-// A parse error on stderr: what was wrong, the failing command's usage line
-// and where its options are listed.
-std::string usage_failure(const CLI::App* app, const CLI::Error& e) {
-    const CLI::App* failed = app;
-    std::string name = app->get_name();
-    for (const CLI::App* sub : app->get_subcommands()) failed = sub, name += " " + sub->get_name();
-    const auto formatter = std::dynamic_pointer_cast<CLI::Formatter>(failed->get_formatter());
-    const std::string usage = formatter ? formatter->make_usage(failed, name) : "";
-    return name + ": " + e.what() + "\n" + usage + "Run '" + name + " --help' for every option.\n";
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
     using namespace snowdem::service;
     // Arrays of 1 MiB and more (a bed's particle arrays, neighbour lists) are
@@ -40,12 +25,7 @@ int main(int argc, char** argv) {
                  "snowdem");
     app.set_version_flag("--version", std::string("snowdem ") + SNOWDEM_VERSION);
     app.require_subcommand(1);
-    app.option_defaults()->always_capture_default();  // every option's help shows its default
-    const auto formatter = std::make_shared<HelpFormatter>();
-    formatter->label("SUBCOMMAND", "COMMAND");
-    formatter->column_width(26);
-    app.formatter(formatter);  // the commands added below inherit it
-    app.failure_message(usage_failure);
+    use_house_help(app);
     const std::vector<Command> commands = {add_run_command(app), add_validate_command(app), add_bench_command(app),
                                            add_serve_command(app), add_worker_command(app)};
     for (const Command& command : commands) command.app->group("Commands");
@@ -54,12 +34,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "%s", usage_failure(&app, CLI::ExtrasError({argv[1]})).c_str());
         return 2;
     }
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-        const int code = app.exit(e);  // --help and --version: 0, their text on stdout
-        return code == 0 ? 0 : 2;
-    }
+    if (const auto code = parse_command_line(app, argc, argv)) return *code;
     for (const Command& command : commands) {
         if (!command.app->parsed()) continue;
         const std::string name = command.app->get_name();

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <vector>
 
 namespace snowdem::service {
@@ -26,6 +27,34 @@ std::string checks(const CLI::Option* opt) {
 }
 
 }  // namespace
+
+void use_house_help(CLI::App& app) {
+    app.option_defaults()->always_capture_default();  // every option's help shows its default
+    const auto formatter = std::make_shared<HelpFormatter>();
+    formatter->label("SUBCOMMAND", "COMMAND");
+    formatter->column_width(26);
+    app.formatter(formatter);  // the commands added later inherit it
+    app.failure_message(usage_failure);
+}
+
+std::string usage_failure(const CLI::App* app, const CLI::Error& e) {
+    const CLI::App* failed = app;
+    std::string name = app->get_name();
+    for (const CLI::App* sub : app->get_subcommands()) failed = sub, name += " " + sub->get_name();
+    const auto formatter = std::dynamic_pointer_cast<CLI::Formatter>(failed->get_formatter());
+    const std::string usage = formatter ? formatter->make_usage(failed, name) : "";
+    return name + ": " + e.what() + "\n" + usage + "Run '" + name + " --help' for every option.\n";
+}
+
+std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv) {
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int code = app.exit(e);  // --help and --version: 0, their text on stdout
+        return code == 0 ? 0 : 2;
+    }
+    return std::nullopt;
+}
 
 std::string HelpFormatter::make_option_opts(const CLI::Option* opt) const {
     if (opt->get_type_size() == 0 || !opt->nonpositional()) return "";  // a flag, or named by its value

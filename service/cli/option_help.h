@@ -1,9 +1,11 @@
 #pragma once
-// How `snowdem ... --help` lists an option (its value's name beside the flag,
-// then what it means, its unit, its allowed values and its default), and the
-// checks whose text that list shows.
+// How `snowdem ... --help` and the bench programs' --help list an option (its
+// value's name beside the flag, then what it means, its unit, its allowed
+// values and its default), the checks whose text that list shows, and how a
+// bad command line is answered.
 #include <CLI/CLI.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +17,20 @@ public:
     std::string make_option_opts(const CLI::Option* opt) const override;
     std::string make_option_desc(const CLI::Option* opt) const override;
 };
+
+/// HelpFormatter on `app` (and the commands added to it later), every option's
+/// default captured for --help, parse failures answered by usage_failure.
+/// Call before adding options.
+void use_house_help(CLI::App& app);
+
+/// A parse error's text for stderr: what was wrong, the failing command's
+/// usage line and where its options are listed.
+std::string usage_failure(const CLI::App* app, const CLI::Error& e);
+
+/// Parses the command line: nothing when the program goes on; else its exit
+/// code, 0 after --help or --version (their text on stdout), 2 after an
+/// unknown option or a bad value (usage_failure on stderr).
+std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv);
 
 /// A number in [lo, hi], shown as "lo to hi"; NaN and infinities are refused.
 CLI::Validator within(double lo, double hi);
