@@ -1,6 +1,6 @@
 # Benchmarks and validation programs: executables, not tests.
 add_executable(active_region_validation active_region_validation.cpp run_metrics.cpp mode_comparison.cpp mode_series_csv.cpp)
-target_link_libraries(active_region_validation PRIVATE snowdem_solver snowdem_schema)
+target_link_libraries(active_region_validation PRIVATE snowdem_solver snowdem_schema snowdem_option_help)
 
 # The active region against full stepping on the quick study (30 mm, 3 layers;
 # ten members a mode, about 7 minutes on 2 quiet cores). One run against one
@@ -21,18 +21,38 @@ endif()
 
 # The default board's beam modes against the measured board's, and its step.
 add_executable(flex_modes flex_modes.cpp)
-target_link_libraries(flex_modes PRIVATE snowdem_solver)
+target_link_libraries(flex_modes PRIVATE snowdem_solver snowdem_option_help)
 
 # How often a study run until resolved misses a true difference of a given
 # effect size, by simulation through the study's own statistics.
 add_executable(verdict_power verdict_power.cpp)
-target_link_libraries(verdict_power PRIVATE snowdem_stats CLI11::CLI11)
+target_link_libraries(verdict_power PRIVATE snowdem_stats snowdem_option_help)
 
 # The penetration test (Mossner et al.) on small flat beds: HV of each snow
 # preset, its fit and the contact overlaps (docs/validation.md, penetration).
 add_executable(penetration_validation penetration_validation.cpp)
-target_link_libraries(penetration_validation PRIVATE snowdem_solver)
+target_link_libraries(penetration_validation PRIVATE snowdem_solver snowdem_option_help)
 # powder against soft groomed on a 0.3 m bed of 6 layers (under a minute)
 add_test(NAME penetration_validation_small COMMAND penetration_validation --check)
 set_tests_properties(penetration_validation_small PROPERTIES
   LABELS validation TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=passive")
+
+# Each program's command line: --help lists every option with its default,
+# an unknown option exits 2 with the usage line (cli_check.sh).
+set(cli_check ${CMAKE_CURRENT_SOURCE_DIR}/cli_check.sh)
+add_test(NAME bench_cli.active_region_validation
+         COMMAND ${cli_check} $<TARGET_FILE:active_region_validation> STUDY BED_CACHE_DIR DURATION_S --boards --csv
+                 --ensemble --first-member --compare --margin --wake-speed --start-margin -- --active-only --judge-resolved)
+add_test(NAME bench_cli.penetration_validation
+         COMMAND ${cli_check} $<TARGET_FILE:penetration_validation> --preset --margin --layers --side --speed --seed
+                 --strength --radius-ratio --bond-stiffness -- --check --small --withdraw --shear)
+add_test(NAME bench_cli.flex_modes COMMAND ${cli_check} $<TARGET_FILE:flex_modes> ELEMENTS)
+add_test(NAME bench_cli.verdict_power COMMAND ${cli_check} $<TARGET_FILE:verdict_power> --min --max --step --effect --draws)
+set(bench_cli_tests bench_cli.active_region_validation bench_cli.penetration_validation bench_cli.flex_modes
+    bench_cli.verdict_power)
+if(TARGET render_bench)
+  add_test(NAME bench_cli.render_bench
+           COMMAND ${cli_check} $<TARGET_FILE:render_bench> --threads --frames --solver-rate --dt)
+  list(APPEND bench_cli_tests bench_cli.render_bench)
+endif()
+set_tests_properties(${bench_cli_tests} PROPERTIES LABELS bench TIMEOUT 60)

@@ -9,13 +9,7 @@
 // --compare nudge it measures what the comparisons can tell: two modes that
 // run the same physics, each member's start as it is and 1 nm further down.
 //
-// usage: active_region_validation STUDY.json [BED_CACHE_DIR] [DURATION_S]
-//                                 [--boards NAME,NAME,...] [--csv DIR]
-//                                 [--ensemble K] [--first-member F] [--active-only] [--margin M] [--wake-speed V]
-//                                 [--start-margin M S] [--compare active|precision|nudge]
-//   BED_CACHE_DIR  settled beds (default ./bed-cache); built there the first time
-//   DURATION_S     overrides run.duration_s
-//   --boards       only these boards of the study
+// --help lists every option with its default; what the longer ones mean:
 //   --csv DIR      DIR/<board>.csv: t, Y, F_Y, attack and edge angle of both runs
 //                  (the first member of each); with --ensemble also
 //                  DIR/<board>-bins.csv: each 0.1 s bin's members' means of
@@ -28,10 +22,6 @@
 //                  at hand: the table's full column is then empty, nothing is
 //                  judged, and the exit is 0 once the runs are done); with
 //                  --compare precision it skips the double law the same way
-//   --margin M     run.active_region_margin_m for the active runs (m)
-//   --wake-speed V run.active_region_wake_speed_m_s for the active runs (m/s)
-//   --start-margin M S  run.active_region_start_margin_m = M (m) for the first
-//                  S seconds (run.active_region_start_s) of the active runs
 //   --ensemble K   runs each board K times in each mode, member k starting
 //                  k micrometres further down the slope (physically nothing,
 //                  but the bed is chaotic: a round-off's difference grows to
@@ -77,27 +67,47 @@
 #include "run_metrics.h"
 
 #include "schema/scenario_codec.h"
+#include "service/cli/option_help.h"
 #include "solver/board_run.h"
 #include "solver/snow_bed.h"
 
+#include <CLI/CLI.hpp>
 #include <omp.h>
 
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
 
 using namespace snowdem::bench;
 using snowdem::solver::RunRecord;
+using snowdem::service::existing_file;
+using snowdem::service::one_of;
+using snowdem::service::within;
 
 constexpr double kNudge_m = 1e-9;  ///< --compare nudge: the second mode's extra start offset (m)
+
+// The command line; NaN leaves the study's own value.
+struct Options {
+    std::string study_path;
+    std::string bed_cache = "bed-cache";
+    double duration_s = NAN;
+    std::string boards;  ///< NAME,NAME,...
+    std::string csv_dir;
+    int members = 1, first_member = 0;
+    bool active_only = false;     // a trial setting against full-stepping figures already at hand
+    std::string compare = "active";
+    bool judge_resolved = false;  // exit by the 2-se verdicts: fail only on a difference the members resolve
+    double margin_m = NAN, wake_m_s = NAN;
+    std::pair<double, double> start_margin{NAN, 0};  ///< M (m) until S (s)
+};
 
 std::set<std::string> split_names(const std::string& list) {
     std::set<std::string> names;
@@ -107,56 +117,53 @@ std::set<std::string> split_names(const std::string& list) {
     return names;
 }
 
+void add_options(CLI::App& app, Options& o) {
+    app.add_option("STUDY", o.study_path, "the study (JSON, schema/scenario.schema.json)")->required()->check(existing_file());
+    app.add_option("BED_CACHE_DIR", o.bed_cache, "settled beds, built there the first time")->type_name("DIR");
+    app.add_option("DURATION_S", o.duration_s, "run.duration_s of every run (s)")->type_name("S")->default_str("the study's");
+    app.add_option("--boards", o.boards, "only these boards of the study")->type_name("NAME,...")->default_str("all");
+    app.add_option("--csv", o.csv_dir, "write each board's series (and with --ensemble its bins) to DIR")->type_name("DIR")
+        ->default_str("none");
+    app.add_option("--ensemble", o.members, "runs of each board in each mode, member k starting k um further down")
+        ->type_name("K")->check(within(1, 1e6));
+    app.add_option("--first-member", o.first_member, "members F .. F+K-1, to add to an earlier invocation's")
+        ->type_name("F")->check(within(0, 1e6));
+    app.add_flag("--active-only", o.active_only, "skip the first mode's runs; nothing is judged");
+    app.add_option("--compare", o.compare, "the two modes: full against active region, double against mixed "
+                                           "pair law, or the study against itself nudged 1 nm")
+        ->type_name("MODES")->check(one_of({"active", "precision", "nudge"}));
+    app.add_option("--margin", o.margin_m, "run.active_region_margin_m of the active runs (m)")->type_name("M")
+        ->default_str("the study's");
+    app.add_option("--wake-speed", o.wake_m_s, "run.active_region_wake_speed_m_s of the active runs (m/s)")
+        ->type_name("V")->default_str("the study's");
+    app.add_option("--start-margin", o.start_margin,
+                   "run.active_region_start_margin_m = M (m) for the first S seconds (run.active_region_start_s)")
+        ->type_name("M S")->default_str("the study's");
+    app.add_flag("--judge-resolved", o.judge_resolved,
+                 "with --ensemble: exit 1 only where a difference is outside tolerance by more than 2 se");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::vector<std::string> positional;
-    std::set<std::string> only;
-    std::string csv_dir;
-    int members = 1, first_member = 0;
-    bool active_only = false;  // a trial setting against full-stepping figures already at hand
-    bool compare_precision = false;  // the modes: the double law, the mixed law (not full, active)
-    bool compare_nudge = false;      // the modes: the study as it is, and each start 1 nm further down
-    bool judge_resolved = false;  // exit by the 2-se verdicts: fail only on a difference the members resolve
-    double margin_m = NAN, wake_m_s = NAN, start_margin_m = NAN, start_s = 0;
-    for (int k = 1; k < argc; ++k) {
-        if (!std::strcmp(argv[k], "--boards") && k + 1 < argc) only = split_names(argv[++k]);
-        else if (!std::strcmp(argv[k], "--csv") && k + 1 < argc) csv_dir = argv[++k];
-        else if (!std::strcmp(argv[k], "--ensemble") && k + 1 < argc) members = std::stoi(argv[++k]);
-        else if (!std::strcmp(argv[k], "--first-member") && k + 1 < argc) first_member = std::stoi(argv[++k]);
-        else if (!std::strcmp(argv[k], "--active-only")) active_only = true;
-        else if (!std::strcmp(argv[k], "--judge-resolved")) judge_resolved = true;
-        else if (!std::strcmp(argv[k], "--compare") && k + 1 < argc) {
-            const std::string what = argv[++k];
-            if (what != "active" && what != "precision" && what != "nudge") {
-                std::fprintf(stderr, "--compare takes active, precision or nudge, not '%s'\n", what.c_str());
-                return 2;
-            }
-            compare_precision = what == "precision";
-            compare_nudge = what == "nudge";
-        }
-        else if (!std::strcmp(argv[k], "--margin") && k + 1 < argc) margin_m = std::stod(argv[++k]);
-        else if (!std::strcmp(argv[k], "--wake-speed") && k + 1 < argc) wake_m_s = std::stod(argv[++k]);
-        else if (!std::strcmp(argv[k], "--start-margin") && k + 2 < argc) {
-            start_margin_m = std::stod(argv[++k]);
-            start_s = std::stod(argv[++k]);
-        }
-        else positional.emplace_back(argv[k]);
-    }
+    Options o;
+    CLI::App app("runs every board of a study in two modes and compares the paper's metrics",
+                 "active_region_validation");
+    snowdem::service::use_house_help(app);
+    add_options(app, o);
+    if (const auto code = snowdem::service::parse_command_line(app, argc, argv)) return *code;
+    const std::set<std::string> only = split_names(o.boards);
+    const std::string& csv_dir = o.csv_dir;
+    const int members = o.members, first_member = o.first_member;
+    const bool active_only = o.active_only, judge_resolved = o.judge_resolved;
+    const bool compare_precision = o.compare == "precision";  // the modes: the double law, the mixed law
+    const bool compare_nudge = o.compare == "nudge";  // the modes: the study as it is, each start 1 nm further down
     if (judge_resolved && (members < 2 || active_only)) {
         std::fprintf(stderr, "--judge-resolved needs --ensemble K with K >= 2 of both modes (no --active-only): "
                              "it judges the standard error of their difference\n");
         return 2;
     }
-    if (positional.empty() || positional.size() > 3 || members < 1 || first_member < 0) {
-        std::fprintf(stderr,
-                     "usage: %s STUDY.json [BED_CACHE_DIR] [DURATION_S] [--boards NAME,...] [--csv DIR] "
-                     "[--ensemble K] [--first-member F] [--active-only] [--margin M] [--wake-speed V] [--start-margin M S] "
-                     "[--judge-resolved] [--compare active|precision|nudge]\n",
-                     argv[0]);
-        return 2;
-    }
-    std::ifstream in(positional[0]);
+    std::ifstream in(o.study_path);
     std::stringstream text;
     text << in.rdbuf();
     auto decoded = snowdem::schema::decode_study_text(text.str());
@@ -165,22 +172,22 @@ int main(int argc, char** argv) {
         return 2;
     }
     snowdem::solver::Study study = *decoded.value;
-    if (positional.size() > 2) study.run.duration_s = std::stod(positional[2]);
-    if (!std::isnan(margin_m)) study.run.active_region_margin_m = margin_m;
-    if (!std::isnan(wake_m_s)) study.run.active_region_wake_speed_m_s = wake_m_s;
-    if (!std::isnan(start_margin_m)) {
-        study.run.active_region_start_margin_m = start_margin_m;
-        study.run.active_region_start_s = start_s;
+    if (!std::isnan(o.duration_s)) study.run.duration_s = o.duration_s;
+    if (!std::isnan(o.margin_m)) study.run.active_region_margin_m = o.margin_m;
+    if (!std::isnan(o.wake_m_s)) study.run.active_region_wake_speed_m_s = o.wake_m_s;
+    if (!std::isnan(o.start_margin.first)) {
+        study.run.active_region_start_margin_m = o.start_margin.first;
+        study.run.active_region_start_s = o.start_margin.second;
     }
     if (!csv_dir.empty()) std::filesystem::create_directories(csv_dir);
-    const snowdem::solver::BedCache cache(positional.size() > 1 ? positional[1] : "bed-cache");
+    const snowdem::solver::BedCache cache(o.bed_cache);
     const snowdem::solver::SnowBed bed = cache.get(study.snow, study.bed, study.bed.seed);
     const char* mode_name[2] = {"full", "active"};
     if (compare_precision) mode_name[0] = "double", mode_name[1] = "mixed";
     if (compare_nudge) mode_name[0] = "plain", mode_name[1] = "nudged";
     std::printf("%s validation: %s, bed %s (%zu particles), %.2f s, %d threads\n",
                 compare_precision ? "mixed precision" : compare_nudge ? "null (nudge)" : "active region",
-                positional[0].c_str(),
+                o.study_path.c_str(),
                 bed.key.c_str(), bed.particles.size(), study.run.duration_s, omp_get_max_threads());
     const auto& run = study.run;
     if (compare_precision)

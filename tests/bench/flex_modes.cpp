@@ -3,23 +3,27 @@
 // three discretisations, with its profiles and the explicit step it needs
 // against the DEM's step on the default snow, and each mode's damping ratio
 // (measured: 0.3-0.6 % bending, 0.6-1 % torsion). A validation program, not a test:
-//   flex_modes [elements...]      (default: 15 30 60)
+//   flex_modes [ELEMENTS...]      (default: 15 30 60)
+#include "service/cli/option_help.h"
 #include "solver/board_run.h"
 #include "solver/flex/beam_modes.h"
 #include "solver/flex/beam_stability.h"
 #include "solver/flex/board_beam.h"
 
+#include <CLI/CLI.hpp>
+
 #include <cstdio>
-#include <cstdlib>
 #include <vector>
 
 using namespace snowdem::solver;
 using namespace snowdem::solver::flex;
 
 int main(int argc, char** argv) {
-    std::vector<int> meshes;
-    for (int a = 1; a < argc; ++a) meshes.push_back(std::atoi(argv[a]));
-    if (meshes.empty()) meshes = {15, kDefaultBeamElements, 60};
+    std::vector<int> meshes = {15, kDefaultBeamElements, 60};
+    CLI::App app("the default board's beam modes against the measured board's, and its step", "flex_modes");
+    snowdem::service::use_house_help(app);
+    app.add_option("ELEMENTS", meshes, "beam elements of each discretisation")->check(snowdem::service::within(1, 10000));
+    if (const auto code = snowdem::service::parse_command_line(app, argc, argv)) return *code;
     const BoardDesign design;
     const BeamProperties beam = board_beam(design);
     const BoardFlexShape shape = default_flex_shape();

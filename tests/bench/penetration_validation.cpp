@@ -9,6 +9,7 @@
 // probe clear and prints the share of the dent the snow keeps; --shear
 // pushes one diameter deep and drags the probe 50 mm along the surface (the
 // shear test: Sf = peak force / (depth x probe length)).
+#include "service/cli/option_help.h"
 #include "solver/board_shape.h"
 #include "solver/dem_world.h"
 #include "solver/errors.h"
@@ -16,6 +17,8 @@
 #include "solver/snow_presets.h"
 #include "solver/stats/linear_fit.h"
 #include "solver/time_step.h"
+
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -275,32 +278,34 @@ bool grows(const Penetration& r) {
 
 int main(int argc, char** argv) {
     Setup u;
-    bool check = false;
+    bool check = false, small = false, shear = false;
     double margin = 3.0;
     std::vector<std::string> presets;
     double strength_Pa = 0, radius_ratio = 0, bond_stiffness = 0;  // 0: the preset's
-    for (int a = 1; a < argc; ++a) {
-        const std::string arg = argv[a];
-        if (arg == "--check") check = true;
-        else if (arg == "--small") u.bed_side_m = 0.3, u.layers = 6;
-        else if (arg == "--preset" && a + 1 < argc) presets.push_back(argv[++a]);
-        else if (arg == "--margin" && a + 1 < argc) margin = std::atof(argv[++a]);
-        else if (arg == "--layers" && a + 1 < argc) u.layers = std::atoi(argv[++a]);
-        else if (arg == "--side" && a + 1 < argc) u.bed_side_m = std::atof(argv[++a]);
-        else if (arg == "--speed" && a + 1 < argc) u.speed_m_s = std::atof(argv[++a]);
-        else if (arg == "--strength" && a + 1 < argc) strength_Pa = std::atof(argv[++a]);
-        else if (arg == "--radius-ratio" && a + 1 < argc) radius_ratio = std::atof(argv[++a]);
-        else if (arg == "--bond-stiffness" && a + 1 < argc) bond_stiffness = std::atof(argv[++a]);
-        else if (arg == "--withdraw") u.withdraw = true;
-        else if (arg == "--shear") u.drag_m = 0.05, u.depth_m = 0.02;
-        else if (arg == "--seed" && a + 1 < argc) u.seed = std::strtoull(argv[++a], nullptr, 10);
-        else {
-            std::fprintf(stderr, "usage: penetration_validation [--check] [--small] [--preset NAME]... [--margin X]"
-                                 " [--layers N] [--side M] [--speed M_S] [--seed N] [--strength PA] [--radius-ratio X]"
-                                 " [--bond-stiffness N_M3] [--withdraw] [--shear]\n");
-            return 2;
-        }
-    }
+    CLI::App app("the penetration test (Mossner et al.) on a small flat bed, for each snow preset",
+                 "penetration_validation");
+    service::use_house_help(app);
+    app.add_flag("--check", check, "the ctest: powder and soft_groomed on the --small bed, judged");
+    app.add_flag("--small", small, "a 0.3 m bed of 6 layers (--side and --layers override it)");
+    app.add_option("--preset", presets, "a snow preset to push into, repeatable")
+        ->type_name("NAME")->allow_extra_args(false)->default_str("powder, soft_groomed and hard_groomed");
+    app.add_option("--margin", margin, "--check: soft_groomed's HV above this times powder's")->type_name("X");
+    app.add_option("--layers", u.layers, "layers of the bed")->type_name("N")->check(service::within(1, 1000));
+    app.add_option("--side", u.bed_side_m, "side of the square bed (m)")->type_name("M");
+    app.add_option("--speed", u.speed_m_s, "the probe's speed (m/s)")->type_name("M_S");
+    app.add_option("--seed", u.seed, "the bed's seed")->type_name("N");
+    app.add_option("--strength", strength_Pa, "bonds' tensile and shear strength (Pa)")->type_name("PA")
+        ->default_str("the preset's");
+    app.add_option("--radius-ratio", radius_ratio, "bonds' radius / particle radius")->type_name("X")
+        ->default_str("the preset's");
+    app.add_option("--bond-stiffness", bond_stiffness, "bonds' normal stiffness (N/m^3), shear 0.4 x it")
+        ->type_name("N_M3")->default_str("the preset's");
+    app.add_flag("--withdraw", u.withdraw, "then lift the probe clear and measure the dent kept");
+    app.add_flag("--shear", shear, "push one diameter deep and drag the probe 50 mm (the shear test)");
+    if (const auto code = service::parse_command_line(app, argc, argv)) return *code;
+    if (small && !app.count("--side")) u.bed_side_m = 0.3;
+    if (small && !app.count("--layers")) u.layers = 6;
+    if (shear) u.drag_m = 0.05, u.depth_m = 0.02;
     if (check) u.bed_side_m = 0.3, u.layers = 6, presets = {"powder", "soft_groomed"};
     if (presets.empty()) presets = {"powder", "soft_groomed", "hard_groomed"};
     std::printf("measured (Mossner et al.): HV 0.04 (soft) to 90 N/mm^3 (icy)\n");

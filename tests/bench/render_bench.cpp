@@ -8,7 +8,10 @@
 //     render_bench --frames 5 --solver-rate 3.6e6
 #include "render/frame_renderer.h"
 #include "render/frame_writer.h"
+#include "service/cli/option_help.h"
 #include "synthetic_scene.h"
+
+#include <CLI/CLI.hpp>
 
 #include <chrono>
 #include <ctime>
@@ -77,17 +80,16 @@ int main(int argc, char** argv) {
     int threads = 0, frames = 5;
     double solver_rate = 3.6e6;  // assumed solver rate (particle-steps/s), to set a frame's cost against the stepping between frames; --solver-rate gives today's
     double dt_s = 2e-5, interval_s = 0.05;
-    for (int i = 1; i + 1 < argc; i += 2) {
-        const std::string a = argv[i];
-        if (a == "--threads") threads = std::atoi(argv[i + 1]);
-        else if (a == "--frames") frames = std::atoi(argv[i + 1]);
-        else if (a == "--solver-rate") solver_rate = std::atof(argv[i + 1]);
-        else if (a == "--dt") dt_s = std::atof(argv[i + 1]);
-        else {
-            std::fprintf(stderr, "usage: render_bench [--threads N] [--frames K] [--solver-rate PS_PER_S] [--dt S]\n");
-            return 2;
-        }
-    }
+    CLI::App app("seconds per frame at 1280x720 for 66 k and 400 k particles, and their share of a run",
+                 "render_bench");
+    snowdem::service::use_house_help(app);
+    app.add_option("--threads", threads, "llvmpipe threads: one row set in this process; 0 runs itself for 1 and 2")
+        ->type_name("N")->check(snowdem::service::within(0, 256));
+    app.add_option("--frames", frames, "frames timed a case")->type_name("K")->check(snowdem::service::within(1, 1e6));
+    app.add_option("--solver-rate", solver_rate, "the solver's rate a frame's cost is set against (particle-steps/s)")
+        ->type_name("PS_PER_S");
+    app.add_option("--dt", dt_s, "the time step between frames (s)")->type_name("S");
+    if (const auto code = snowdem::service::parse_command_line(app, argc, argv)) return *code;
     if (threads > 0) {
         setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1);  // before the first context
         return run_cases(threads, frames);

@@ -9,6 +9,7 @@
 //   verdict_power --min 4 --max 8 --step 2 --effect 3.4 [--effect 2.0 ...] [--draws 200000]
 #include "solver/stats/paired_comparison.h"
 #include "solver/stats/sequential_plan.h"
+#include "service/cli/option_help.h"
 
 #include <CLI/CLI.hpp>
 
@@ -18,16 +19,20 @@
 
 int main(int argc, char** argv) {
     using namespace snowdem::stats;
-    CLI::App app{"rates at which a pair of true effect size d is not found greater"};
+    CLI::App app("rates at which a pair of true effect size d is not found greater", "verdict_power");
+    snowdem::service::use_house_help(app);
     SequentialPlan plan;
     std::vector<double> effects;
     long draws = 200000;
-    app.add_option("--min", plan.min_members, "members of the first look")->check(CLI::Range(2, 1000));
-    app.add_option("--max", plan.max_members, "members of the last look")->check(CLI::Range(2, 1000));
-    app.add_option("--step", plan.step, "members added between looks")->check(CLI::Range(1, 1000));
-    app.add_option("--effect", effects, "true effect sizes")->required();
-    app.add_option("--draws", draws, "studies simulated per effect")->check(CLI::Range(100L, 100000000L));
-    CLI11_PARSE(app, argc, argv);
+    using snowdem::service::within;
+    app.add_option("--min", plan.min_members, "members of the first look")->type_name("N")->check(within(2, 1000));
+    app.add_option("--max", plan.max_members, "members of the last look")->type_name("N")->check(within(2, 1000));
+    app.add_option("--step", plan.step, "members added between looks")->type_name("N")->check(within(1, 1000));
+    app.add_option("--effect", effects, "true effect sizes, mean paired difference / sd of the differences")
+        ->type_name("D")
+        ->required();
+    app.add_option("--draws", draws, "studies simulated per effect")->type_name("N")->check(within(100, 1e8));
+    if (const auto code = snowdem::service::parse_command_line(app, argc, argv)) return *code;
     if (plan.max_members < plan.min_members) plan.max_members = plan.min_members;
 
     const std::vector<int> looks = look_members(plan);

@@ -20,4 +20,4 @@ gtest_discover_tests(render_tests TEST_PREFIX "render." PROPERTIES LABELS render
 # The render benchmark (tests/bench/ has no CMakeLists of its own yet): not a test.
 add_executable(render_bench ${CMAKE_CURRENT_SOURCE_DIR}/../bench/render_bench.cpp)
 target_include_directories(render_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(render_bench PRIVATE snowdem_render)
+target_link_libraries(render_bench PRIVATE snowdem_render snowdem_option_help)
