@@ -42,6 +42,29 @@ public:
     }
 
 protected:
+    /// The object at `key` of `doc`, when there is one, decoded through `table`.
+    template <class T>
+    void child_leaves(const nlohmann::json& doc, const std::string& ptr, const std::string& key,
+                      std::span<const Field<T>> table, T& out) {
+        if (!doc.contains(key)) return;
+        const std::string p = child_pointer(ptr, key);
+        if (expect_object(doc[key], p)) leaves(doc[key], p, table, out, {});
+    }
+
+    /// The array at `key` of `doc` when it holds at most `max` `items`; else
+    /// (or when there is none) nullptr, and an error unless it is absent.
+    const nlohmann::json* bounded_array(const nlohmann::json& doc, const std::string& ptr, const std::string& key,
+                                        std::size_t max, const char* items) {
+        if (!doc.contains(key)) return nullptr;
+        const nlohmann::json& list = doc[key];
+        const std::string p = child_pointer(ptr, key);
+        if (!expect_array(list, p)) return nullptr;
+        if (list.size() <= max) return &list;
+        errors.add(p, "has " + std::to_string(list.size()) + " " + items + "; at most " + std::to_string(max) +
+                          " are allowed");
+        return nullptr;
+    }
+
     /// Decodes the table's keys of `obj` into `out`; keys neither in the table
     /// nor in `structural` (handled by the caller) are errors.
     template <class T>

@@ -36,6 +36,15 @@ Decoded<Study> finish(Study&& s, StudyDecoder& d, const StudyLayout& at) {
     return {std::move(s), {}};
 }
 
+// Parses `text` (syntax errors, duplicate keys, NaN/Infinity are errors), then decodes it.
+Decoded<Study> decode_text(std::string_view text, Decoded<Study> (*decode)(const json&)) {
+    return guarded([&] {
+        ParsedJson parsed = parse_json_text(text);
+        if (!parsed.ok()) return Decoded<Study>{std::nullopt, std::move(parsed.errors)};
+        return decode(parsed.value);
+    });
+}
+
 }  // namespace
 
 Decoded<Study> decode_study(const json& doc) {
@@ -48,13 +57,7 @@ Decoded<Study> decode_study(const json& doc) {
     });
 }
 
-Decoded<Study> decode_study_text(std::string_view text) {
-    return guarded([&] {
-        ParsedJson parsed = parse_json_text(text);
-        if (!parsed.ok()) return Decoded<Study>{std::nullopt, std::move(parsed.errors)};
-        return decode_study(parsed.value);
-    });
-}
+Decoded<Study> decode_study_text(std::string_view text) { return decode_text(text, decode_study); }
 
 Decoded<Study> decode_run_request(const json& doc) {
     return guarded([&] {
@@ -81,12 +84,6 @@ Decoded<Study> decode_run_request(const json& doc) {
     });
 }
 
-Decoded<Study> decode_run_request_text(std::string_view text) {
-    return guarded([&] {
-        ParsedJson parsed = parse_json_text(text);
-        if (!parsed.ok()) return Decoded<Study>{std::nullopt, std::move(parsed.errors)};
-        return decode_run_request(parsed.value);
-    });
-}
+Decoded<Study> decode_run_request_text(std::string_view text) { return decode_text(text, decode_run_request); }
 
 }  // namespace snowdem::schema

@@ -26,8 +26,7 @@ void StudyDecoder::study(const json& doc, const StudyLayout& at, Study& s, bool 
     else leaves(doc, at.scenario, study_fields(), s, {"snow", "bed", "run"});
     if (doc.contains("snow") && expect_object(doc["snow"], at.scenario + "/snow"))
         snow(doc["snow"], at.scenario + "/snow", s.snow);
-    if (doc.contains("bed") && expect_object(doc["bed"], at.scenario + "/bed"))
-        leaves(doc["bed"], at.scenario + "/bed", bed_fields(), s.bed, {});
+    child_leaves(doc, at.scenario, "bed", bed_fields(), s.bed);
     if (doc.contains("run") && expect_object(doc["run"], at.scenario + "/run")) run(doc["run"], at, s.run);
     const bool swept_board = with_boards && doc.contains("sweep") && doc["sweep"].is_object() && doc["sweep"].contains("board");
     if (with_boards && swept_board && doc.contains("boards"))
@@ -77,19 +76,13 @@ void StudyDecoder::flex(const json& doc, const std::string& ptr, solver::BoardFl
 void StudyDecoder::run(const json& doc, const StudyLayout& at, solver::RunParams& run) {
     const std::string ptr = at.scenario + "/run";
     leaves(doc, ptr, run_fields(), run, {"edge_control", "torques"});
-    if (doc.contains("edge_control") && expect_object(doc["edge_control"], ptr + "/edge_control"))
-        leaves(doc["edge_control"], ptr + "/edge_control", edge_control_fields(), run.edge_control, {});
-    if (!doc.contains("torques")) return;
-    const json& list = doc["torques"];
-    const std::string list_ptr = ptr + "/torques";
-    if (!expect_array(list, list_ptr)) return;
-    if (list.size() > kMaxTorqueSegments)
-        return errors.add(list_ptr, "has " + std::to_string(list.size()) + " segments; at most " +
-                                        std::to_string(kMaxTorqueSegments) + " are allowed");
-    std::vector<TorqueSegment> segments(list.size());
-    for (std::size_t k = 0; k < list.size(); ++k) {
-        const std::string p = child_pointer(list_ptr, k);
-        if (expect_object(list[k], p)) leaves(list[k], p, torque_fields(), segments[k], {});
+    child_leaves(doc, ptr, "edge_control", edge_control_fields(), run.edge_control);
+    const json* list = bounded_array(doc, ptr, "torques", kMaxTorqueSegments, "segments");
+    if (!list) return;
+    std::vector<TorqueSegment> segments(list->size());
+    for (std::size_t k = 0; k < list->size(); ++k) {
+        const std::string p = child_pointer(ptr + "/torques", k);
+        if (expect_object((*list)[k], p)) leaves((*list)[k], p, torque_fields(), segments[k], {});
     }
     run.torques = std::move(segments);
 }
@@ -192,23 +185,18 @@ void StudyDecoder::compare(const json& doc, solver::CompareParams& c) {
     const std::string ptr = "/compare";
     if (!expect_object(doc, ptr)) return;
     leaves(doc, ptr, compare_fields(), c, {"decide_on", "margins", "pairs"});
-    if (doc.contains("margins") && expect_object(doc["margins"], ptr + "/margins"))
-        leaves(doc["margins"], ptr + "/margins", margin_fields(), c.margins, {});
+    child_leaves(doc, ptr, "margins", margin_fields(), c.margins);
     if (doc.contains("decide_on")) decide_on(doc["decide_on"], ptr + "/decide_on", c);
-    if (!doc.contains("pairs")) return;
-    const json& list = doc["pairs"];
-    const std::string list_ptr = ptr + "/pairs";
-    if (!expect_array(list, list_ptr)) return;
-    if (list.size() > kMaxComparedPairs)
-        return errors.add(list_ptr, "has " + std::to_string(list.size()) + " pairs; at most " +
-                                        std::to_string(kMaxComparedPairs) + " are allowed");
-    c.pairs.assign(list.size(), solver::BoardPair{});
-    for (std::size_t k = 0; k < list.size(); ++k) {
-        const std::string p = child_pointer(list_ptr, k);
-        if (!expect_object(list[k], p)) continue;
-        leaves(list[k], p, pair_fields(), c.pairs[k], {});
+    const json* list = bounded_array(doc, ptr, "pairs", kMaxComparedPairs, "pairs");
+    if (!list) return;
+    c.pairs.assign(list->size(), solver::BoardPair{});
+    for (std::size_t k = 0; k < list->size(); ++k) {
+        const std::string p = child_pointer(ptr + "/pairs", k);
+        const json& pair = (*list)[k];
+        if (!expect_object(pair, p)) continue;
+        leaves(pair, p, pair_fields(), c.pairs[k], {});
         for (const char* key : {"a", "b"})
-            if (!list[k].contains(key)) errors.add(child_pointer(p, key), "is required: the name of a board of the study");
+            if (!pair.contains(key)) errors.add(child_pointer(p, key), "is required: the name of a board of the study");
     }
 }
 

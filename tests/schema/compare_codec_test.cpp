@@ -8,8 +8,7 @@ namespace snowdem::schema {
 namespace {
 
 using nlohmann::json;
-using test::error_at;
-using test::listed;
+using namespace test;  // the suite's helpers: test_support.h
 
 json three_boards(const char* compare) {
     json doc = json::parse(R"({"bed_count": 4, "boards": [{"name": "R15", "sidecut_radius_m": 15},

@@ -11,8 +11,7 @@
 namespace snowdem::schema {
 namespace {
 
-using test::error_at;
-using test::listed;
+using namespace test;  // the suite's helpers: test_support.h
 
 /// decode_study_text of `text`, expected to fail with a document-level or pointer error.
 std::vector<FieldError> text_errors(const std::string& text) {

@@ -8,8 +8,7 @@ namespace snowdem::schema {
 namespace {
 
 using nlohmann::json;
-using test::error_at;
-using test::listed;
+using namespace test;  // the suite's helpers: test_support.h
 
 TEST(RunRequest, BoardAloneGivesOneBoardStudyWithDefaults) {
     const auto d = decode_run_request(json::parse(R"({"board": {"name": "R7", "sidecut_radius_m": 7}})"));

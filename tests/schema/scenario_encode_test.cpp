@@ -13,11 +13,7 @@ namespace snowdem::schema {
 namespace {
 
 using nlohmann::json;
-using test::differences;
-using test::errors_of;
-using test::joined;
-using test::listed;
-using test::one_board;
+using namespace test;  // the suite's helpers: test_support.h
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 const solver::Study kDefaults;  // named, not a temporary: GCC 12 warns falsely on Study{} temporaries

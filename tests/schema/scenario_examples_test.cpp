@@ -10,9 +10,7 @@
 namespace snowdem::schema {
 namespace {
 
-using test::differences;
-using test::joined;
-using test::listed;
+using namespace test;  // the suite's helpers: test_support.h
 
 // An example file decodes to `expected`, field by field.
 void expect_example(const std::string& file, const solver::Study& expected) {

@@ -10,10 +10,7 @@ namespace snowdem::schema {
 namespace {
 
 using nlohmann::json;
-using test::error_at;
-using test::errors_of;
-using test::listed;
-using test::one_board;
+using namespace test;  // the suite's helpers: test_support.h
 
 solver::Study decoded(const json& doc) {
     const auto d = decode_study(doc);

@@ -11,10 +11,7 @@ namespace snowdem::schema {
 namespace {
 
 using nlohmann::json;
-using test::error_at;
-using test::errors_of;
-using test::listed;
-using test::one_board;
+using namespace test;  // the suite's helpers: test_support.h
 
 TEST(ScenarioCodec, CrossFieldRulesOfSolverCheckPointAtTheField) {
     const auto errors = errors_of(json::parse(R"({"boards": [

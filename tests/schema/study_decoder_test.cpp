@@ -16,10 +16,7 @@ namespace snowdem::schema {
 namespace {
 
 using nlohmann::json;
-using test::error_at;
-using test::errors_of;
-using test::listed;
-using test::one_board;
+using namespace test;  // the suite's helpers: test_support.h
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -28,6 +25,17 @@ std::string numbered(const char* prefix, int k) {
     std::string s(prefix);
     s += std::to_string(k);
     return s;
+}
+
+/// The message of the error that one bad `value` at /section/key of a valid
+/// one-board document gives; "" (and a failure) when there is none there.
+std::string message_for(const std::string& section, const std::string& key, const json& value) {
+    json doc = one_board();
+    doc[section][key] = value;
+    const auto errors = errors_of(doc);
+    const FieldError* e = error_at(errors, "/" + section + "/" + key);
+    if (!e) ADD_FAILURE() << "no error at /" << section << "/" << key << ": " << listed(errors);
+    return e ? e->message : "";
 }
 
 TEST(ScenarioCodec, UnknownTopLevelKeyIsAnError) {
@@ -76,65 +84,34 @@ TEST(ScenarioCodec, WrongTypeIsAnError) {
 
 TEST(ScenarioCodec, ActiveRegionThatIsNoBooleanIsAnError) {
     for (const json& bad : {json(1), json("true"), json(nullptr)}) {
-        json doc = one_board();
-        doc["run"]["active_region"] = bad;
-        const auto errors = errors_of(doc);
-        const FieldError* e = error_at(errors, "/run/active_region");
-        ASSERT_NE(e, nullptr) << listed(errors);
-        EXPECT_EQ(e->message.rfind("expected a boolean (true or false), got ", 0), 0u) << e->message;
+        const std::string message = message_for("run", "active_region", bad);
+        EXPECT_EQ(message.rfind("expected a boolean (true or false), got ", 0), 0u) << message;
     }
 }
 
 TEST(ScenarioCodec, StringWhereNumberGoesIsAnError) {
-    json doc = one_board();
-    doc["run"]["duration_s"] = "1.0";
-    const auto errors = errors_of(doc);
-    const FieldError* e = error_at(errors, "/run/duration_s");
-    ASSERT_NE(e, nullptr) << listed(errors);
-    EXPECT_EQ(e->message, "expected a number, got a string");
+    EXPECT_EQ(message_for("run", "duration_s", "1.0"), "expected a number, got a string");
 }
 
 TEST(ScenarioCodec, NullWhereOnlyNumberGoesIsAnError) {
-    json doc = one_board();
-    doc["run"]["duration_s"] = nullptr;
-    const auto errors = errors_of(doc);
-    ASSERT_NE(error_at(errors, "/run/duration_s"), nullptr) << listed(errors);
+    EXPECT_EQ(message_for("run", "duration_s", nullptr), "expected a number, got null");
 }
 
 TEST(ScenarioCodec, BelowMinimumIsAnErrorNamingTheRange) {
-    json doc = one_board();
-    doc["bed"]["layers"] = 0;
-    const auto errors = errors_of(doc);
-    const FieldError* e = error_at(errors, "/bed/layers");
-    ASSERT_NE(e, nullptr) << listed(errors);
-    EXPECT_EQ(e->message, "0 is below the minimum 1 (allowed [1, 20])");
+    EXPECT_EQ(message_for("bed", "layers", 0), "0 is below the minimum 1 (allowed [1, 20])");
 }
 
 TEST(ScenarioCodec, AboveMaximumIsAnError) {
-    json doc = one_board();
-    doc["run"]["duration_s"] = 10.5;
-    const auto errors = errors_of(doc);
-    const FieldError* e = error_at(errors, "/run/duration_s");
-    ASSERT_NE(e, nullptr) << listed(errors);
-    EXPECT_EQ(e->message, "10.5 is above the maximum 10 (allowed (0, 10])");
+    EXPECT_EQ(message_for("run", "duration_s", 10.5), "10.5 is above the maximum 10 (allowed (0, 10])");
 }
 
 TEST(ScenarioCodec, ExclusiveMinimumRejectsTheBoundItself) {
-    json doc = one_board();
-    doc["run"]["duration_s"] = 0;
-    const auto errors = errors_of(doc);
-    const FieldError* e = error_at(errors, "/run/duration_s");
-    ASSERT_NE(e, nullptr) << listed(errors);
-    EXPECT_EQ(e->message.rfind("0 is not above the exclusive minimum 0", 0), 0u) << e->message;
+    const std::string message = message_for("run", "duration_s", 0);
+    EXPECT_EQ(message.rfind("0 is not above the exclusive minimum 0", 0), 0u) << message;
 }
 
 TEST(ScenarioCodec, FractionWhereIntegerGoesIsAnError) {
-    json doc = one_board();
-    doc["bed"]["layers"] = 2.5;
-    const auto errors = errors_of(doc);
-    const FieldError* e = error_at(errors, "/bed/layers");
-    ASSERT_NE(e, nullptr) << listed(errors);
-    EXPECT_EQ(e->message, "2.5 is not a whole number");
+    EXPECT_EQ(message_for("bed", "layers", 2.5), "2.5 is not a whole number");
 }
 
 TEST(ScenarioCodec, WholeFloatIsAcceptedAsInteger) {

@@ -8,8 +8,7 @@ namespace snowdem::schema {
 namespace {
 
 using nlohmann::json;
-using test::error_at;
-using test::listed;
+using namespace test;  // the suite's helpers: test_support.h
 
 TEST(SweepCodec, ARangeMakesOneBoardAStepFromTheBase) {
     const auto d = decode_study(json::parse(R"({"sweep": {"board": {"name": "R", "width_m": 0.28},
