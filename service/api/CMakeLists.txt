@@ -10,6 +10,7 @@ add_library(snowdem_service_api STATIC
   run_routes.cpp
   study_routes.cpp
   study_events.cpp
+  board_routes.cpp
   ops_routes.cpp
   web_routes.cpp
   openapi.cpp

@@ -3,6 +3,7 @@
 #include "service/api/openapi.h"
 
 #include "service/api/openapi_schemas.h"
+#include "service/store/study_metric.h"
 #include "solver/version.h"
 
 #include <tuple>
@@ -134,6 +135,46 @@ void add_run_paths(json& paths, bool auth) {
                                           {id})}};
 }
 
+/// The sort parameter's values: the list's fields and the table's metrics, each either way.
+json study_sorts() {
+    json sorts = {"created_at", "-created_at", "name", "-name", "status", "-status"};
+    for (const StudyMetric& m : kStudyMetrics) {
+        sorts.push_back(std::string(m.key));
+        sorts.push_back("-" + std::string(m.key));
+    }
+    return sorts;
+}
+
+void add_board_paths(json& paths, bool auth) {
+    const json id = path_id("id", "saved board id");
+    const json not_found = problem_response("No such board");
+    json list = operation(
+        "listBoards", "boards", "List saved boards",
+        "Saved boards by name, one page at a time. A page token belongs to its name filter; a parameter not listed "
+        "here answers 400.",
+        {{"200", json_response("A page of boards", ref("BoardList"))},
+         {"400", problem_response("Bad page size, page token or unknown query parameter")}},
+        {query("name", {{"type", "string"}}, "only boards whose name holds this, in any case"),
+         query("page_size", {{"type", "integer"}, {"minimum", 1}, {"maximum", 100}}, "boards per page (default 20)"),
+         query("page_token", {{"type", "string"}}, "next_page_token of the previous page")});
+    json save = operation("saveBoard", "boards", "Save a board",
+                          "A board design kept under its name, to start later designs from. It is checked as a "
+                          "study's board is; it is kept as sent, defaults left out.",
+                          {{"201", json_response("Saved; Location names it", ref("SavedBoard"))},
+                           {"400", problem_response("Malformed JSON")},
+                           {"409", problem_response("A board of this name is saved already")},
+                           {"422", problem_response("Invalid field, or no name")}});
+    json body = {{"allOf", json::array({ref("ScenarioBoard"), {{"required", {"name"}}}})}};
+    paths["/v1/boards"] = {{"get", list}, {"post", write_operation(save, auth, body)}};
+    paths["/v1/boards/{id}"] = {
+        {"get", operation("getBoard", "boards", "Read a saved board", "The board as it was saved.",
+                          {{"200", json_response("The board", ref("SavedBoard"))}, {"404", not_found}}, {id})},
+        {"delete", write_operation(operation("deleteBoard", "boards", "Delete a saved board",
+                                             "The saved board; studies that used it keep their copy.",
+                                             {{"204", {{"description", "Deleted"}}}, {"404", not_found}}, {id}),
+                                   auth, nullptr)}};
+}
+
 void add_study_paths(json& paths, bool auth) {
     const json id = path_id("id", "study id");
     const json not_found = problem_response("No such study");
@@ -152,8 +193,9 @@ void add_study_paths(json& paths, bool auth) {
          {"400", problem_response("Bad filter, sort, page size, page token or unknown query parameter")}},
         {query("status", ref("RunStatus"), "only studies in this state (a study's status, from its runs)"),
          query("name", {{"type", "string"}}, "only studies whose name holds this, in any case"),
-         query("sort", {{"type", "string"}, {"enum", {"created_at", "-created_at", "name", "-name", "status", "-status"}}},
-               "the order, '-' for descending (default -created_at)"),
+         query("sort", {{"type", "string"}, {"enum", study_sorts()}},
+               "the order, '-' for descending (default -created_at); a metric of the table sorts by its mean over "
+               "the study's succeeded runs, studies without one last, and lists that mean with each study"),
          query("page_size", {{"type", "integer"}, {"minimum", 1}, {"maximum", 100}}, "studies per page (default 20)"),
          query("page_token", {{"type", "string"}}, "next_page_token of the previous page")});
     paths["/v1/studies"] = {{"get", list}, {"post", write_operation(submit, auth, ref("Study"))}};
@@ -238,6 +280,7 @@ json openapi_document(bool auth) {
     json paths = json::object();
     add_run_paths(paths, auth);
     add_study_paths(paths, auth);
+    add_board_paths(paths, auth);
     add_ops_paths(paths);
     return {
         {"openapi", "3.1.0"},
@@ -249,6 +292,7 @@ json openapi_document(bool auth) {
         {"servers", json::array({{{"url", "/"}, {"description", "this server"}}})},
         {"tags", json::array({{{"name", "runs"}, {"description", "One board on one bed"}},
                               {{"name", "studies"}, {"description", "Several boards on shared beds, compared"}},
+                              {{"name", "boards"}, {"description", "Board designs saved by name"}},
                               {{"name", "operations"}, {"description", "Health, readiness, metrics, this document"}},
                               {{"name", "page"}, {"description", "The web page for designers"}}})},
         {"paths", paths},

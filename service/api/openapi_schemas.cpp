@@ -216,6 +216,10 @@ json study_list_item_schema(const json& status) {
         counts["properties"][s] = typed("integer", std::string("runs ") + s);
     json properties = study_fields(status);
     properties["runs"] = counts;
+    properties["metric"] = object({{"name", typed("string", "the metric's key in the study's table")},
+                                   {"mean", nullable("number", "its mean over the study's succeeded runs, in the key's "
+                                                               "unit; null without one")}},
+                                  {"name", "mean"}, "Listed when the list is sorted by a metric");
     return object(std::move(properties), {"id", "name", "status", "bed_count", "created_at", "runs", "links"},
                   "A study of the list");
 }
@@ -275,6 +279,15 @@ json openapi_components() {
                                            {"description", "in the order asked"}}},
                               {"next_page_token", nullable("string", "pass as page_token for the next page; null on the last")}},
                              {"studies", "next_page_token"}, "A page of studies")},
+        {"SavedBoard", object({{"id", typed("integer", "saved board id")},
+                               {"name", typed("string", "its name, unique among saved boards")},
+                               {"board", ref("ScenarioBoard")},
+                               {"created_at", {{"type", "string"}, {"format", "date-time"}, {"description", "when it was saved"}}},
+                               {"links", object({{"self", typed("string", "this board")}}, {"self"}, "Related resources")}},
+                              {"id", "name", "board", "created_at", "links"}, "A board design saved by name")},
+        {"BoardList", object({{"boards", {{"type", "array"}, {"items", ref("SavedBoard")}, {"description", "by name"}}},
+                              {"next_page_token", nullable("string", "pass as page_token for the next page; null on the last")}},
+                             {"boards", "next_page_token"}, "A page of saved boards")},
         {"RunRequest", {{"type", "object"},
                         {"description", "One board, and optionally the study's other settings"},
                         {"required", {"board"}},

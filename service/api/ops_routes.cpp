@@ -52,7 +52,7 @@ std::vector<Route> ops_routes(ServiceContext& ctx) {
 
 std::vector<Route> all_routes(ServiceContext& ctx) {
     std::vector<Route> routes;
-    for (auto part : {run_routes(ctx), study_routes(ctx), ops_routes(ctx), web_routes()})
+    for (auto part : {run_routes(ctx), study_routes(ctx), board_routes(ctx), ops_routes(ctx), web_routes()})
         for (Route& r : part) routes.push_back(std::move(r));
     return routes;
 }

@@ -1,5 +1,5 @@
 // /v1/studies: several boards on one shared bed, and the side-by-side table;
-// the list of studies, a study's cancel and delete.
+// the list of studies (sorted by a field or a metric), a study's cancel and delete.
 #include "service/api/handler_support.h"
 #include "service/api/json_views.h"
 #include "service/api/page_token.h"
@@ -7,6 +7,7 @@
 #include "service/api/routes.h"
 #include "service/api/study_events.h"
 #include "service/common/clock.h"
+#include "service/store/study_metric.h"
 
 #include "render/charts.h"
 #include "schema/scenario_codec.h"
@@ -101,9 +102,9 @@ ApiResponse get_chart(ServiceContext& ctx, const ApiRequest& req) {
     return r;
 }
 
-nlohmann::json study_list_item(const StudyListItem& s) {
+nlohmann::json study_list_item(const StudyListItem& s, const std::optional<std::string>& metric) {
     const std::string self = "/v1/studies/" + std::to_string(s.id);
-    return {
+    nlohmann::json item = {
         {"id", s.id},
         {"name", s.name},
         {"status", s.status},
@@ -113,6 +114,28 @@ nlohmann::json study_list_item(const StudyListItem& s) {
                   {"succeeded", s.runs.succeeded}, {"failed", s.runs.failed}, {"cancelled", s.runs.cancelled}}},
         {"links", {{"self", self}, {"runs", "/v1/runs?study_id=" + std::to_string(s.id)}}},
     };
+    if (metric) item["metric"] = {{"name", *metric}, {"mean", s.metric ? nlohmann::json(*s.metric) : nlohmann::json(nullptr)}};
+    return item;
+}
+
+/// The sort parameter: a field of the list, or a metric of the table ('-' for descending).
+bool parse_sort(const std::string& text, StudyQuery& q) {
+    if (const auto sort = parse_study_sort(text)) {
+        q.sort = *sort;
+        return true;
+    }
+    const bool descending = !text.empty() && text[0] == '-';
+    const std::string key = descending ? text.substr(1) : text;
+    if (!find_study_metric(key)) return false;
+    q.sort = descending ? StudySort::metric_desc : StudySort::metric;
+    q.metric = key;
+    return true;
+}
+
+std::string sort_choices() {
+    std::string out = "created_at, -created_at, name, -name, status, -status";
+    for (const StudyMetric& m : kStudyMetrics) out += ", " + std::string(m.key) + ", -" + std::string(m.key);
+    return out;
 }
 
 ApiResponse list_studies(ServiceContext& ctx, const ApiRequest& req) {
@@ -126,11 +149,7 @@ ApiResponse list_studies(ServiceContext& ctx, const ApiRequest& req) {
     if (auto s = req.query_param("name"); s && !s->empty()) q.name_contains = *s;
     std::string sort_text = "-created_at";
     if (auto s = req.query_param("sort"); s && !s->empty()) sort_text = *s;
-    const auto sort = parse_study_sort(sort_text);
-    if (!sort)
-        return bad_parameter("sort", "'" + sort_text + "' is not one of created_at, -created_at, name, -name, "
-                                                      "status, -status");
-    q.sort = *sort;
+    if (!parse_sort(sort_text, q)) return bad_parameter("sort", "'" + sort_text + "' is not one of " + sort_choices());
     const auto size = page_size(ctx, req);
     if (const auto* r = std::get_if<ApiResponse>(&size)) return *r;
     q.limit = std::get<int>(size);
@@ -145,7 +164,7 @@ ApiResponse list_studies(ServiceContext& ctx, const ApiRequest& req) {
     }
     const StudyPage page = ctx.stores->acquire()->list_studies(q);
     nlohmann::json studies = nlohmann::json::array();
-    for (const StudyListItem& s : page.studies) studies.push_back(study_list_item(s));
+    for (const StudyListItem& s : page.studies) studies.push_back(study_list_item(s, q.metric));
     nlohmann::json body = {{"studies", studies}, {"next_page_token", nullptr}};
     if (page.next_offset) body["next_page_token"] = encode_page_token({*page.next_offset, filter});
     return json_response(200, body);

@@ -3,8 +3,8 @@
 // connection, migrated on open under an advisory lock. Its queries live in
 // pg_store.cpp (submissions, reads), pg_queue.cpp (the job queue: claims
 // with FOR UPDATE SKIP LOCKED, the attempt as fencing token),
-// pg_results.cpp (a run's results) and pg_study_admin.cpp (the study list,
-// cancel and delete). Idle workers wait on LISTEN/NOTIFY. A lost connection throws StoreUnavailable and is
+// pg_results.cpp (a run's results), pg_study_admin.cpp (the study list,
+// cancel, delete and retention) and pg_boards.cpp (saved boards). Idle workers wait on LISTEN/NOTIFY. A lost connection throws StoreUnavailable and is
 // opened again by the next call.
 #include "service/store/store.h"
 
@@ -43,6 +43,12 @@ public:
     std::optional<long> cancel_study(std::int64_t id) override;
     bool delete_run(std::int64_t id) override;
     bool delete_study(std::int64_t id) override;
+    std::vector<std::int64_t> delete_studies_finished_before(double unix_s) override;
+
+    std::optional<BoardRow> save_board(const NewBoard& board) override;
+    std::optional<BoardRow> get_board(std::int64_t id) override;
+    BoardPage list_boards(const BoardQuery& q) override;
+    bool delete_board(std::int64_t id) override;
 
     std::optional<ClaimedJob> claim(const std::string& owner, double lease_s) override;
     LeaseState renew(const ClaimedJob& job, const std::string& owner, double lease_s, double progress,

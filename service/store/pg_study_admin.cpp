@@ -1,5 +1,5 @@
-// The study list, a study's cancel, the delete of runs and studies, and a
-// study's next look, on PostgreSQL.
+// The study list, a study's cancel, the delete of runs and studies (the
+// retention limit's among them), and a study's next look, on PostgreSQL.
 #include "service/common/clock.h"
 #include "service/store/pg_params.h"
 #include "service/store/pg_transact.h"
@@ -24,7 +24,7 @@ StudyPage PgStore::list_studies(const StudyQuery& q) {
     return transact([&](pqxx::work& tx) {
         PgParams p;
         p.add(q.status).add(q.name_contains).add(q.limit + 1).add(q.offset);
-        const std::string sql = std::string(kStudyListSelect) +
+        const std::string sql = study_list_select(q.metric) +
                                 " WHERE ($1::text IS NULL OR status = $1) AND "
                                 "($2::text IS NULL OR strpos(lower(name), lower($2)) > 0) ORDER BY " +
                                 study_order_by(q.sort, " COLLATE \"C\"") + " LIMIT $3 OFFSET $4";
@@ -41,6 +41,7 @@ StudyPage PgStore::list_studies(const StudyQuery& q) {
             s.runs.failed = row[7].as<long>();
             s.runs.cancelled = row[8].as<long>();
             s.status = row[9].as<std::string>();
+            s.metric = pg_real_opt(row, 10);
             page.studies.push_back(std::move(s));
         }
         if (static_cast<int>(page.studies.size()) > q.limit) {
@@ -81,6 +82,22 @@ bool PgStore::delete_study(std::int64_t id) {
         tx.exec_params("DELETE FROM studies WHERE id = $1", id);
         return true;
     });
+}
+
+std::vector<std::int64_t> PgStore::delete_studies_finished_before(double unix_s) {
+    const auto ids = transact([&](pqxx::work& tx) {
+        std::vector<std::int64_t> out;
+        PgParams p;
+        p.add(unix_s);
+        for (const auto& row : p.exec(tx, studies_finished_before_sql("$1::double precision")))
+            out.push_back(row[0].as<std::int64_t>());
+        return out;
+    });
+    // one transaction a study, each under the study's row lock (delete_study)
+    std::vector<std::int64_t> deleted;
+    for (std::int64_t id : ids)
+        if (delete_study(id)) deleted.push_back(id);
+    return deleted;
 }
 
 int pg_add_next_look(pqxx::transaction_base& tx, std::int64_t study_id, int max_attempts) {

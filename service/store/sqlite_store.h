@@ -1,8 +1,8 @@
 #pragma once
 // The Store on one SQLite file (the embedded default): one connection,
 // migrated on open. Its queries live in sqlite_store.cpp (submissions,
-// reads), sqlite_queue.cpp (the job queue) and sqlite_study_admin.cpp
-// (the study list, cancel and delete).
+// reads), sqlite_queue.cpp (the job queue), sqlite_study_admin.cpp
+// (the study list, cancel, delete and retention) and sqlite_boards.cpp (saved boards).
 #include "service/store/sqlite.h"
 #include "service/store/store.h"
 
@@ -47,6 +47,12 @@ public:
     std::optional<long> cancel_study(std::int64_t id) override;
     bool delete_run(std::int64_t id) override;
     bool delete_study(std::int64_t id) override;
+    std::vector<std::int64_t> delete_studies_finished_before(double unix_s) override;
+
+    std::optional<BoardRow> save_board(const NewBoard& board) override;
+    std::optional<BoardRow> get_board(std::int64_t id) override;
+    BoardPage list_boards(const BoardQuery& q) override;
+    bool delete_board(std::int64_t id) override;
 
     std::optional<ClaimedJob> claim(const std::string& owner, double lease_s) override;
     LeaseState renew(const ClaimedJob& job, const std::string& owner, double lease_s, double progress,

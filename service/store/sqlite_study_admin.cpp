@@ -1,4 +1,5 @@
-// The study list, a study's cancel, and the delete of a run or a study, on SQLite.
+// The study list, a study's cancel, the delete of a run or a study, and the
+// retention limit's delete of old finished studies, on SQLite.
 #include "service/common/clock.h"
 #include "service/store/sqlite_store.h"
 #include "service/store/study_list_sql.h"
@@ -7,7 +8,7 @@ namespace snowdem::service {
 
 StudyPage SqliteStore::list_studies(const StudyQuery& q) {
     // ?1/?2 NULL means "any": one statement for every filter combination.
-    const std::string sql = std::string(kStudyListSelect) +
+    const std::string sql = study_list_select(q.metric) +
                             " WHERE (?1 IS NULL OR status = ?1) AND (?2 IS NULL OR instr(lower(name), lower(?2)) > 0)"
                             " ORDER BY " + study_order_by(q.sort) + " LIMIT ?3 OFFSET ?4";
     auto st = db_.prepare(sql);
@@ -25,6 +26,7 @@ StudyPage SqliteStore::list_studies(const StudyQuery& q) {
         s.runs.failed = static_cast<long>(st.int64(7));
         s.runs.cancelled = static_cast<long>(st.int64(8));
         s.status = st.text(9);
+        s.metric = st.real_opt(10);
         page.studies.push_back(std::move(s));
     }
     if (static_cast<int>(page.studies.size()) > q.limit) {
@@ -86,6 +88,20 @@ bool SqliteStore::delete_study(std::int64_t id) {
     const bool found = db_.changes() > 0;
     tx.commit();
     return found;
+}
+
+std::vector<std::int64_t> SqliteStore::delete_studies_finished_before(double unix_s) {
+    std::vector<std::int64_t> ids;
+    {
+        auto st = db_.prepare(studies_finished_before_sql("?1"));
+        st.bind(1, unix_s);
+        while (st.step()) ids.push_back(st.int64(0));
+    }
+    // one transaction a study: a long purge never holds the writers off for long
+    std::vector<std::int64_t> deleted;
+    for (std::int64_t id : ids)
+        if (delete_study(id)) deleted.push_back(id);
+    return deleted;
 }
 
 }  // namespace snowdem::service

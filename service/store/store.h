@@ -4,6 +4,7 @@
 // per engine (SqliteStore, PgStore). Nothing outside service/store speaks SQL.
 // One Store is one connection and is not thread-safe: give each thread its
 // own (see StorePool, open_store).
+#include "service/store/board_types.h"
 #include "service/store/run_results.h"
 #include "service/store/store_types.h"
 
@@ -93,6 +94,20 @@ public:
     virtual bool delete_run(std::int64_t id) = 0;
     /// Removes the study and every run of it (as delete_run).
     virtual bool delete_study(std::int64_t id) = 0;
+    /// Deletes (as delete_study) every study none of whose runs is queued or
+    /// running and whose last run ended before `unix_s` (a study without runs:
+    /// created before it). Returns the ids deleted, oldest first.
+    virtual std::vector<std::int64_t> delete_studies_finished_before(double unix_s) = 0;
+
+    // --- saved boards ---
+
+    /// Saves a named board; nothing when a board of that name is saved already.
+    virtual std::optional<BoardRow> save_board(const NewBoard& board) = 0;
+    virtual std::optional<BoardRow> get_board(std::int64_t id) = 0;
+    /// Saved boards by name (lower case, byte order), then id.
+    virtual BoardPage list_boards(const BoardQuery& q) = 0;
+    /// False when there is no such board.
+    virtual bool delete_board(std::int64_t id) = 0;
 
     // --- the job queue ---
 

@@ -82,8 +82,9 @@ std::string_view study_status(const StatusCounts& c);
 /// The runs counted by status (a study's runs, for its view and its events).
 StatusCounts count_runs(const std::vector<RunRow>& rows);
 
-/// Orders of GET /v1/studies; ties are broken by id.
-enum class StudySort { created_at, created_at_desc, name, name_desc, status, status_desc };
+/// Orders of GET /v1/studies; ties are broken by id. `metric` orders by
+/// StudyQuery::metric, studies without a value last in either direction.
+enum class StudySort { created_at, created_at_desc, name, name_desc, status, status_desc, metric, metric_desc };
 /// "created_at", "-created_at", "name", "-name", "status", "-status".
 std::optional<StudySort> parse_study_sort(std::string_view s);
 
@@ -92,6 +93,7 @@ struct StudyQuery {
     std::optional<std::string> status;         ///< a study status (see study_status)
     std::optional<std::string> name_contains;  ///< case-insensitive substring of the name
     StudySort sort = StudySort::created_at_desc;
+    std::optional<std::string> metric;         ///< a key of study_metrics(): its mean is listed (and sorted by)
     std::int64_t offset = 0;                   ///< studies skipped in this order
     int limit = 20;
 };
@@ -104,6 +106,7 @@ struct StudyListItem {
     int bed_count = 1;
     double created_at = 0;  ///< unix s
     StatusCounts runs;
+    std::optional<double> metric;  ///< StudyQuery::metric's mean over the succeeded runs; none without one
 };
 
 struct StudyPage {

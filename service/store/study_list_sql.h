@@ -2,7 +2,10 @@
 // The study list's query, shared by both backends: each study with its runs
 // counted by status and its status derived as study_status() does.
 #include "service/store/store_types.h"
+#include "service/store/study_metric.h"
 
+#include <optional>
+#include <stdexcept>
 #include <string>
 
 namespace snowdem::service {
@@ -23,6 +26,29 @@ inline constexpr const char* kStudyListSelect =
     "FROM studies s LEFT JOIN runs r ON r.study_id = s.id "
     "GROUP BY s.id, s.name, s.bed_count, s.created_at) AS counted) AS listed";
 
+/// kStudyListSelect with an 11th column, metric: the mean of `metric` (a key
+/// of study_metric.h) over each study's succeeded runs, NULL for none or
+/// without a metric. An unknown key throws (it must never reach the SQL).
+inline std::string study_list_select(const std::optional<std::string>& metric) {
+    if (!metric) return std::string("SELECT base.*, CAST(NULL AS double precision) AS metric FROM (") + kStudyListSelect +
+                        ") AS base";
+    const auto m = find_study_metric(*metric);
+    if (!m) throw std::invalid_argument("no study metric '" + *metric + "'");
+    return std::string("SELECT base.*, m.metric FROM (") + kStudyListSelect +
+           ") AS base LEFT JOIN (SELECT r.study_id, avg(" + std::string(m->sql) +
+           ") AS metric FROM runs r JOIN summaries su ON su.run_id = r.id WHERE r.status = 'succeeded' "
+           "GROUP BY r.study_id) AS m ON m.study_id = base.id";
+}
+
+/// Ids of the studies none of whose runs is queued or running and whose last
+/// run ended before the parameter (a study without runs: created before it),
+/// oldest first; `param` is the engine's first placeholder ("?1", "$1").
+inline std::string studies_finished_before_sql(const std::string& param) {
+    return "SELECT s.id FROM studies s LEFT JOIN runs r ON r.study_id = s.id GROUP BY s.id, s.created_at "
+           "HAVING count(r.id) FILTER (WHERE r.status IN ('queued', 'running')) = 0 "
+           "AND coalesce(max(r.finished_at), s.created_at) < " + param + " ORDER BY s.id";
+}
+
 /// ORDER BY of a sort, ties broken by id in the same direction. Names sort by
 /// their lower case in byte order (`byte_order`: the engine's clause for it),
 /// the same on every backend whatever the server's locale.
@@ -35,6 +61,8 @@ inline std::string study_order_by(StudySort sort, const std::string& byte_order 
         case StudySort::name_desc: return name + " DESC, id DESC";
         case StudySort::status: return "status, id";
         case StudySort::status_desc: return "status DESC, id DESC";
+        case StudySort::metric: return "metric IS NULL, metric, id";
+        case StudySort::metric_desc: return "metric IS NULL, metric DESC, id DESC";
     }
     return "id";
 }

@@ -20,6 +20,7 @@ add_executable(store_tests
   store/job_queue_test.cpp
   store/study_looks_test.cpp
   store/study_admin_test.cpp
+  store/board_store_test.cpp
 )
 target_link_libraries(store_tests PRIVATE service_test_support GTest::gtest_main)
 gtest_discover_tests(store_tests
@@ -55,6 +56,7 @@ set_tests_properties(cluster_tests_postgresql PROPERTIES FIXTURES_REQUIRED postg
 add_executable(service_tests
   api_submit_test.cpp
   api_study_admin_test.cpp
+  api_boards_test.cpp
   api_renders_test.cpp
   api_query_test.cpp
   api_guard_test.cpp

@@ -115,6 +115,17 @@ TEST_F(OpenApiAnswers, EveryJsonAnswerIsOfItsDocumentedSchema) {
     expect_documented("/v1/studies", "get", http().Get("/v1/studies"));
     expect_documented("/v1/studies", "get", http().Get("/v1/studies?limit=5"));
     expect_documented("/v1/studies", "get", http().Get("/v1/studies?sort=size"));
+    expect_documented("/v1/studies", "get", http().Get("/v1/studies?sort=-final_lateral_m"));
+    const json board = {{"name", "R10"}, {"sidecut_radius_m", 10}};
+    expect_documented("/v1/boards", "post", post_json("/v1/boards", board));
+    expect_documented("/v1/boards", "post", post_json("/v1/boards", board));  // the name is taken
+    expect_documented("/v1/boards", "post", post_json("/v1/boards", {{"name", "long"}, {"length_m", 9}}));
+    expect_documented("/v1/boards", "get", http().Get("/v1/boards"));
+    expect_documented("/v1/boards", "get", http().Get("/v1/boards?limit=2"));
+    expect_documented("/v1/boards/{id}", "get", http().Get("/v1/boards/1"));
+    expect_documented("/v1/boards/{id}", "get", http().Get("/v1/boards/9"));
+    expect_documented("/v1/boards/{id}", "delete", http().Delete("/v1/boards/1"));
+    expect_documented("/v1/boards/{id}", "delete", http().Delete("/v1/boards/1"));
     expect_documented("/v1/studies/{id}:cancel", "post", http().Post("/v1/studies/1:cancel"));
     expect_documented("/v1/studies/{id}:cancel", "post", http().Post("/v1/studies/9:cancel"));
     expect_documented("/v1/runs/{id}", "delete", http().Delete("/v1/runs/3"));

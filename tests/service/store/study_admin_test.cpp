@@ -1,5 +1,8 @@
-// The study list, a study's cancel, and the delete of runs and studies, on each backend.
+// The study list (its metric sort among them), a study's cancel, the delete of
+// runs and studies and the retention limit's purge, on each backend.
 #include "store_backend.h"
+
+#include "service/common/clock.h"
 
 #include <gtest/gtest.h>
 
@@ -93,6 +96,75 @@ TEST_P(StudyAdmin, ListPagesWithoutGapsOrRepeats) {
         q.offset = *p.next_offset;
     }
     EXPECT_EQ(seen, (std::vector<std::int64_t>{5, 4, 3, 2, 1}));
+}
+
+/// Claims the oldest queued run and succeeds it with this final Y and attack angle.
+void succeed_next(service::Store& st, double final_lateral_m, double attack_rad) {
+    const auto job = st.claim("w", 10);
+    ASSERT_TRUE(job);
+    auto results = some_results();
+    results.record.summary.final_lateral_m = final_lateral_m;
+    results.record.summary.mean_attack_angle_rad = attack_rad;
+    ASSERT_TRUE(st.succeed(*job, "w", results));
+}
+
+TEST_P(StudyAdmin, ListSortsByAMetricsMeanOverSucceededRunsWithStudiesWithoutOneLast) {
+    auto& st = store();
+    st.submit(study_submission("one", 1));    // run 1
+    st.submit(study_submission("two", 2));    // runs 2-3
+    st.submit(study_submission("none", 1));   // run 4: never succeeds
+    st.submit(study_submission("three", 1));  // run 5
+    succeed_next(st, 0.5, 0.1);
+    succeed_next(st, 0.1, 0.0);
+    succeed_next(st, 0.3, 0.0);
+    ASSERT_TRUE(st.request_cancel(4));
+    succeed_next(st, -0.25, 0.0);
+    StudyQuery q;
+    q.metric = "final_lateral_m";
+    q.sort = service::StudySort::metric;
+    auto page = st.list_studies(q);
+    EXPECT_EQ(ids_of(page), (std::vector<std::int64_t>{4, 2, 1, 3}));  // -0.25, mean(0.1, 0.3), 0.5, none
+    ASSERT_EQ(page.studies.size(), 4u);
+    ASSERT_TRUE(page.studies[1].metric);
+    EXPECT_NEAR(*page.studies[1].metric, 0.2, 1e-15);  // the mean of two doubles, one rounding
+    EXPECT_FALSE(page.studies[3].metric);
+    q.sort = service::StudySort::metric_desc;
+    EXPECT_EQ(ids_of(st.list_studies(q)), (std::vector<std::int64_t>{1, 2, 4, 3}));  // none last either way
+    // in the table's unit: degrees
+    q.metric = "mean_attack_angle_deg";
+    page = st.list_studies(q);
+    EXPECT_EQ(ids_of(page), (std::vector<std::int64_t>{1, 4, 2, 3}));  // 4 and 2 tie at 0: by id, descending
+    ASSERT_TRUE(page.studies[0].metric);
+    EXPECT_NEAR(*page.studies[0].metric, 0.1 * 180 / 3.14159265358979323846, 1e-12);
+    // paged in that order
+    q.limit = 3;
+    page = st.list_studies(q);
+    EXPECT_EQ(ids_of(page), (std::vector<std::int64_t>{1, 4, 2}));
+    ASSERT_TRUE(page.next_offset);
+    q.offset = *page.next_offset;
+    EXPECT_EQ(ids_of(st.list_studies(q)), (std::vector<std::int64_t>{3}));
+    // another sort lists no metric
+    EXPECT_FALSE(st.list_studies({}).studies[0].metric);
+}
+
+TEST_P(StudyAdmin, RetentionDeletesOnlyStudiesThatEndedBeforeTheCutOff) {
+    auto& st = store();
+    st.submit(study_submission("ended", 2));    // runs 1-2, cancelled below
+    st.submit(study_submission("running", 2));  // runs 3-4
+    st.submit(study_submission("empty", 0));
+    ASSERT_TRUE(st.cancel_study(1));
+    ASSERT_TRUE(st.claim("w", 10));  // run 3 runs: study 2 is not finished
+    ASSERT_TRUE(st.request_cancel(4));
+    // everything here ended just now: a cut-off an hour ago keeps it all
+    EXPECT_TRUE(st.delete_studies_finished_before(service::unix_now_s() - 3600).empty());
+    EXPECT_EQ(count("studies"), 3);
+    const auto deleted = st.delete_studies_finished_before(service::unix_now_s() + 60);
+    EXPECT_EQ(deleted, (std::vector<std::int64_t>{1, 3}));
+    EXPECT_FALSE(st.get_study(1));
+    EXPECT_FALSE(st.get_study(3));
+    ASSERT_TRUE(st.get_study(2));
+    EXPECT_EQ(count("runs"), 2);
+    EXPECT_EQ(count("runs", "study_id = 1"), 0);
 }
 
 TEST_P(StudyAdmin, CancelStudyEndsQueuedRunsAndAsksRunningOnesToStop) {
