@@ -60,6 +60,8 @@ ServiceApp::ServiceApp(ServeOptions options, JobRunner runner)
 ServiceApp::~ServiceApp() { stop(); }
 
 void ServiceApp::start_workers() {
+    if (!retention_ && options_.retention.max_age_s > 0)
+        retention_ = std::make_unique<RetentionSweeper>(ctx_.stores, options_.retention);
     if (workers_ || options_.workers <= 0) return;
     WorkerOptions w = options_.worker;
     w.db_path = options_.db_path;
@@ -95,6 +97,7 @@ void ServiceApp::stop() {
     request_stop();
     if (listen_thread_.joinable()) listen_thread_.join();
     if (workers_) workers_->stop();  // running jobs are released to the queue
+    retention_.reset();
 }
 
 }  // namespace snowdem::service

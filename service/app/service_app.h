@@ -4,6 +4,7 @@
 #include "service/api/http_server.h"
 #include "service/api/limits.h"
 #include "service/api/service_context.h"
+#include "service/app/retention.h"
 #include "service/worker/worker.h"
 
 #include <memory>
@@ -22,6 +23,7 @@ struct ServeOptions {
     Limits limits;
     WorkerOptions worker;  ///< db_path and name are filled in
     int http_threads = 64;  ///< a keep-alive connection holds a thread while open
+    RetentionOptions retention;  ///< max_age_s 0: studies are kept until deleted
 };
 
 /// "host:port", "[v6]:port" or ":port"; throws std::invalid_argument.
@@ -56,6 +58,7 @@ private:
     JobRunner runner_;
     ServiceContext ctx_;
     std::unique_ptr<WorkerPool> workers_;
+    std::unique_ptr<RetentionSweeper> retention_;
     std::unique_ptr<HttpServer> http_;
     int port_ = 0;
     std::thread listen_thread_;

@@ -75,6 +75,7 @@ struct ServeFlags {
     std::string listen = "127.0.0.1:8080";
     std::string token_file;
     CLI::Option* token_option = nullptr;
+    double retention_days = 0;  ///< 0: keep every study
 };
 
 int serve(const ServeFlags& f) {
@@ -87,6 +88,7 @@ int serve(const ServeFlags& f) {
     }
     o.db_path = f.common.db_path;
     o.worker = f.common.worker;
+    o.retention.max_age_s = f.retention_days * 86400;
     const std::string& bed_cache = f.common.bed_cache;
     const int threads = *f.common.threads_option ? f.common.threads : std::max(1, core_count() / std::max(1, o.workers));
     // Block the signals before any thread starts; the watcher turns them into a stop.
@@ -166,6 +168,11 @@ Command add_serve_command(CLI::App& app) {
     sub->add_option("--max-attempts", limits.max_attempts, "claims of one run before it fails")
         ->type_name("N")
         ->check(within(1, 100));
+    sub->add_option("--retention-days", f->retention_days,
+                    "delete studies, with their runs and results, this long after their last run ended "
+                    "(checked hourly; default: keep them)")
+        ->type_name("DAYS")
+        ->check(within(0.0001, 36500));
     sub->add_option("--http-threads", o.http_threads, "HTTP threads; a keep-alive connection holds one while open")
         ->type_name("N")
         ->check(within(1, 256));

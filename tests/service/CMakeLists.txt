@@ -57,6 +57,7 @@ add_executable(service_tests
   api_submit_test.cpp
   api_study_admin_test.cpp
   api_boards_test.cpp
+  retention_test.cpp
   api_renders_test.cpp
   api_query_test.cpp
   api_guard_test.cpp
