@@ -16,6 +16,8 @@ std::vector<NewRun> runs_for_beds(const solver::Study& study, int first_bed, int
     for (std::size_t b = 0; b < study.boards.size(); ++b) {
         solver::Study one = study;
         one.boards = {study.boards[b]};
+        // a run is one board: the study's sweep (one value a board) is the study's, not the run's
+        one.sweep = {};
         const std::string scenario = schema::encode_study(one).dump();
         for (int k = first_bed; k < last_bed; ++k) {
             NewRun r;

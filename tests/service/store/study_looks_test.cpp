@@ -23,6 +23,23 @@ solver::Study two_boards(int max_bed_count) {
     return *d.value;
 }
 
+TEST(RunsForBeds, EachRunOfASweepHoldsAStudyOfItsOneBoardThatDecodes) {
+    // the sweep's values name one board each: a run's study of one board must not carry them
+    const auto d = schema::decode_study(nlohmann::json::parse(
+        R"({"bed_count": 2, "sweep": {"field": "sidecut_radius_m", "values": [6, 12], "board": {"name": "S"}}})"));
+    ASSERT_TRUE(d.ok());
+    const auto runs = service::runs_for_beds(*d.value, 0, 2);
+    ASSERT_EQ(runs.size(), 4u);
+    for (const auto& r : runs) {
+        const auto one = schema::decode_study(nlohmann::json::parse(r.scenario_json));
+        ASSERT_TRUE(one.ok()) << r.board_name << ": " << schema::format_errors(one.errors);
+        ASSERT_EQ(one.value->boards.size(), 1u);
+        EXPECT_EQ(one.value->boards[0].name, r.board_name);
+    }
+    EXPECT_EQ(runs[0].board_name, runs[1].board_name);  // board-major: both beds of the first value
+    EXPECT_NE(runs[0].board_name, runs[2].board_name);
+}
+
 void submit(Store& store, const solver::Study& study) {
     service::Submission s;
     s.route = "POST /v1/studies";
