@@ -4,12 +4,18 @@
 Starts the server on a free loopback port with a fresh SQLite file, then, at
 1280x720: designs a study with one bad field and sees the server's error beside
 it, fixes it, submits a tiny study, sees every run reach succeeded, the table,
-the comparisons and a frame image; at 390 px wide: submits the same design by
-keyboard alone (Tab to the button, Enter), follows it to the end, finds every
-study in the server's list of past studies with its runs counted, filters it by
-name, deletes the cancelled study from its page, and opens its own study again
-from the list. Fails on any JavaScript console error, a failed request among them. Screenshots
-go to --artifacts.
+the comparisons and a frame image; saves one of its boards (and sees a second
+save under the same name refused beside the name); starts a new design from
+the saved board and from a past study's board, then deletes the saved board.
+At 390 px wide: submits a design by keyboard alone (Tab to the button, Enter),
+follows it to the end, finds every study in the server's list of past studies
+with its runs counted, filters it by name, deletes the cancelled study from its
+page, and opens its own study again from the list; every table stays inside
+the screen (it scrolls in its box), measured. At 1280 again: a sweep study shows
+its slopes and its chart; the list sorted by a metric in both directions is the
+server's order; two studies ticked open side by side, next to each other at
+1280 px and one above the other at 390 px. Fails on any JavaScript console
+error, a failed request among them. Screenshots go to --artifacts.
 """
 import argparse
 import json
@@ -27,7 +33,7 @@ from selenium.webdriver.chrome.service import Service
 from selenium.webdriver.common.by import By
 from selenium.webdriver.common.keys import Keys
 from selenium.webdriver.support import expected_conditions as ec
-from selenium.webdriver.support.ui import WebDriverWait
+from selenium.webdriver.support.ui import Select, WebDriverWait
 
 # The smallest study the schema allows that still moves a board over snow: a
 # 0.6 m x 0.5 m bed of one layer of 3 cm grains, 0.1 s of simulated time.
@@ -43,6 +49,39 @@ TINY = {
 }
 # The study refused on purpose (a field out of range); no other request may fail.
 REFUSED_STUDY = re.compile(r"/v1/studies - Failed to load resource: the server responded with a status of 422")
+# A board saved twice under one name, on purpose.
+REFUSED_BOARD = re.compile(r"/v1/boards - Failed to load resource: the server responded with a status of 409")
+
+# Every visible table's box (its scrolling wrapper) inside the screen, and the page no wider than it.
+FITS_JS = """
+const w = document.documentElement.clientWidth;
+const bad = [];
+for (const t of document.querySelectorAll('table.data')) {
+  if (!t.offsetParent) continue;
+  const box = t.closest('.scroll') || t;
+  const r = box.getBoundingClientRect();
+  if (r.left < -0.5 || r.right > w + 0.5) bad.push(`${t.id || t.className}: ${r.left}..${r.right} of ${w}`);
+}
+const page = document.documentElement.scrollWidth;
+if (page > w) bad.push(`the page is ${page} px wide in ${w}`);
+return bad;
+"""
+
+
+def tiny_study(name):
+    """TINY as a study document, for requests made without the page."""
+    doc = {"name": name}
+    for pointer, value in TINY.items():
+        section, key = pointer.strip("/").split("/")
+        doc.setdefault(section, {})[key] = float(value) if "." in value else int(value)
+    return doc
+
+
+def api_json(base, path, body=None):
+    req = urllib.request.Request(base + path, data=None if body is None else json.dumps(body).encode(),
+                                 headers={"Content-Type": "application/json"} if body is not None else {})
+    with urllib.request.urlopen(req) as r:
+        return json.load(r)
 
 
 def field_id(pointer):
@@ -96,6 +135,20 @@ class Page:
         if name:
             box.send_keys(name)
         self.d.find_element(By.CSS_SELECTOR, "#studies-filter button[type=submit]").click()
+
+    def assert_fits(self, where):
+        bad = self.d.execute_script(FITS_JS)
+        assert not bad, f"{where} overflows the screen: {bad}"
+
+    def click(self, by, what):
+        e = self.wait.until(ec.element_to_be_clickable((by, what)))
+        self.d.execute_script("arguments[0].scrollIntoView({block: 'center'})", e)
+        e.click()
+        return e
+
+    def text_of(self, element_id):
+        """textContent, also of an element inside a closed <details>."""
+        return self.d.execute_script("return document.getElementById(arguments[0]).textContent", element_id)
 
     def error_of(self, pointer):
         return self.d.find_element(By.ID, field_id(pointer) + "-err")
@@ -208,6 +261,7 @@ def desktop(args, base):
         p.set("/boards/1/length_m", "")
         d.find_element(By.ID, "submit-study").click()
         p.wait.until(lambda d: re.match(r".*#/studies/\d+$", d.current_url))
+        tiny_id = d.current_url.rsplit("/", 1)[1]
         p.wait.until(ec.visibility_of_element_located((By.CSS_SELECTOR, "#runs-table tbody tr")))
         p.shot("1280-study-progress")
         status = p.wait_study_done()
@@ -220,6 +274,16 @@ def desktop(args, base):
         assert p.field("/name").get_attribute("value") == "browser-tiny"
         assert p.field("/boards/1/name").get_attribute("value") == "R5"
         assert p.field("/bed/length_m").get_attribute("value") == "0.6"
+        # board R10 saved on its own; a second save under its name is refused beside the name
+        p.click(By.CSS_SELECTOR, "button[data-save-board='0']")
+        p.wait.until(lambda d: "saved" in p.text_of("library-status"))
+        boards = api_json(p.base, "/v1/boards")["boards"]
+        assert [b["name"] for b in boards] == ["R10"] and boards[0]["board"]["sidecut_radius_m"] == 10, boards
+        p.click(By.CSS_SELECTOR, "button[data-save-board='0']")
+        err = p.wait.until(ec.visibility_of_element_located((By.ID, field_id("/boards/0/name") + "-err")))
+        assert "saved already" in err.text, f"error beside the name: {err.text!r}"
+        errors = console_errors(d, REFUSED_BOARD)
+        assert not errors, f"console errors: {errors}"
         # a study of 8 runs (one worker: about a second each), cancelled while the first runs
         p.set("/name", "browser-cancel")
         p.set("/bed_count", "4")
@@ -229,6 +293,32 @@ def desktop(args, base):
         p.wait.until(ec.element_to_be_clickable((By.ID, "study-cancel"))).click()
         assert p.wait_study_done(60) == "cancelled", f"the cancelled study ended {p.study_badge()}"
         p.shot("1280-study-cancelled")
+        # a new design from the saved board and from a past study's board
+        p.load("#/design")
+        p.click(By.ID, "reset-form")
+        p.click(By.CSS_SELECTOR, "#board-library > summary")
+        p.wait.until(lambda d: p.texts("#saved-boards option") == ["R10"])
+        p.click(By.ID, "add-saved-board")
+        assert p.field("/boards/0/name").get_attribute("value") == "R10"
+        assert p.field("/boards/0/sidecut_radius_m").get_attribute("value") == "10"
+        assert not d.find_elements(By.ID, field_id("/boards/1/name")), "the saved board did not take the first one's place"
+        p.set("/boards/0/name", "R10b")  # the form's own: keeps its place when the past one comes in
+        past = d.find_element(By.ID, "past-study-id")
+        past.clear()
+        past.send_keys(tiny_id)
+        p.click(By.CSS_SELECTOR, "#past-study-form button[type=submit]")
+        p.wait.until(lambda d: p.texts("#past-boards option") == ["R10", "R5"])
+        Select(d.find_element(By.ID, "past-boards")).select_by_visible_text("R5")
+        p.click(By.ID, "add-past-board")
+        assert p.field("/boards/0/name").get_attribute("value") == "R10b"
+        assert p.field("/boards/1/name").get_attribute("value") == "R5"
+        assert p.field("/boards/1/sidecut_radius_m").get_attribute("value") == "5"
+        p.shot("1280-design-from-boards")
+        # the saved board deleted from the page
+        p.click(By.ID, "delete-saved-board")
+        p.wait.until(ec.alert_is_present()).accept()
+        p.wait.until(lambda d: "deleted" in p.text_of("library-status"))
+        assert api_json(p.base, "/v1/boards")["boards"] == [], "the board is still saved"
         errors = console_errors(d)
         assert not errors, f"console errors: {errors}"
     finally:
@@ -249,7 +339,9 @@ def phone(args, base):
         add = d.find_element(By.XPATH, "//button[normalize-space()='Add a board']")
         d.execute_script("arguments[0].scrollIntoView({block: 'center'})", add)
         add.click()
-        p.set("/boards/1/sidecut_radius_m", "5")
+        p.set("/boards/1/sidecut_radius_m", "7")
+        p.click(By.CSS_SELECTOR, "#board-library > summary")
+        p.assert_fits("the design page")
         p.shot("390-design")
         # keyboard alone: from the top of the page, Tab to the submit button and press Enter
         d.find_element(By.TAG_NAME, "body").click()
@@ -268,6 +360,7 @@ def phone(args, base):
         assert status == "succeeded", f"study ended {status}"
         p.check_results(boards=2)
         assert d.execute_script("return document.documentElement.scrollWidth") <= 390, "the study page scrolls sideways"
+        p.assert_fits("the study page")
         p.shot("390-study-done")
         # the past studies as the server lists them: the other browser's studies too, newest first
         p.load("#/studies")
@@ -281,6 +374,7 @@ def phone(args, base):
         assert counts[0] == counts[2] == "2 runs: 2 succeeded", f"counts {counts}"
         assert re.fullmatch(r"8 runs: (\d succeeded, )?\d cancelled", counts[1]), f"the cancelled study's counts {counts[1]}"
         assert d.execute_script("return document.documentElement.scrollWidth") <= 390, "the list scrolls sideways"
+        p.assert_fits("the list of studies")
         p.shot("390-studies")
         # filtered by name: only the cancelled study; deleted from its page, it leaves the list
         p.set_filter("cancel")
@@ -309,6 +403,90 @@ def phone(args, base):
         d.quit()
 
 
+def page_ids(p):
+    return [int(t) for t in p.texts("#studies-list tbody tr td:first-child")]
+
+
+def sorted_by(p, sort):
+    """Sorts the list on the page; answers the page's ids and the server's for the same sort."""
+    Select(p.d.find_element(By.CSS_SELECTOR, "#studies-filter select[name=sort]")).select_by_value(sort)
+    p.d.find_element(By.CSS_SELECTOR, "#studies-filter button[type=submit]").click()
+    server = api_json(p.base, f"/v1/studies?sort={sort}")["studies"]
+    want = [s["id"] for s in server]
+    p.wait.until(lambda d: page_ids(p) == want)
+    return server
+
+
+def sweep_sort_and_compare(args, base):
+    d = make_driver(args, 1280, 900)
+    try:
+        p = Page(d, base, args.artifacts)
+        # a sweep of the sidecut radius, queued without the page (the form has no sweep)
+        doc = tiny_study("browser-sweep")
+        doc["sweep"] = {"field": "sidecut_radius_m", "values": [6, 12], "board": {"name": "S"}}
+        sweep_id = api_json(base, "/v1/studies", doc)["id"]
+        p.load(f"#/studies/{sweep_id}")
+        assert p.wait_study_done() == "succeeded"
+        p.wait.until(lambda d: len(p.texts("#sweep-table tbody tr")) >= 1)
+        assert d.find_element(By.ID, "sweep-block").is_displayed()
+        assert "sidecut_radius_m" in d.find_element(By.ID, "sweep-note").text
+        p.wait.until(lambda d: d.execute_script(
+            "const f = document.querySelector('#charts figure[data-chart=sweep]');"
+            "return !!f && !f.hasAttribute('aria-busy')"))
+        drawn = d.execute_script("return [...document.querySelectorAll('#charts figure')].map((f) => !!f.querySelector('img'))")
+        if any(drawn[1:]):  # gnuplot is here: the sweep's chart is drawn too
+            assert drawn[0], "the sweep chart was not drawn while the others were"
+        p.shot("1280-sweep")
+
+        # the list sorted by a metric, each way: the server's order, and the means shown in it
+        p.load("#/studies")
+        p.wait.until(lambda d: len(page_ids(p)) == 3)
+        down = sorted_by(p, "-final_lateral_m")
+        assert any("final lateral Y" in h for h in p.texts("#studies-list thead th")), p.texts("#studies-list thead th")
+        means = [s["metric"]["mean"] for s in down]
+        assert all(m is not None for m in means), f"a succeeded study without its mean: {means}"
+        assert means == sorted(means, reverse=True), f"not largest first: {means}"
+        shown = p.texts("#studies-list tbody td.metric")
+        assert len(shown) == 3 and all(re.search(r"\d", t) for t in shown), f"the means shown: {shown}"
+        up = sorted_by(p, "final_lateral_m")
+        if len(set(means)) == len(means):
+            assert [s["id"] for s in up] == [s["id"] for s in reversed(down)], "ascending is not the reverse"
+        p.shot("1280-studies-by-metric")
+
+        # two studies side by side: the phone's and the desktop's
+        ids = {s["name"]: s["id"] for s in up}
+        a, b = ids["browser-tiny"], ids["browser-phone"]
+        for i in (a, b):
+            p.click(By.CSS_SELECTOR, f"#studies-list input[data-compare='{i}']")
+        p.click(By.ID, "compare-selected")
+        p.wait.until(lambda d: d.current_url.endswith(f"#/compare/{a}/{b}"))
+        p.wait.until(lambda d: d.execute_script(
+            "const c = [...document.querySelectorAll('#compare-columns .study-column')];"
+            "return c.length === 2 && c.every((x) => !x.hasAttribute('aria-busy'))"))
+        for i in (a, b):
+            rows = p.texts(f".study-column[data-study='{i}'] table.stats tbody tr")
+            assert len(rows) == 2, f"study {i}: {len(rows)} board rows side by side"
+            assert p.texts(f".study-column[data-study='{i}'] table.comparisons tbody tr"), f"study {i}: no comparison"
+        p.wait.until(lambda d: d.execute_script(
+            "return [...document.querySelectorAll('#compare-columns figure')].every((f) => !f.hasAttribute('aria-busy'))"))
+        boxes = d.execute_script(
+            "return [...document.querySelectorAll('#compare-columns .study-column')].map((c) => c.getBoundingClientRect().toJSON())")
+        assert abs(boxes[0]["top"] - boxes[1]["top"]) < 1 and boxes[1]["left"] >= boxes[0]["right"], f"not side by side: {boxes}"
+        p.assert_fits("two studies at 1280 px")
+        p.shot("1280-compare")
+        d.set_window_size(390, 844)
+        p.wait.until(lambda d: d.execute_script("return document.documentElement.clientWidth") <= 390)
+        boxes = d.execute_script(
+            "return [...document.querySelectorAll('#compare-columns .study-column')].map((c) => c.getBoundingClientRect().toJSON())")
+        assert boxes[1]["top"] >= boxes[0]["bottom"] - 1, f"not one above the other at 390 px: {boxes}"
+        p.assert_fits("two studies at 390 px")
+        p.shot("390-compare")
+        errors = console_errors(d)
+        assert not errors, f"console errors: {errors}"
+    finally:
+        d.quit()
+
+
 def main():
     ap = argparse.ArgumentParser()
     for a in ("--snowdem", "--chromium", "--chromedriver", "--artifacts", "--bed-cache"):
@@ -323,6 +501,7 @@ def main():
                 assert r.status == 200 and "text/html" in r.headers["Content-Type"]
             desktop(args, base)
             phone(args, base)
+            sweep_sort_and_compare(args, base)
         finally:
             proc.terminate()
             proc.wait(timeout=30)

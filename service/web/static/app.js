@@ -1,5 +1,8 @@
-// The page: #/design (the study form), #/studies (past studies), #/studies/{id} (one study).
+// The page: #/design (the study form), #/studies (past studies), #/studies/{id}
+// (one study), #/compare/{a}/{b} (two studies side by side).
 import * as api from "./api.js";
+import { BoardLibrary } from "./board_library.js";
+import { ComparePage } from "./compare_page.js";
 import { el } from "./dom.js";
 import { SchemaForm } from "./schema_form.js";
 import { StudiesPage, remember_study } from "./studies_page.js";
@@ -29,9 +32,9 @@ function ask_token() {
 }
 
 function show_view(name) {
-  for (const v of ["design", "studies", "study"]) document.getElementById(`view-${v}`).hidden = v !== name;
+  for (const v of ["design", "studies", "study", "compare"]) document.getElementById(`view-${v}`).hidden = v !== name;
   for (const a of document.querySelectorAll("[data-nav]"))
-    if (a.dataset.nav === (name === "study" ? "studies" : name)) a.setAttribute("aria-current", "page");
+    if (a.dataset.nav === (name === "study" || name === "compare" ? "studies" : name)) a.setAttribute("aria-current", "page");
     else a.removeAttribute("aria-current");
 }
 
@@ -39,6 +42,8 @@ class DesignPage {
   constructor(schema) {
     this.form = new SchemaForm(schema, document.getElementById("form-fields"));
     this.form.on_change = () => this.preview();
+    this.library = new BoardLibrary({ add_board: (b) => this.add_board(b), show_errors: (e, t) => this.show_errors(e, t) });
+    this.form.on_save_board = (board, pointer) => this.library.save(board, pointer);
     let draft = null;
     try { draft = JSON.parse(sessionStorage.getItem(kDraftKey) || "null"); } catch { /* a fresh form */ }
     this.form.render(draft ?? { name: "my-study" });
@@ -51,6 +56,19 @@ class DesignPage {
     this.form.render(doc);
     this.show_errors([]);
     this.preview();
+  }
+
+  /// Adds a board to the study (in place of the untouched first board), renamed when its name is taken.
+  add_board(board) {
+    const doc = this.form.value();
+    let boards = doc.boards ?? [];
+    const untouched = (b) => Object.keys(b).length <= 1 && /^board-\d+$/.test(b.name ?? "board-1");
+    if (boards.length === 1 && untouched(boards[0])) boards = [];
+    const names = new Set(boards.map((b) => b.name));
+    const base = board.name || "board";
+    let name = base;
+    for (let k = 2; names.has(name); ++k) name = `${base}-${k}`;
+    this.load({ ...doc, boards: [...boards, { ...board, name }] });
   }
 
   preview() {
@@ -110,6 +128,7 @@ async function main() {
   const schema = await (await fetch("/web/scenario.schema.json")).json();
   const design = new DesignPage(schema);
   const studies = new StudiesPage();
+  const compare = new ComparePage();
   const study = new StudyPage({
     notify,
     reuse: (scenario) => { design.load(scenario); location.hash = "#/design"; },
@@ -120,6 +139,8 @@ async function main() {
     notify("");
     if (m) { show_view("study"); study.open(Number(m[1])); return; }
     study.close();
+    const pair = hash.match(/^#\/compare\/(\d+)\/(\d+)$/);
+    if (pair) { show_view("compare"); compare.open(Number(pair[1]), Number(pair[2])); return; }
     if (hash === "#/studies") { show_view("studies"); studies.open(); return; }
     show_view("design");
   };

@@ -44,6 +44,7 @@ export class SchemaForm {
     this.container = container;
     this.root = null;
     this.on_change = () => {};
+    this.on_save_board = null;  // (board) => ...: each board gets a "Save board" button when set
   }
 
   resolve(s) {
@@ -261,6 +262,12 @@ export class SchemaForm {
           dup.setAttribute("aria-label", `Duplicate ${title}`);
           dup.addEventListener("click", () => { values = collect(); values.splice(i + 1, 0, { ...values[i], name: `${values[i].name || noun}-copy` }); draw(); });
           tools.append(dup);
+          if (this.on_save_board) {
+            const save = el("button", { type: "button", class: "quiet", "data-save-board": String(i) }, "Save board");
+            save.setAttribute("aria-label", `Save ${title} as a board to start from later`);
+            save.addEventListener("click", () => this.on_save_board(nodes[i].get() ?? {}, p));
+            tools.append(save);
+          }
         }
         const rm = el("button", { type: "button", class: "quiet" }, "Remove");
         rm.setAttribute("aria-label", `Remove ${title}`);

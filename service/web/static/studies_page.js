@@ -1,7 +1,9 @@
-// Past studies: GET /v1/studies, filtered, sorted and paged. A server without
+// Past studies: GET /v1/studies, filtered, sorted (by a field or a metric's
+// mean) and paged; two of them ticked open side by side. A server without
 // that route gets the studies this tab submitted, and a box to open one by id.
 import * as api from "./api.js";
-import { el } from "./dom.js";
+import { el, num } from "./dom.js";
+import { metric_label } from "./metrics.js";
 
 const kRecentKey = "snowdem.recent_studies";
 const kPageSize = 20;
@@ -29,6 +31,10 @@ export class StudiesPage {
     this.form.addEventListener("submit", (e) => { e.preventDefault(); this.tokens = [""]; this.load(); });
     document.getElementById("studies-next").addEventListener("click", () => { this.tokens.push(this.next); this.load(); });
     document.getElementById("studies-prev").addEventListener("click", () => { this.tokens.pop(); this.load(); });
+    this.ticked = [];  // ids ticked to compare, oldest tick first
+    document.getElementById("compare-selected").addEventListener("click", () => {
+      if (this.ticked.length === 2) location.hash = `#/compare/${this.ticked[0]}/${this.ticked[1]}`;
+    });
     document.getElementById("open-study").addEventListener("submit", (e) => {
       e.preventDefault();
       const id = new FormData(e.target).get("id");
@@ -36,7 +42,24 @@ export class StudiesPage {
     });
   }
 
-  open() { this.tokens = [""]; this.load(); }
+  open() { this.tokens = [""]; this.ticked = []; this.update_compare(); this.load(); }
+
+  update_compare() {
+    const button = document.getElementById("compare-selected");
+    button.disabled = this.ticked.length !== 2;
+  }
+
+  tick(id, on) {
+    this.ticked = this.ticked.filter((x) => x !== id);
+    if (on) this.ticked.push(id);
+    // a third tick replaces the oldest
+    while (this.ticked.length > 2) {
+      const out = this.ticked.shift();
+      const box = document.querySelector(`#studies-list input[data-compare="${out}"]`);
+      if (box) box.checked = false;
+    }
+    this.update_compare();
+  }
 
   async load() {
     const f = new FormData(this.form);
@@ -67,13 +90,22 @@ export class StudiesPage {
     box.replaceChildren();
     if (note) box.append(el("p", { class: "hint" }, note));
     if (!studies.length) { box.append(el("p", {}, empty)); return; }
-    const head = el("tr", {}, ...["id", "name", "status", "created", "runs"].map((h) => el("th", { scope: "col" }, h)));
-    const rows = studies.map((s) => el("tr", {},
-      el("td", {}, String(s.id)),
-      el("td", {}, el("a", { href: `#/studies/${s.id}` }, s.name || `study ${s.id}`)),
-      el("td", {}, s.status ? el("span", { class: `badge ${s.status}` }, s.status) : ""),
-      el("td", {}, s.created_at ? new Date(s.created_at).toLocaleString() : ""),
-      el("td", {}, counts_text(s.runs))));
+    const metric = studies.find((s) => s.metric)?.metric?.name;
+    const heads = ["id", "name", "status", "created", "runs", ...(metric ? [`${metric_label(metric)}, mean`] : []), "compare"];
+    const head = el("tr", {}, ...heads.map((h) => el("th", { scope: "col" }, h)));
+    const rows = studies.map((s) => {
+      const box = el("input", { type: "checkbox", "data-compare": String(s.id), "aria-label": `compare study ${s.id} ${s.name}` });
+      box.checked = this.ticked.includes(s.id);
+      box.addEventListener("change", () => this.tick(s.id, box.checked));
+      return el("tr", {},
+        el("td", {}, String(s.id)),
+        el("td", {}, el("a", { href: `#/studies/${s.id}` }, s.name || `study ${s.id}`)),
+        el("td", {}, s.status ? el("span", { class: `badge ${s.status}` }, s.status) : ""),
+        el("td", {}, s.created_at ? new Date(s.created_at).toLocaleString() : ""),
+        el("td", {}, counts_text(s.runs)),
+        ...(metric ? [el("td", { class: "metric" }, num(s.metric?.mean))] : []),
+        el("td", {}, box));
+    });
     box.append(el("div", { class: "scroll" }, el("table", { class: "data" },
       el("caption", { class: "sr-only" }, "Past studies"), el("thead", {}, head), el("tbody", {}, ...rows))));
   }

@@ -1,17 +1,14 @@
 // One study: every run's progress (phase, ETA) while it runs, then the table
-// over the beds, the comparisons with their intervals and verdicts, the charts,
+// over the beds, the comparisons with their intervals and verdicts, a sweep's
+// slopes, the charts (study_results.js draws these),
 // a frame player and the downloads. Cancel and delete where the server allows.
 // It follows a study by its event stream (GET /v1/studies/{id}/events), or by
 // reading the study every second where the server has none.
 import * as api from "./api.js";
 import { el, num, save_blob } from "./dom.js";
-import { metric_label } from "./metrics.js";
+import { chart_figures, comparisons_table, stats_table, sweep_table } from "./study_results.js";
 
 const kPollMs = 1000;
-const kCharts = [
-  ["trajectory", "Trajectory of every run"], ["lateral_force", "Lateral snow force of every run"],
-  ["attack_angle", "Attack angle of every run"], ["metrics", "Each board's mean with its interval"],
-];
 const kTerminal = new Set(["succeeded", "failed", "cancelled"]);
 
 function duration_text(s) { return s < 60 ? `${Math.ceil(s)} s` : `${Math.ceil(s / 60)} min`; }
@@ -166,6 +163,7 @@ export class StudyPage {
     document.getElementById("results").hidden = false;
     this.draw_table(view);
     this.draw_comparisons(view);
+    this.draw_sweep(view);
     if (!this.results_drawn || view.complete) this.draw_charts(view);
     this.draw_downloads(view);
     this.fill_player_runs(view);
@@ -174,56 +172,26 @@ export class StudyPage {
   }
 
   draw_table(view) {
-    const table = document.getElementById("stats-table");
-    const rows = view.table || [];
-    const metrics = rows.length ? Object.keys(rows[0]).filter((k) => rows[0][k] && typeof rows[0][k] === "object" && "mean" in rows[0][k]) : [];
-    const level = Math.round(100 * (view.interval_level ?? 0.95));
-    document.getElementById("table-note").textContent =
-      `Each cell: the mean over the beds, with its ${level} % interval below. ${view.complete ? "" : "Runs still going: the table grows as they finish."}`;
-    const head = el("tr", {}, el("th", { scope: "col" }, "board"), ...metrics.map((m) => el("th", { scope: "col" }, metric_label(m))));
-    const body = rows.map((r) => el("tr", {}, el("th", { scope: "row" }, r.board), ...metrics.map((m) => {
-      const s = r[m];
-      const ci = s.ci95 || s.interval || [];
-      return el("td", {}, el("span", { class: "mean" }, num(s.mean)),
-        el("span", { class: "ci" }, ci[0] === null || ci[0] === undefined ? `n = ${s.n}` : `[${num(ci[0], 3)}, ${num(ci[1], 3)}]`));
-    })));
-    table.replaceChildren(el("caption", { class: "sr-only" }, "Each board's metrics over the beds"), el("thead", {}, head), el("tbody", {}, ...body));
+    const { note, parts } = stats_table(view);
+    document.getElementById("table-note").textContent = note;
+    document.getElementById("stats-table").replaceChildren(...parts);
   }
 
   draw_comparisons(view) {
-    const table = document.getElementById("comparisons-table");
-    const list = view.comparisons || [];
-    const level = Math.round(100 * (view.interval_level ?? 0.95));
-    document.getElementById("comparisons-note").textContent = list.length
-      ? `a − b on the same beds, with the difference's ${level} % interval; the verdict says whether it clears the study's margin.`
-      : "No comparison yet: it needs two boards with results.";
-    const head = el("tr", {}, ...["a − b", "metric", "difference", `${level} % interval`, "verdict", "beds", "beds needed"]
-      .map((h) => el("th", { scope: "col" }, h)));
-    const rows = list.map((c) => {
-      const ci = c.ci95 || c.interval || [];
-      return el("tr", {},
-        el("th", { scope: "row" }, `${c.a} − ${c.b}`), el("td", {}, metric_label(c.metric)), el("td", {}, num(c.difference)),
-        el("td", {}, ci[0] === null || ci[0] === undefined ? "–" : `[${num(ci[0], 3)}, ${num(ci[1], 3)}]`),
-        el("td", {}, el("span", { class: `verdict ${c.verdict}` }, c.verdict)),
-        el("td", {}, String(c.n ?? "–")), el("td", {}, c.members === null || c.members === undefined ? "–" : String(c.members)));
-    });
-    table.replaceChildren(el("caption", { class: "sr-only" }, "Paired comparisons of the boards"), el("thead", {}, head), el("tbody", {}, ...rows));
+    const { note, parts } = comparisons_table(view);
+    document.getElementById("comparisons-note").textContent = note;
+    document.getElementById("comparisons-table").replaceChildren(...parts);
   }
 
-  // Charts are fetched (not <img src>), so a chart the server cannot draw becomes a line of text.
-  draw_charts(view) {
-    const box = document.getElementById("charts");
-    box.replaceChildren();
-    for (const [name, caption] of kCharts) {
-      const pending = el("p", { class: "pending" }, "Drawing…");
-      const fig = el("figure", { "aria-busy": "true" }, pending, el("figcaption", {}, caption));
-      box.append(fig);
-      api.blob(`/v1/studies/${view.id}/charts/${name}.png`).then((b) => {
-        pending.replaceWith(el("img", { src: URL.createObjectURL(b), alt: caption }));
-      }).catch((err) => pending.replaceWith(el("p", { class: "hint" }, `Not available: ${err.message}`)))
-        .finally(() => fig.removeAttribute("aria-busy"));
-    }
+  draw_sweep(view) {
+    const sweep = sweep_table(view);
+    document.getElementById("sweep-block").hidden = !sweep;
+    if (!sweep) return;
+    document.getElementById("sweep-note").textContent = sweep.note;
+    document.getElementById("sweep-table").replaceChildren(...sweep.parts);
   }
+
+  draw_charts(view) { document.getElementById("charts").replaceChildren(...chart_figures(view)); }
 
   fill_player_runs(view) {
     const select = document.getElementById("player-run");
