@@ -257,6 +257,37 @@ std::vector<Hostile> hostile_table() {
         p.content_type = "application/json";
         t.push_back({"PUT on the runs collection", build(p), 405});
     }
+    {
+        // a saved board: checked as a study's board, never stored when refused
+        Parts p;
+        p.target = "/v1/boards";
+        const auto board = [&](const std::string& name, const std::string& body, int expected) {
+            p.body = body;
+            t.push_back({name, build(p), expected});
+        };
+        board("board without a name", R"({"sidecut_radius_m": 10})", 422);
+        board("board with an empty name", R"({"name": ""})", 422);
+        board("board name of the wrong type", R"({"name": 7})", 422);
+        board("board with an unknown key", R"({"name": "x", "colour": "red"})", 422);
+        board("board length out of range", R"({"name": "x", "length_m": 9})", 422);
+        board("board as an array", R"([{"name": "x"}])", 422);
+        board("board truncated", R"({"name": "x", )", 400);
+        board("board with NaN", R"({"name": "x", "length_m": NaN})", 400);
+        board("board nested 10000 deep", std::string(10000, '[') + std::string(10000, ']'), 0);
+        p.body = R"({"name": "x"})";
+        p.authorization = "";
+        t.push_back({"board without a token", build(p), 401});
+        p.method = "DELETE";
+        p.target = "/v1/boards/1";
+        p.body = "";
+        p.content_type = "";
+        t.push_back({"board delete without a token", build(p), 401});
+    }
+    t.push_back(get("board id with a quote", "/v1/boards/1'--", 404));
+    t.push_back(get("board list sorted", "/v1/boards?sort=name", 400));
+    t.push_back(get("board list page_token of a study list", "/v1/boards?page_token=AAAAAAAAAAAAAAAA", 400));
+    t.push_back(get("study list sorted by an unknown metric", "/v1/studies?sort=-colour", 400));
+    t.push_back(get("study list sorted by SQL", "/v1/studies?sort=final_lateral_m%3B%20DROP%20TABLE%20runs", 400));
     t.push_back({"garbage request line", "GARBAGE\r\n\r\n", 400});
     t.push_back({"HTTP/9.9", "GET /healthz HTTP/9.9\r\nHost: x\r\nConnection: close\r\n\r\n", 0});
     {
@@ -285,7 +316,7 @@ protected:
     /// Rows of every table a request could write.
     std::vector<long> stored() {
         std::vector<long> n;
-        for (const char* t : {"studies", "runs", "attempts", "idempotency_keys", "samples", "frames"})
+        for (const char* t : {"studies", "runs", "attempts", "idempotency_keys", "samples", "frames", "boards"})
             n.push_back(count_rows(db(), t));
         return n;
     }
