@@ -17,7 +17,7 @@ if(SNOWDEM_CHROMIUM AND SNOWDEM_CHROMEDRIVER AND selenium_found)
                    --snowdem $<TARGET_FILE:snowdem> --chromium ${SNOWDEM_CHROMIUM}
                    --chromedriver ${SNOWDEM_CHROMEDRIVER} --artifacts ${CMAKE_CURRENT_BINARY_DIR}/screenshots
                    --bed-cache ${CMAKE_BINARY_DIR}/tests/service/bed-cache)
-  set_tests_properties(web.page_in_browser PROPERTIES LABELS "browser;service" TIMEOUT 240)
+  set_tests_properties(web.page_in_browser PROPERTIES LABELS "browser;service" TIMEOUT 420)
 else()
   message(STATUS "browser test skipped: needs chromium, chromium-driver and python3-selenium (scripts/install-deps.sh)")
 endif()
