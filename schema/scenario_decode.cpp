@@ -63,6 +63,8 @@ Decoded<Study> decode_run_request(const json& doc) {
     return guarded([&] {
         StudyDecoder d;
         Study s;
+        s.bed_count = 1;  // a run is one board on one bed: the study's defaults of 4 beds, more until resolved, are not its
+        s.compare.max_bed_count = 0;
         const StudyLayout at{"/scenario", true};
         if (!d.expect_object(doc, "")) return Decoded<Study>{std::nullopt, d.errors.take()};
         for (const auto& [key, value] : doc.items()) {
@@ -72,7 +74,7 @@ Decoded<Study> decode_run_request(const json& doc) {
                 d.errors.add(child_pointer("", key), "unknown key; allowed keys here: board, scenario");
         }
         if (doc.contains("scenario")) {
-            Study shared;
+            Study shared = s;
             d.study(doc["scenario"], at, shared, false);
             s = shared;
         }

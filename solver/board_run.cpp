@@ -53,9 +53,7 @@ bool on_bed(const Vector3d& x, const BedParams& bed) {
 
 RunRecord run_board(const Study& study, const BoardDesign& board, const SnowBed& bed, int bed_index,
                     const Observer& observer) {
-    Study one = study;
-    one.boards = {board};
-    if (const std::string why = check(one); !why.empty()) throw InvalidScenario(why);
+    if (const std::string why = check(one_board_study(study, board)); !why.empty()) throw InvalidScenario(why);
     const RunParams& run = study.run;
     const double theta = bed.bed.slope_angle_rad;
 

@@ -26,7 +26,10 @@ namespace snowdem::solver {
 /// come from a run's RunParams (solver/scenario.h), the one place their
 /// defaults, the validated ones, are set.
 struct ActiveRegionParams {
-    explicit ActiveRegionParams(const RunParams& run = RunParams{})
+    /// Off, with the run's default settings: a world built without a run
+    /// (a bed settling, a probe, a bench) steps every particle.
+    ActiveRegionParams() : ActiveRegionParams(RunParams{}) { enabled = false; }
+    explicit ActiveRegionParams(const RunParams& run)
         : enabled(run.active_region),
           board_margin_m(run.active_region_margin_m),
           start_margin_m(run.active_region_start_margin_m),

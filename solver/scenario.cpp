@@ -12,6 +12,10 @@ namespace snowdem::solver {
 Study paper_study() {
     Study study;
     study.name = "paper_study";
+    study.run.duration_s = 1.2;        // the paper's run
+    study.run.active_region = false;   // every particle stepped, as the paper's solver does
+    study.bed_count = 1;               // one bed, as the paper ran
+    study.compare.max_bed_count = 0;
     study.boards.clear();
     const std::pair<const char*, double> boards[] = {
         {"straight", std::numeric_limits<double>::infinity()},
@@ -26,6 +30,14 @@ Study paper_study() {
         study.boards.push_back(b);
     }
     return study;
+}
+
+Study one_board_study(const Study& study, const BoardDesign& board) {
+    Study one = study;
+    one.boards = {board};
+    one.compare.pairs.clear();
+    one.sweep = SweepParams{};
+    return one;
 }
 
 namespace {
@@ -113,8 +125,7 @@ std::string check(const Study& s) {
     }
     require(e, s.bed_count >= 1, "bed_count", "must be >= 1");
     const CompareParams& c = s.compare;
-    require(e, c.max_bed_count == 0 || (c.max_bed_count >= s.bed_count && s.bed_count >= 2), "compare.max_bed_count",
-            "must be 0 (no beds added) or >= bed_count, with bed_count >= 2 (a first look needs a spread)");
+    require(e, c.max_bed_count >= 0, "compare.max_bed_count", "must be >= 0");
     require(e, c.bed_step >= 1, "compare.bed_step", "must be >= 1");
     require(e, !c.decide_on.empty(), "compare.decide_on", "must name at least one metric");
     for (const std::string& key : c.decide_on) {

@@ -102,7 +102,7 @@ struct BoardDesign {
 
 /// The run: initial state, loads, time stepping, outputs.
 struct RunParams {
-    double duration_s = 1.2;              ///< simulated time (s)
+    double duration_s = 0.6;              ///< simulated time (s): the turn's initiation, where the bed tells sidecuts apart
     double dt_s = 0.0;                    ///< time step (s); 0 derives it as t_c / 20
     double output_interval_s = 1.0e-3;    ///< sampling interval of the time series (s)
     double average_window_s = 0.1;        ///< bin width of the averages (s)
@@ -112,7 +112,7 @@ struct RunParams {
     double speed_limit_m_s = 30.0;        ///< any speed above this is a numerical failure (m/s)
     double steering_end_s = 0.4;          ///< summary means are taken over t >= this (s)
     double skid_threshold_deg = 3.0;      ///< |mean attack angle| above this reads as a skid (deg)
-    bool active_region = false;           ///< resting snow far from the board sleeps (JSON run.active_region); its agreement with full stepping: docs/validation.md
+    bool active_region = true;            ///< resting snow far from the board sleeps (JSON run.active_region); its agreement with full stepping: docs/validation.md
     double active_region_margin_m = 0.15; ///< with the active region: snow within this of the board's box stays awake (m)
     /// While the turn starts (t < active_region_start_s) the margin is
     /// active_region_start_margin_m: the snow that takes the board's load then
@@ -160,12 +160,14 @@ struct CompareParams {
     ComparisonMargins margins;
     /// Members until resolved: beds are added bed_step at a time, up to
     /// max_bed_count, until the decide_on metrics of every pair are resolved
-    /// or equivalent. 0: bed_count beds, no more.
-    int max_bed_count = 0;
-    int bed_step = 1;  ///< beds added at each look
+    /// or equivalent. Not above bed_count (or bed_count 1): bed_count beds, no more.
+    int max_bed_count = 8;
+    int bed_step = 2;  ///< beds added at each look
     /// The metrics (keys of study_metrics()) whose verdicts stop a study run
     /// until resolved: it adds beds while any of them is unresolved for any pair.
-    std::vector<std::string> decide_on = {"final_lateral_m", "max_abs_force_Y_N", "mean_attack_angle_deg"};
+    /// Final Y alone by default: the peak lateral force of neighbouring
+    /// sidecuts parts too weakly to resolve at any affordable member count.
+    std::vector<std::string> decide_on = {"final_lateral_m"};
 };
 
 /// A board parameter swept over values: the study's boards are one base
@@ -182,14 +184,20 @@ struct Study {
     SnowParams snow;
     BedParams bed;
     RunParams run;
-    int bed_count = 1;                 ///< K beds built from seeds seed, seed+1, ... (the first look's members when comparing until resolved)
+    int bed_count = 4;                 ///< K beds built from seeds seed, seed+1, ... (the first look's members when comparing until resolved)
     CompareParams compare;
     SweepParams sweep;
     std::vector<BoardDesign> boards = {BoardDesign{}};
 };
 
-/// The paper's four boards (straight, R15, R10, R5) on default settings.
+/// The paper's study as it ran: its four boards (straight, R15, R10, R5),
+/// 1.2 s with every particle stepped, on one bed.
 Study paper_study();
+
+/// The study of one of its boards, as one run sees it: the shared settings
+/// and that board, without what names the study's other boards (the
+/// compared pairs, the sweep's one value a board).
+Study one_board_study(const Study& study, const BoardDesign& board);
 
 /// Returns the first violated constraint as "field: message", or "" when valid.
 /// The JSON codec reports every error with its path; this is the solver's own guard.

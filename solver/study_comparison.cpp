@@ -14,13 +14,17 @@ std::vector<BoardPair> compared_pairs(const Study& study) {
     return pairs;
 }
 
+bool until_resolved(const Study& study) {
+    return study.bed_count >= 2 && study.compare.max_bed_count > study.bed_count;
+}
+
 stats::SequentialPlan sequential_plan(const Study& study) {
     const int last = std::max(study.bed_count, study.compare.max_bed_count);
     return {std::max(2, study.bed_count), std::max(2, last), study.compare.bed_step};
 }
 
 double comparison_level(const Study& study) {
-    return study.compare.max_bed_count > study.bed_count ? stats::per_look_level(sequential_plan(study)) : 0.95;
+    return until_resolved(study) ? stats::per_look_level(sequential_plan(study)) : 0.95;
 }
 
 namespace {
@@ -58,7 +62,7 @@ bool decided(const CompareParams& compare, const std::vector<MetricComparison>& 
 }
 
 int next_bed_count(const Study& study, int beds_run, const std::vector<MetricComparison>& comparisons) {
-    if (study.compare.max_bed_count <= study.bed_count || decided(study.compare, comparisons)) return 0;
+    if (!until_resolved(study) || decided(study.compare, comparisons)) return 0;
     for (int n : stats::look_members(sequential_plan(study)))
         if (n > beds_run) return n;
     return 0;

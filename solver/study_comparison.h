@@ -22,6 +22,11 @@ struct MetricComparison {
 /// The study's pairs, or each board against the one before it in the list.
 std::vector<BoardPair> compared_pairs(const Study& study);
 
+/// True when the study adds members until resolved: compare.max_bed_count
+/// above bed_count, and a first look of at least two beds (one bed has no
+/// spread). Otherwise the study runs bed_count beds and stops.
+bool until_resolved(const Study& study);
+
 /// The looks of a study run until resolved: bed_count, + bed_step, ...,
 /// max_bed_count; one look at bed_count otherwise.
 stats::SequentialPlan sequential_plan(const Study& study);

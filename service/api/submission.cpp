@@ -2,6 +2,7 @@
 
 #include "service/api/problem.h"
 #include "service/store/study_looks.h"
+#include "solver/study_comparison.h"
 #include "schema/scenario_codec.h"
 #include "solver/snow_bed.h"
 
@@ -39,7 +40,7 @@ json limit_errors(const solver::Study& study, const Limits& limits, const std::s
     else if (study.bed_count > limits.max_bed_count)
         errors.push_back(field_error(prefix + "/bed_count", std::to_string(study.bed_count) +
             " beds are above this service's limit of " + std::to_string(limits.max_bed_count)));
-    if (study.compare.max_bed_count > limits.max_bed_count)
+    if (solver::until_resolved(study) && study.compare.max_bed_count > limits.max_bed_count)
         errors.push_back(field_error("/compare/max_bed_count", std::to_string(study.compare.max_bed_count) +
             " beds are above this service's limit of " + std::to_string(limits.max_bed_count)));
     return errors;

@@ -14,6 +14,7 @@
 #include "schema/scenario_codec.h"
 #include "solver/errors.h"
 #include "solver/study.h"
+#include "solver/study_comparison.h"
 
 #include <CLI/CLI.hpp>
 #include <omp.h>
@@ -292,7 +293,7 @@ int run_study(const RunOptions& o) {
         std::printf("\n%s", fit.c_str());
     std::printf("intervals: %.4g %% over %zu beds%s; members: the beds that would resolve an unresolved comparison\n",
                 100 * solver::comparison_level(study), outputs.runs().size() / std::max<std::size_t>(1, study.boards.size()),
-                study.compare.max_bed_count > study.bed_count ? " (each look's level, 95 % over all looks)" : "");
+                solver::until_resolved(study) ? " (each look's level, 95 % over all looks)" : "");
     std::printf("study wall time %.0f s; results in %s\n", wall_s, out_dir.c_str());
     return 0;
 }

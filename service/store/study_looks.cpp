@@ -14,11 +14,7 @@ std::vector<NewRun> runs_for_beds(const solver::Study& study, int first_bed, int
                                   const std::string& request_json) {
     std::vector<NewRun> runs;
     for (std::size_t b = 0; b < study.boards.size(); ++b) {
-        solver::Study one = study;
-        one.boards = {study.boards[b]};
-        // a run is one board: the study's sweep (one value a board) is the study's, not the run's
-        one.sweep = {};
-        const std::string scenario = schema::encode_study(one).dump();
+        const std::string scenario = schema::encode_study(solver::one_board_study(study, study.boards[b])).dump();
         for (int k = first_bed; k < last_bed; ++k) {
             NewRun r;
             r.board_index = static_cast<int>(b);
@@ -55,7 +51,7 @@ std::optional<NextLook> plan_next_look(const std::string& scenario_json, int bed
     const auto decoded = schema::decode_study(nlohmann::json::parse(scenario_json));
     if (!decoded.ok()) return std::nullopt;
     const solver::Study& study = *decoded.value;
-    if (study.compare.max_bed_count <= study.bed_count) return std::nullopt;  // a fixed study
+    if (!solver::until_resolved(study)) return std::nullopt;  // a fixed study
     const int next = solver::next_bed_count(study, beds, solver::compare_boards(study, records));
     if (next <= beds) return std::nullopt;
     return NextLook{next, runs_for_beds(study, beds, next)};

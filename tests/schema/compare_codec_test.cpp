@@ -1,5 +1,6 @@
 // The study's compare block: defaults, round trip, and its rules.
 #include "schema/scenario_codec.h"
+#include "solver/study_comparison.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>
@@ -21,10 +22,9 @@ TEST(CompareCodec, OmittedCompareComparesEachBoardWithTheOneBefore) {
     const auto d = decode_study(json::parse(R"({"boards": [{"name": "a"}, {"name": "b"}]})"));
     ASSERT_TRUE(d.ok()) << listed(d.errors);
     EXPECT_TRUE(d.value->compare.pairs.empty());
-    EXPECT_EQ(d.value->compare.max_bed_count, 0);
+    EXPECT_EQ(d.value->compare.max_bed_count, solver::CompareParams{}.max_bed_count);
     EXPECT_EQ(d.value->compare.margins.final_lateral_m, 0.005);
-    EXPECT_EQ(d.value->compare.decide_on,
-              (std::vector<std::string>{"final_lateral_m", "max_abs_force_Y_N", "mean_attack_angle_deg"}));
+    EXPECT_EQ(d.value->compare.decide_on, (std::vector<std::string>{"final_lateral_m"}));
 }
 
 TEST(CompareCodec, PairsMarginsAndLooksRoundTrip) {
@@ -61,14 +61,32 @@ TEST(CompareCodec, APairOfOneBoardWithItselfOrWithoutBIsAnError) {
     EXPECT_NE(error_at(decode_study(three_boards(R"({"pairs": [{"a": "R10"}]})")).errors, "/compare/pairs/0/b"), nullptr);
 }
 
-TEST(CompareCodec, AddingBedsNeedsAFirstLookOfTwoAndAMaximumAboveIt) {
+TEST(CompareCodec, BedsAreAddedOnlyAboveAFirstLookOfTwo) {
+    // a maximum at or below bed_count, or a first look of one bed (no spread), is a fixed study
     json doc = three_boards(R"({"max_bed_count": 3})");
-    EXPECT_NE(error_at(decode_study(doc).errors, "/compare/max_bed_count"), nullptr) << "3 < bed_count 4";
+    ASSERT_TRUE(decode_study(doc).ok()) << listed(decode_study(doc).errors);
+    EXPECT_FALSE(solver::until_resolved(*decode_study(doc).value)) << "3 <= bed_count 4";
     doc["bed_count"] = 1;
     doc["compare"]["max_bed_count"] = 8;
-    EXPECT_NE(error_at(decode_study(doc).errors, "/compare/max_bed_count"), nullptr) << "a first look of one bed";
+    EXPECT_FALSE(solver::until_resolved(*decode_study(doc).value)) << "a first look of one bed";
     doc["bed_count"] = 2;
-    EXPECT_TRUE(decode_study(doc).ok()) << listed(decode_study(doc).errors);
+    EXPECT_TRUE(solver::until_resolved(*decode_study(doc).value));
+    doc["compare"]["max_bed_count"] = -1;
+    EXPECT_NE(error_at(decode_study(doc).errors, "/compare/max_bed_count"), nullptr);
+}
+
+TEST(CompareCodec, TheDefaultMaximumIsNoRequestToAddBeds) {
+    // one bed, or more beds than the default maximum, asked for without compare: a fixed study
+    json doc = three_boards("{}");
+    doc.erase("compare");
+    for (int beds : {1, 12}) {
+        doc["bed_count"] = beds;
+        const auto d = decode_study(doc);
+        ASSERT_TRUE(d.ok()) << beds << " beds: " << listed(d.errors);
+        EXPECT_FALSE(solver::until_resolved(*d.value)) << beds << " beds";
+    }
+    doc["bed_count"] = 4;
+    EXPECT_TRUE(solver::until_resolved(*decode_study(doc).value)) << "4 beds, up to the default 8";
 }
 
 TEST(CompareCodec, DecideOnNamesAtLeastOneMetricEachOnce) {

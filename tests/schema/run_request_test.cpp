@@ -16,7 +16,9 @@ TEST(RunRequest, BoardAloneGivesOneBoardStudyWithDefaults) {
     ASSERT_EQ(d.value->boards.size(), 1u);
     EXPECT_EQ(d.value->boards[0].name, "R7");
     EXPECT_EQ(d.value->boards[0].sidecut_radius_m, 7.0);
-    solver::Study expected;
+    solver::Study expected;  // the study's defaults, but one bed: a run is one board on one bed
+    expected.bed_count = 1;
+    expected.compare.max_bed_count = 0;
     expected.boards = d.value->boards;
     EXPECT_TRUE(test::differences(*d.value, expected).empty()) << test::joined(test::differences(*d.value, expected));
 }

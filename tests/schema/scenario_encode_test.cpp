@@ -81,7 +81,7 @@ TEST(ScenarioCodec, RoundTripKeepsEveryFieldChangedFromItsDefault) {
     s.run.speed_limit_m_s = 25;
     s.run.steering_end_s = 0.3;
     s.run.skid_threshold_deg = 2.5;
-    s.run.active_region = true;
+    s.run.active_region = false;
     s.run.active_region_margin_m = 0.08;
     s.run.active_region_wake_speed_m_s = 0.004;
     s.run.active_region_start_margin_m = 0.25;
@@ -130,21 +130,21 @@ TEST(ScenarioCodec, DegreeConversionRoundTripsExactlyForManyAngles) {
         ASSERT_LE(std::fabs(to_radians(to_degrees(rad)) - rad), std::nextafter(rad, 2.0) - rad) << rad;
 }
 
-TEST(ScenarioCodec, ActiveRegionIsOffByDefaultAndRoundTripsWhenOn) {
-    const auto off = decode_study(one_board());
-    ASSERT_TRUE(off.ok()) << listed(off.errors);
-    EXPECT_FALSE(off.value->run.active_region);
-    EXPECT_EQ(encode_study(*off.value)["run"]["active_region"], false);
-    json doc = one_board();
-    doc["run"]["active_region"] = true;
-    const auto on = decode_study(doc);
+TEST(ScenarioCodec, ActiveRegionIsOnByDefaultAndRoundTripsWhenOff) {
+    const auto on = decode_study(one_board());
     ASSERT_TRUE(on.ok()) << listed(on.errors);
     EXPECT_TRUE(on.value->run.active_region);
-    const json encoded = encode_study(*on.value);
-    EXPECT_EQ(encoded["run"]["active_region"], true);
+    EXPECT_EQ(encode_study(*on.value)["run"]["active_region"], true);
+    json doc = one_board();
+    doc["run"]["active_region"] = false;
+    const auto off = decode_study(doc);
+    ASSERT_TRUE(off.ok()) << listed(off.errors);
+    EXPECT_FALSE(off.value->run.active_region);
+    const json encoded = encode_study(*off.value);
+    EXPECT_EQ(encoded["run"]["active_region"], false);
     const auto again = decode_study_text(encoded.dump());
     ASSERT_TRUE(again.ok()) << listed(again.errors);
-    EXPECT_TRUE(differences(*again.value, *on.value).empty()) << joined(differences(*again.value, *on.value));
+    EXPECT_TRUE(differences(*again.value, *off.value).empty()) << joined(differences(*again.value, *off.value));
 }
 
 TEST(ScenarioCodec, ErrorsWithIllFormedUtf8StillSerialise) {

@@ -30,6 +30,29 @@ TEST(ScenarioExamples, PaperExampleDecodesToPaperStudy) {
     EXPECT_EQ(d.value->boards[3].sidecut_radius_m, 5.0);
 }
 
+TEST(ScenarioExamples, PaperStudyPinsThePapersRunAgainstTheDefaults) {
+    const solver::Study paper = solver::paper_study();
+    const solver::Study defaults;
+    EXPECT_EQ(paper.run.duration_s, 1.2);
+    EXPECT_FALSE(paper.run.active_region);
+    EXPECT_EQ(paper.bed_count, 1);
+    EXPECT_NE(paper.run.duration_s, defaults.run.duration_s);
+    EXPECT_NE(paper.run.active_region, defaults.run.active_region);
+    EXPECT_NE(paper.bed_count, defaults.bed_count);
+}
+
+TEST(ScenarioExamples, FourBoardsExampleIsThePapersBoardsOnTheDefaults) {
+    solver::Study expected;  // every setting its default: 0.6 s, active region, 4 beds until resolved up to 8
+    expected.name = "four_boards";
+    expected.boards = solver::paper_study().boards;
+    expect_example("examples/four_boards.json", expected);
+    EXPECT_EQ(expected.run.duration_s, 0.6);
+    EXPECT_TRUE(expected.run.active_region);
+    EXPECT_EQ(expected.bed_count, 4);
+    EXPECT_EQ(expected.compare.max_bed_count, 8);
+    EXPECT_EQ(expected.compare.bed_step, 2);
+}
+
 TEST(ScenarioExamples, FastPaperExampleIsThePaperStudyWithTheActiveRegion) {
     solver::Study expected = solver::paper_study();
     expected.name = "paper_study_fast";

@@ -39,6 +39,7 @@ std::string shared_bed_cache() {
 nlohmann::json tiny_study(int boards, double duration_s) {
     nlohmann::json study = {
         {"name", "tiny"},
+        {"bed_count", 1},  // one bed unless a test asks for more: the default is 4, more until resolved
         {"snow", {{"particle_diameter_m", 0.030}, {"normal_stiffness_N_m", 1.0e4}}},
         {"bed", {{"length_m", 0.6}, {"width_m", 0.5}, {"layers", 1}, {"settle_max_time_s", 0.1}}},
         {"run", {{"duration_s", duration_s}, {"start_from_uphill_m", 0.3}}},

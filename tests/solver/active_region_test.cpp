@@ -31,6 +31,17 @@ solver::DemConfig config(bool compact) {
     return cfg;
 }
 
+TEST(ActiveRegion, AWorldBuiltWithoutARunStepsEveryParticle) {
+    // a bed settles, a probe pushes, a bench steps with every particle integrated,
+    // whatever a run's default; the margins are still the run's
+    const solver::DemConfig cfg;
+    const solver::RunParams run;
+    ASSERT_TRUE(run.active_region);
+    EXPECT_FALSE(cfg.active_region.enabled);
+    EXPECT_EQ(cfg.active_region.board_margin_m, run.active_region_margin_m);
+    EXPECT_TRUE(solver::ActiveRegionParams(run).enabled);
+}
+
 TEST(ActiveRegion, CompactSteppingMovesEverythingAsTheFullSweepBitForBit) {
     ASSERT_LT(test::board_scene_bed().particles.size(), 4096u);  // one thread: the same summation order
     const solver::DemConfig full_cfg = config(false), compact_cfg = config(true);

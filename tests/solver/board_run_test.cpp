@@ -69,6 +69,19 @@ TEST(BoardRun, BoardSlidesDownTheInclineAtGSinMinusMuCos) {
     }
 }
 
+TEST(BoardRun, StudysComparedPairsDoNotStopOneBoardsRun) {
+    // compare.pairs names the study's other boards, which one board's run does not carry
+    solver::Study study = sliding_study(0.01);
+    study.boards = {solver::BoardDesign{}, solver::BoardDesign{}};
+    study.boards[0].name = "R15", study.boards[0].sidecut_radius_m = 15;
+    study.boards[1].name = "R10", study.boards[1].sidecut_radius_m = 10;
+    study.compare.pairs = {{"R10", "R15"}};
+    ASSERT_EQ(solver::check(study), "");
+    const solver::SnowBed bed = floor_bed(2.0, 0.4);
+    for (const solver::BoardDesign& b : study.boards)
+        EXPECT_NO_THROW(solver::run_board(study, b, bed, 0)) << b.name;
+}
+
 TEST(BoardRun, RerunIsBitIdentical) {
     const solver::Study study = sliding_study(0.05);
     const solver::SnowBed bed = floor_bed(2.0, 0.4);

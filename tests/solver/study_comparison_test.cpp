@@ -24,6 +24,7 @@ RunRecord run(const std::string& board, int bed, double final_y_m, double force_
 Study three_boards(int beds) {
     Study s;
     s.bed_count = beds;
+    s.compare.max_bed_count = 0;  // a fixed study unless a test adds beds
     s.boards.resize(3);
     s.boards[0].name = "R15";
     s.boards[1].name = "R10";
@@ -67,11 +68,14 @@ TEST(StudyComparison, PairsBedByBedAndJudgesEachMetric) {
 }
 
 // Final Y apart on every bed, the attack angle noise: deciding on final Y
-// alone stops the study; with the attack angle among compare.decide_on
-// (the default) it goes on.
+// alone (the default) stops the study; with the attack angle among
+// compare.decide_on it goes on.
 TEST(StudyComparison, OnlyTheDecideOnMetricsStopAStudy) {
     Study s = three_boards(4);
     s.compare.max_bed_count = 8;
+    s.compare.bed_step = 1;
+    EXPECT_EQ(s.compare.decide_on, std::vector<std::string>{"final_lateral_m"});
+    s.compare.decide_on = {"final_lateral_m", "max_abs_force_Y_N", "mean_attack_angle_deg"};
     std::vector<RunRecord> runs;
     const double noise_deg[] = {-3, 4, -6, 2};
     for (int k = 0; k < 4; ++k) {

@@ -40,6 +40,20 @@ TEST(RunsForBeds, EachRunOfASweepHoldsAStudyOfItsOneBoardThatDecodes) {
     EXPECT_NE(runs[0].board_name, runs[2].board_name);
 }
 
+TEST(RunsForBeds, EachRunOfAStudyWithComparedPairsHoldsAStudyThatDecodes) {
+    // the pairs name the study's other boards: a run's study of one board must not carry them
+    const auto d = schema::decode_study(nlohmann::json::parse(
+        R"({"bed_count": 2, "compare": {"pairs": [{"a": "B", "b": "A"}]}, "boards": [{"name": "A"}, {"name": "B"}]})"));
+    ASSERT_TRUE(d.ok()) << schema::format_errors(d.errors);
+    const auto runs = service::runs_for_beds(*d.value, 0, 2);
+    ASSERT_EQ(runs.size(), 4u);
+    for (const auto& r : runs) {
+        const auto one = schema::decode_study(nlohmann::json::parse(r.scenario_json));
+        ASSERT_TRUE(one.ok()) << r.board_name << ": " << schema::format_errors(one.errors);
+        EXPECT_TRUE(one.value->compare.pairs.empty());
+    }
+}
+
 void submit(Store& store, const solver::Study& study) {
     service::Submission s;
     s.route = "POST /v1/studies";
