@@ -30,17 +30,24 @@ int core_count() { return static_cast<int>(std::max(1u, std::thread::hardware_co
 struct WorkerFlags {
     std::string db_path = "snowdem.db";
     std::string bed_cache;
+    double bed_lock_stale_s = BedSupplyOptions{}.lock_stale_s;
     WorkerOptions worker;
     int threads = 1;
     double frame_interval_s = 0.05;
     CLI::Option* threads_option = nullptr;
     CLI::Option* renew_option = nullptr;
+
+    BedSupplyOptions beds() const { return {bed_cache, bed_lock_stale_s}; }
 };
 
 void add_worker_flags(CLI::App& sub, WorkerFlags& f, const std::string& threads_default) {
     sub.add_option("--db", f.db_path, "the store: a SQLite file (created and migrated when missing) or a postgresql:// URL")
         ->type_name("FILE|URL");
     add_bed_cache_option(sub, f.bed_cache);
+    sub.add_option("--bed-lock-stale-s", f.bed_lock_stale_s,
+                   "a bed's builder silent this long (stopped, hung) is given up on: build it here (s)")
+        ->type_name("S")
+        ->check(within(0.5, 86400));
     sub.add_option("--lease-s", f.worker.lease_s, "a run's lease: a worker silent this long loses its run (s)")
         ->type_name("S")
         ->check(within(0.5, 3600));
@@ -99,7 +106,7 @@ int serve(const ServeFlags& f) {
         if (app_ptr) app_ptr->request_stop();
     });
     try {
-        ServiceApp app(o, make_solver_runner(bed_cache, threads, f.common.frame_interval_s));
+        ServiceApp app(o, make_solver_runner(f.common.beds(), threads, f.common.frame_interval_s));
         app_ptr = &app;
         log_line("serve", "listening on http://" + o.host + ":" + std::to_string(app.port()) + " (db " + printable_store_spec(o.db_path) +
                               ", " + std::to_string(o.workers) + " worker(s) of " + std::to_string(threads) +
@@ -129,7 +136,7 @@ int work(const WorkerFlags& f) {
         stop.stop();
     });
     open_store(w.db_path, w.busy_timeout_ms);  // migrate and fail early on a bad path
-    Worker worker(w, make_solver_runner(f.bed_cache, threads, f.frame_interval_s));
+    Worker worker(w, make_solver_runner(f.beds(), threads, f.frame_interval_s));
     log_line(w.name, "working on " + printable_store_spec(w.db_path) + " (bed cache " + f.bed_cache + ")");
     worker.run(stop);
     log_line(w.name, "stopped");

@@ -1,14 +1,14 @@
 #include "service/worker/solver_runner.h"
 
+#include "service/worker/bed_supply.h"
+
 #include "render/render.h"
 #include "schema/scenario_codec.h"
 #include "solver/board_run.h"
 #include "solver/errors.h"
 #include "solver/snow_bed.h"
 
-#include <fcntl.h>
 #include <omp.h>
-#include <sys/file.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -20,30 +20,6 @@
 
 namespace snowdem::service {
 namespace {
-
-/// An exclusive flock on `path`, taken while checking for cancellation.
-class FileLock {
-public:
-    FileLock(const std::string& path, const JobControl& control, const std::string& phase) {
-        fd_ = ::open(path.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
-        if (fd_ < 0) return;  // no lock possible: building twice is only wasteful
-        while (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-            if (!control.progress(0.0, phase)) {
-                ::close(fd_);
-                throw solver::Cancelled();
-            }
-            std::this_thread::sleep_for(std::chrono::milliseconds(200));
-        }
-    }
-    ~FileLock() {
-        if (fd_ >= 0) ::close(fd_);  // closing releases the lock
-    }
-    FileLock(const FileLock&) = delete;
-    FileLock& operator=(const FileLock&) = delete;
-
-private:
-    int fd_ = -1;
-};
 
 // Progress of a job: the bed phase takes the first fifth, the run the rest.
 constexpr double kBedShare = 0.2;
@@ -94,8 +70,12 @@ private:
 }  // namespace
 
 JobRunner make_solver_runner(const std::string& bed_cache_dir, int threads, double frame_interval_s) {
-    std::filesystem::create_directories(bed_cache_dir);
-    return [bed_cache_dir, threads, frame_interval_s](const ClaimedJob& job, const JobControl& control) {
+    return make_solver_runner(BedSupplyOptions{bed_cache_dir}, threads, frame_interval_s);
+}
+
+JobRunner make_solver_runner(const BedSupplyOptions& beds, int threads, double frame_interval_s) {
+    std::filesystem::create_directories(beds.cache_dir);
+    return [beds, threads, frame_interval_s](const ClaimedJob& job, const JobControl& control) {
         if (threads > 0) omp_set_num_threads(threads);  // this worker thread's parallel regions
         const auto decoded = schema::decode_study(nlohmann::json::parse(job.scenario_json));
         if (!decoded.ok())
@@ -105,23 +85,21 @@ JobRunner make_solver_runner(const std::string& bed_cache_dir, int threads, doub
         const solver::Study& study = *decoded.value;
         if (study.boards.size() != 1) throw solver::InvalidScenario("a run holds exactly one board");
         const std::uint64_t seed = study.bed.seed + static_cast<std::uint64_t>(job.bed_index);
-        const solver::BedCache cache(bed_cache_dir);
         const std::string key = solver::bed_key(study.snow, study.bed, seed);
 
         solver::Observer bed_observer;
         bed_observer.on_progress = [&](const solver::Progress& p) {
             return control.progress(kBedShare * p.fraction, p.phase);
         };
-        solver::SnowBed bed;
-        {
-            // One builder per key across processes; the others then load its checkpoint.
-            FileLock lock(cache.path_for(key) + ".lock", control, "waiting for bed " + key.substr(0, 12));
-            // A bed is the same on any thread count (solver::kBedForceBlocks), so it
-            // is settled on that many threads even by a one-thread worker: a study's
-            // other runs wait for this bed meanwhile, their cores idle.
+        const std::string waiting = "waiting for bed " + key.substr(0, 12);
+        // A bed is the same on any thread count (solver::kBedForceBlocks), so it
+        // is settled on that many threads even by a one-thread worker: a study's
+        // other runs wait for this bed meanwhile, their cores idle.
+        solver::SnowBed bed = [&] {
             const BedThreads bed_threads(solver::kBedForceBlocks);
-            bed = cache.get(study.snow, study.bed, seed, bed_observer);
-        }
+            return supply_bed(beds, study.snow, study.bed, seed, [&] { return control.progress(0.0, waiting); },
+                              bed_observer);
+        }();
         solver::Observer run_observer;
         run_observer.on_progress = [&](const solver::Progress& p) {
             return control.progress(kBedShare + (1.0 - kBedShare) * p.fraction, p.phase);

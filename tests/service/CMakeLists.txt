@@ -65,6 +65,7 @@ add_executable(service_tests
   web_routes_test.cpp
   openapi_answers_test.cpp
   study_events_test.cpp
+  worker/bed_supply_test.cpp
 )
 target_link_libraries(service_tests PRIVATE service_test_support PkgConfig::HTTPLIB GTest::gtest_main)
 add_dependencies(service_tests snowdem)

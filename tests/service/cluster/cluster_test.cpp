@@ -74,8 +74,8 @@ TEST_F(ClusterTest, AWorkerPausedPastItsLeaseCannotCommitWhenItContinues) {
     Child paused(worker_args("paused"));
     ASSERT_TRUE(wait_run(id, "running", 60));
     ASSERT_EQ(worker_of(id), "paused");
-    // paused once past its bed: a worker stopped while it builds a bed holds
-    // that bed's lock file, and its host's other workers wait on it
+    // paused once past its bed: one stopped while it builds the bed holds the
+    // bed's lock, and the rescuer would first wait out --bed-lock-stale-s
     ASSERT_TRUE(wait_for(
         [&] {
             const json run = get_json("/v1/runs/" + std::to_string(id));
