@@ -37,7 +37,7 @@ struct WorkerFlags {
     CLI::Option* threads_option = nullptr;
     CLI::Option* renew_option = nullptr;
 
-    BedSupplyOptions beds() const { return {bed_cache, bed_lock_stale_s}; }
+    BedSupplyOptions beds() const { return {bed_cache, bed_lock_stale_s, db_path}; }
 };
 
 void add_worker_flags(CLI::App& sub, WorkerFlags& f, const std::string& threads_default) {

@@ -39,6 +39,7 @@ add_library(snowdem_service_store STATIC
   pg_queue.cpp
   pg_results.cpp
   pg_study_admin.cpp
+  pg_beds.cpp
 )
 target_include_directories(snowdem_service_store PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(snowdem_service_store PUBLIC snowdem_service_common snowdem_solver snowdem_schema SQLite::SQLite3 PkgConfig::PQXX)

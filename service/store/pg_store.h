@@ -3,9 +3,10 @@
 // connection, migrated on open under an advisory lock. Its queries live in
 // pg_store.cpp (submissions, reads), pg_queue.cpp (the job queue: claims
 // with FOR UPDATE SKIP LOCKED, the attempt as fencing token),
-// pg_results.cpp (a run's results) and pg_study_admin.cpp (the study list,
-// cancel and delete). Idle workers wait on LISTEN/NOTIFY. A lost connection throws StoreUnavailable and is
-// opened again by the next call.
+// pg_results.cpp (a run's results), pg_study_admin.cpp (the study list,
+// cancel and delete) and pg_beds.cpp (settled beds shared by key). Idle
+// workers wait on LISTEN/NOTIFY. A lost connection throws StoreUnavailable
+// and is opened again by the next call.
 #include "service/store/store.h"
 
 #include <pqxx/pqxx>
@@ -55,6 +56,15 @@ public:
     void heartbeat(const std::string& name, long pid, double started_at) override;
     /// LISTEN snowdem_runs: submissions, put-back and reaped runs NOTIFY it.
     std::optional<bool> await_work(double timeout_s) override;
+
+    /// Beds in the table `beds`; the build lock is pg_try_advisory_lock on the key.
+    bool shares_beds() const override { return true; }
+    std::optional<std::string> read_bed(const std::string& key) override;
+    void write_bed(const std::string& key, const std::string& checkpoint, const std::string& builder) override;
+    bool try_lock_bed(const std::string& key) override;
+    void unlock_bed(const std::string& key) override;
+    void touch_bed_build(const std::string& key, const std::string& builder) override;
+    std::optional<double> bed_builder_silent_s(const std::string& key) override;
 
     JobSeconds job_seconds(const std::vector<double>& bounds_s) override;
     double recent_particle_steps_per_s(int runs) override;

@@ -123,6 +123,36 @@ public:
         return std::nullopt;
     }
 
+    // --- settled beds shared by every worker of the store ---
+    // (a backend without them keeps these defaults: each host's --bed-cache)
+
+    /// True where the store keeps settled beds for all its workers (PostgreSQL).
+    virtual bool shares_beds() const { return false; }
+    /// A stored bed's checkpoint (solver::save_bed's bytes); nothing when none.
+    virtual std::optional<std::string> read_bed(const std::string& key) {
+        (void)key;
+        return std::nullopt;
+    }
+    /// Stores a checkpoint by key; a key stored already keeps its first.
+    virtual void write_bed(const std::string& key, const std::string& checkpoint, const std::string& builder) {
+        (void)key, (void)checkpoint, (void)builder;
+    }
+    /// Takes the store-wide lock of building bed `key` without waiting: true
+    /// when this connection now holds it (until unlock_bed or the connection ends).
+    virtual bool try_lock_bed(const std::string& key) {
+        (void)key;
+        return true;
+    }
+    /// Clears the builder's mark and releases the lock.
+    virtual void unlock_bed(const std::string& key) { (void)key; }
+    /// The builder's sign of life (bed_builder_silent_s reads it).
+    virtual void touch_bed_build(const std::string& key, const std::string& builder) { (void)key, (void)builder; }
+    /// Seconds since the builder of `key` last touched it; nothing when no builder is marked.
+    virtual std::optional<double> bed_builder_silent_s(const std::string& key) {
+        (void)key;
+        return std::nullopt;
+    }
+
     // --- figures for /metrics ---
 
     /// Succeeded runs' wall time against the bucket bounds (s).

@@ -20,6 +20,7 @@ add_executable(store_tests
   store/job_queue_test.cpp
   store/study_looks_test.cpp
   store/study_admin_test.cpp
+  store/shared_bed_test.cpp
 )
 target_link_libraries(store_tests PRIVATE service_test_support GTest::gtest_main)
 gtest_discover_tests(store_tests

@@ -10,6 +10,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <thread>
 
 namespace snowdem::test {
@@ -67,6 +68,30 @@ TEST_F(ClusterTest, TwoWorkerProcessesFinishAStudyWithEachRunCommittedOnce) {
     EXPECT_EQ(pg_->count("attempts"), 4);  // no run claimed twice
     EXPECT_EQ(pg_->count("summaries"), 4);
     EXPECT_GT(pg_->count("frames"), 0);
+}
+
+TEST_F(ClusterTest, WorkersOnTwoHostsGetTheStudysBedFromTheStore) {
+    auto res = post_json("/v1/studies", tiny_study(2));
+    ASSERT_TRUE(res);
+    ASSERT_EQ(res->status, 202) << res->body;
+    const json ids = json::parse(res->body)["run_ids"];
+    // two hosts: a bed cache each, both empty
+    TempDir host_a, host_b;
+    auto on_host = [&](const std::string& id, const std::string& cache) {
+        std::vector<std::string> args = worker_args(id);
+        args[4] = cache;  // --bed-cache
+        return args;
+    };
+    Child a(on_host("wa", host_a.path())), b(on_host("wb", host_b.path()));
+    for (const auto& id : ids) ASSERT_TRUE(wait_run(id.get<long>(), "succeeded", 120)) << "run " << id;
+    EXPECT_EQ(pg_->count("beds"), 1);
+    EXPECT_EQ(pg_->count("bed_builds"), 0);
+    // each host that ran a run keeps its copy
+    long hosts_with_the_bed = 0;
+    for (const TempDir* host : {&host_a, &host_b})
+        for (const auto& e : std::filesystem::directory_iterator(host->path()))
+            hosts_with_the_bed += e.path().extension() == ".bin";
+    EXPECT_GE(hosts_with_the_bed, 1);
 }
 
 TEST_F(ClusterTest, AWorkerPausedPastItsLeaseCannotCommitWhenItContinues) {
