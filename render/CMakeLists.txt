@@ -4,6 +4,7 @@
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)
 
 # libsnowdem_gl.so: every source that includes gl.h, and the only target that
 # links OSMesa (which maps libLLVM, ~43 MiB resident). The first FrameRenderer
@@ -26,6 +27,7 @@ install(TARGETS snowdem_gl LIBRARY DESTINATION ${SNOWDEM_GL_INSTALL_DIR})
 add_library(snowdem_render STATIC
   gl_module.cpp
   image.cpp
+  png_encoder.cpp
   colormap.cpp
   camera.cpp
   board_mesh.cpp
@@ -40,7 +42,7 @@ add_library(snowdem_render STATIC
 target_include_directories(snowdem_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(snowdem_render
   PUBLIC snowdem_solver Threads::Threads ${CMAKE_DL_LIBS}
-  PRIVATE PkgConfig::STB)
+  PRIVATE PkgConfig::STB ZLIB::ZLIB)
 # Where gl_module.cpp looks for the module after $SNOWDEM_GL_MODULE and the
 # binary's own dir: the installed layout relative to the binary, this build
 # tree, the install prefix.

@@ -1,10 +1,10 @@
 #include "image.h"
 
-#include <stb_image_write.h>
+#include "render/png_encoder.h"
 
 #include <algorithm>
 #include <cstring>
-#include <mutex>
+#include <fstream>
 #include <stdexcept>
 
 namespace snowdem::render {
@@ -42,25 +42,11 @@ Image image_from_bottom_up(const std::uint8_t* rgba, int width, int height) {
     return image;
 }
 
-namespace {
-/// stb's defaults (level 8, best of five filters per row) take ~0.15 s for
-/// 1280x720; the "sub" filter at level 2 takes ~0.06 s for files <1 % larger.
-void tune_png_encoder() {
-    static std::once_flag once;
-    std::call_once(once, [] {
-        stbi_write_png_compression_level = 2;
-        stbi_write_force_png_filter = 1;
-    });
-}
-}  // namespace
-
 void write_png(const Image& image, const std::filesystem::path& path) {
-    tune_png_encoder();
-    // RGB: a quarter smaller and faster to deflate than RGBA.
-    std::vector<std::uint8_t> rgb(static_cast<std::size_t>(image.width) * image.height * 3);
-    for (std::size_t i = 0, n = rgb.size() / 3; i < n; ++i) std::memcpy(&rgb[3 * i], &image.rgba[4 * i], 3);
-    if (!stbi_write_png(path.c_str(), image.width, image.height, 3, rgb.data(), image.width * 3))
-        throw std::runtime_error("cannot write PNG " + path.string());
+    const std::string png = encode_png(image);
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out.write(png.data(), static_cast<std::streamsize>(png.size()));
+    if (!out.flush()) throw std::runtime_error("cannot write PNG " + path.string());
 }
 
 }  // namespace snowdem::render

@@ -28,7 +28,8 @@ struct Image {
 /// Copies a bottom-up RGBA buffer (GL's row order) into a top-down Image.
 Image image_from_bottom_up(const std::uint8_t* rgba, int width, int height);
 
-/// Writes the image as an 8-bit RGB PNG (alpha dropped: frames are opaque).
+/// Writes the image as a PNG of encode_png's default encoding (lossless; alpha
+/// dropped: frames are opaque).
 /// Throws std::runtime_error naming the path when it cannot be written.
 void write_png(const Image& image, const std::filesystem::path& path);
 

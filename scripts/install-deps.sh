@@ -6,6 +6,8 @@ packages=(
   libeigen3-dev libsqlite3-dev sqlite3 libcpp-httplib-dev nlohmann-json3-dev libcli11-dev
   libpqxx-dev postgresql-15  # the PostgreSQL store; the server runs the store tests on it
   libosmesa6-dev libstb-dev libgtest-dev libbenchmark-dev
+  zlib1g-dev  # the frames' PNG encoder
+  libwebp-dev  # tests/bench/frame_storage measures WebP lossless beside PNG
   gnuplot-nox ffmpeg curl
   chromium chromium-driver python3-selenium  # the page's real-browser test (ctest -L browser)
   clang libclang-rt-dev libomp-dev  # the sanitizer stage: ASan/UBSan/libFuzzer runtimes, OpenMP for clang

@@ -36,3 +36,13 @@ target_link_libraries(penetration_validation PRIVATE snowdem_solver)
 add_test(NAME penetration_validation_small COMMAND penetration_validation --check)
 set_tests_properties(penetration_validation_small PROPERTIES
   LABELS validation TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=passive")
+
+# The stored bytes of a run's frames under each lossless PNG encoding
+# (docs/notes/frame-storage.md).
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp)
+find_package(ZLIB REQUIRED)
+add_executable(frame_storage frame_storage.cpp)
+target_link_libraries(frame_storage PRIVATE snowdem_render snowdem_schema PkgConfig::STB PkgConfig::WEBP ZLIB::ZLIB)
+target_compile_definitions(frame_storage PRIVATE SNOWDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+

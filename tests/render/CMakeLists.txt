@@ -11,6 +11,7 @@ add_executable(render_tests
   frame_writer_test.cpp
   run_frames_test.cpp
   gl_module_test.cpp
+  png_encoder_test.cpp
 )
 target_link_libraries(render_tests PRIVATE snowdem_render PkgConfig::STB GTest::gtest_main)
 # Frames and charts the tests make are kept here for people to look at.
