@@ -5,7 +5,7 @@ if(NOT TARGET PkgConfig::HTTPLIB)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 endif()
-add_library(service_test_support STATIC test_support.cpp)
+add_library(service_test_support STATIC test_support.cpp store/pg_test_schema.cpp)
 target_link_libraries(service_test_support PUBLIC snowdem_service_app GTest::gtest)
 target_compile_definitions(service_test_support PUBLIC
   SNOWDEM_BINARY="$<TARGET_FILE:snowdem>"
@@ -14,7 +14,6 @@ target_compile_definitions(service_test_support PUBLIC
 
 # The store and its queue, once per backend (store/store_backend.h).
 add_executable(store_tests
-  store/pg_test_schema.cpp
   store/store_backend.cpp
   store/store_test.cpp
   store/job_queue_test.cpp
@@ -45,7 +44,7 @@ set_tests_properties(store_tests_postgresql PROPERTIES FIXTURES_REQUIRED postgre
                      SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 
 # serve and `snowdem worker` processes on the PostgreSQL test server, with faults.
-add_executable(cluster_tests cluster/cluster_test.cpp store/pg_test_schema.cpp)
+add_executable(cluster_tests cluster/cluster_test.cpp)
 target_link_libraries(cluster_tests PRIVATE service_test_support PkgConfig::HTTPLIB GTest::gtest_main)
 add_dependencies(cluster_tests snowdem)
 add_test(NAME cluster_tests_postgresql COMMAND cluster_tests)
@@ -73,3 +72,13 @@ add_dependencies(service_tests snowdem)
 gtest_discover_tests(service_tests
   PROPERTIES LABELS service TIMEOUT 120
   DISCOVERY_TIMEOUT 30)
+
+# The same service suite with every server on the PostgreSQL test server (a
+# schema each, tests/service/server_fixture.h): the HTTP behaviour on both backends.
+# DiskFullTest fills a SQLite file's tmpfs, so it stays on SQLite alone; the suites
+# without a store (the bed lock, the CLI, routing, page tokens) run once.
+add_test(NAME service_tests_postgresql COMMAND service_tests
+         --gtest_filter=-DiskFullTest.*:BedFileLock.*:BedSupply.*:Cli.*:RouteMatch.*:PageToken.*)
+set_tests_properties(service_tests_postgresql PROPERTIES FIXTURES_REQUIRED postgresql LABELS "service;store" TIMEOUT 900
+                     ENVIRONMENT "SNOWDEM_TEST_SERVICE_BACKEND=postgresql;SNOWDEM_TEST_POSTGRESQL_URL_FILE=${SNOWDEM_TEST_PG_DIR}/url"
+                     SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")

@@ -1,5 +1,6 @@
 // Submitting over HTTP and following a job to its end: end-to-end with the
 // real solver, idempotency, cancel queued and running.
+#include "service/store/open_store.h"
 #include "server_fixture.h"
 
 namespace snowdem::test {
@@ -144,7 +145,8 @@ TEST_F(SubmitTest, StopPutsARunningJobBackInTheQueue) {
     const long id = json::parse(res->body)["id"];
     ASSERT_TRUE(wait_run(id, "running", 30));
     stop_server();
-    service::SqliteStore store(db());
+    const auto opened = service::open_store(db());  // either backend
+    service::Store& store = *opened;
     const auto row = store.get_run(id);
     ASSERT_TRUE(row);
     EXPECT_EQ(row->status, service::RunStatus::queued);

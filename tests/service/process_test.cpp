@@ -1,5 +1,6 @@
 // Real `snowdem` processes on one database: two workers, a killed worker, a
 // server stopped with SIGTERM.
+#include "service/store/open_store.h"
 #include "server_fixture.h"
 
 #include <netinet/in.h>
@@ -119,21 +120,15 @@ TEST_F(ProcessTest, TwoWorkerProcessesNeverClaimTheSameJob) {
     Child a(worker_args("wa")), b(worker_args("wb"));
     for (const auto& id : ids) ASSERT_TRUE(wait_run(id.get<long>(), "succeeded", 90)) << "run " << id;
 
-    service::SqliteStore store(db());
-    std::set<std::string> workers;
     for (const auto& id : ids) {
-        auto st = store.db().prepare("SELECT worker, outcome FROM attempts WHERE run_id = ?1");
-        st.bind(1, id.get<std::int64_t>());
-        int n = 0;
-        while (st.step()) {
-            ++n;
-            workers.insert(st.text(0));
-            EXPECT_EQ(st.text(1), "succeeded");
-        }
-        EXPECT_EQ(n, 1) << "run " << id << " was claimed " << n << " times";
+        const std::string run_id = "run_id = " + std::to_string(id.get<long>());
+        EXPECT_EQ(count_rows(db(), "attempts", run_id), 1) << "run " << id << " was claimed more than once";
+        EXPECT_EQ(count_rows(db(), "attempts", run_id + " AND outcome = 'succeeded'"), 1) << "run " << id;
         EXPECT_EQ(run(id.get<long>())["attempts"], 1);
     }
-    EXPECT_EQ(workers, (std::set<std::string>{"wa", "wb"}));
+    EXPECT_GT(count_rows(db(), "attempts", "worker = 'wa'"), 0);
+    EXPECT_GT(count_rows(db(), "attempts", "worker = 'wb'"), 0);
+    EXPECT_EQ(count_rows(db(), "attempts", "worker NOT IN ('wa', 'wb')"), 0);
     a.signal(SIGTERM);
     b.signal(SIGTERM);
     EXPECT_EQ(a.wait(10), 0);
@@ -240,7 +235,8 @@ TEST_F(ProcessTest, SigtermStopsTheServerAndRequeuesItsRunningJob) {
     }, 30));
     serve.signal(SIGTERM);
     EXPECT_EQ(serve.wait(20), 0);
-    service::SqliteStore store(db());
+    const auto opened = service::open_store(db());  // either backend
+    service::Store& store = *opened;
     const auto row = store.get_run(id);
     ASSERT_TRUE(row);
     EXPECT_EQ(row->status, service::RunStatus::queued);

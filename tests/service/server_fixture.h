@@ -2,14 +2,22 @@
 // A real server on a free loopback port, started in a thread for each test and
 // stopped + joined in TearDown. Include after every header that pulls Eigen.
 #include "service/worker/solver_runner.h"
+#include "store/pg_test_schema.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>
 #include <httplib.h>
 
+#include <cstdlib>
 #include <memory>
 
 namespace snowdem::test {
+
+/// True when SNOWDEM_TEST_SERVICE_BACKEND is "postgresql".
+inline bool service_backend_is_postgresql() {
+    const char* env = std::getenv("SNOWDEM_TEST_SERVICE_BACKEND");
+    return env && std::string(env) == "postgresql";
+}
 
 class ServerTest : public ::testing::Test {
 protected:
@@ -30,7 +38,21 @@ protected:
     }
     void TearDown() override { stop_server(); }
 
-    std::string db() const { return dir_.file("snowdem.db"); }
+    /// This test's store: a SQLite file in its temp dir or, with
+    /// SNOWDEM_TEST_SERVICE_BACKEND=postgresql, a schema of its own on the
+    /// PostgreSQL test server (ctest's service_tests_postgresql).
+    std::string db() {
+        if (!service_backend_is_postgresql()) return dir_.file("snowdem.db");
+        if (!backend_pg_) {
+            const std::string url = postgres_test_url();
+            if (url.empty()) {
+                ADD_FAILURE() << "SNOWDEM_TEST_SERVICE_BACKEND=postgresql without a test server";
+                return dir_.file("snowdem.db");
+            }
+            backend_pg_ = std::make_unique<PgTestSchema>(url);
+        }
+        return backend_pg_->spec();
+    }
     httplib::Client& http() { return *client_; }
 
     httplib::Result post_json(const std::string& path, const nlohmann::json& body, const httplib::Headers& h = {}) {
@@ -58,6 +80,7 @@ protected:
     }
 
     TempDir dir_;
+    std::unique_ptr<PgTestSchema> backend_pg_;  ///< the PostgreSQL backend's schema; dropped after the server stops
     std::unique_ptr<service::ServiceApp> app_;
     std::unique_ptr<httplib::Client> client_;
 };

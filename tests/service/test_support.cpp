@@ -1,9 +1,11 @@
 #include "test_support.h"
 
+#include "service/store/open_store.h"
 #include "service/store/sqlite.h"
 #include "service/worker/solver_runner.h"
 
 #include <fcntl.h>
+#include <pqxx/pqxx>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -166,6 +168,11 @@ Finished run_snowdem(const std::vector<std::string>& args, double timeout_s) {
 }
 
 long count_rows(const std::string& db_path, const std::string& table, const std::string& where) {
+    if (service::is_postgres_url(db_path)) {
+        pqxx::connection c(db_path);
+        pqxx::work tx(c);
+        return tx.exec("SELECT count(*) FROM " + table + " WHERE " + (where == "1" ? "TRUE" : where))[0][0].as<long>();
+    }
     service::Db db(db_path);
     auto st = db.prepare("SELECT count(*) FROM " + table + " WHERE " + where);
     st.step();

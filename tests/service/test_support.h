@@ -74,7 +74,9 @@ struct Finished {
 /// Runs `snowdem ARGS...` to its end.
 Finished run_snowdem(const std::vector<std::string>& args, double timeout_s = 60);
 
-/// Rows in a table of the database file (a fresh read-only connection).
+/// Rows in a table of the store at `db_path` (a SQLite file, or a
+/// postgresql:// URL as the service tests' PostgreSQL backend gives), on a
+/// fresh connection.
 long count_rows(const std::string& db_path, const std::string& table, const std::string& where = "1");
 
 }  // namespace snowdem::test
