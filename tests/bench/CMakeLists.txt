@@ -46,3 +46,8 @@ add_executable(frame_storage frame_storage.cpp)
 target_link_libraries(frame_storage PRIVATE snowdem_render snowdem_schema PkgConfig::STB PkgConfig::WEBP ZLIB::ZLIB)
 target_compile_definitions(frame_storage PRIVATE SNOWDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# A 16-run study on PostgreSQL with 1, 2 and 4 worker processes, and the
+# store's claim + commit cost a run (docs/notes/cluster-bench.md).
+add_executable(cluster_bench cluster_bench.cpp)
+target_link_libraries(cluster_bench PRIVATE service_test_support)
+add_dependencies(cluster_bench snowdem)
