@@ -8,6 +8,7 @@ if(NOT TARGET PkgConfig::HTTPLIB)
 endif()
 add_executable(hardening_tests
   ${CMAKE_CURRENT_SOURCE_DIR}/../service/test_support.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/../service/store/pg_test_schema.cpp
   harden_support.cpp
   kill_fault_test.cpp
   store_fault_test.cpp
