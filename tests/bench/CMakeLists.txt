@@ -56,3 +56,17 @@ if(TARGET render_bench)
   list(APPEND bench_cli_tests bench_cli.render_bench)
 endif()
 set_tests_properties(${bench_cli_tests} PROPERTIES LABELS bench TIMEOUT 60)
+# The stored bytes of a run's frames under each lossless PNG encoding
+# (docs/notes/frame-storage.md).
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp)
+find_package(ZLIB REQUIRED)
+add_executable(frame_storage frame_storage.cpp)
+target_link_libraries(frame_storage PRIVATE snowdem_render snowdem_schema PkgConfig::STB PkgConfig::WEBP ZLIB::ZLIB)
+target_compile_definitions(frame_storage PRIVATE SNOWDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# A 16-run study on PostgreSQL with 1, 2 and 4 worker processes, and the
+# store's claim + commit cost a run (docs/notes/cluster-bench.md).
+add_executable(cluster_bench cluster_bench.cpp)
+target_link_libraries(cluster_bench PRIVATE service_test_support)
+add_dependencies(cluster_bench snowdem)
