@@ -171,6 +171,8 @@ std::span<const Field<BoardDesign>> board_fields() {
         field("kick_height_m", kNum, &BoardDesign::kick_height_m, closed(0, 0.2)),
         field("board_mass_kg", kNum, &BoardDesign::board_mass_kg, closed(0.5, 20)),
         field("rider_mass_kg", kNum, &BoardDesign::rider_mass_kg, closed(0, 200)),
+        field("stance_width_m", kNum, &BoardDesign::stance_width_m, closed(0.1, 1.5)),
+        field("stance_setback_m", kNum, &BoardDesign::stance_setback_m, closed(-0.3, 0.3)),
         field("inertia_kg_m2", FieldType::vector3, &BoardDesign::inertia_kg_m2, closed(0.001, 100)),
     };
     return fields;

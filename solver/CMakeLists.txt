@@ -12,6 +12,7 @@ add_library(snowdem_solver STATIC
   pair_forces.cpp
   pair_filter_vector.cpp
   dem_world.cpp
+  board_contacts.cpp
   streamed_step.cpp
   particle_integrator.cpp
   predict_vector.cpp
@@ -41,6 +42,7 @@ add_library(snowdem_solver STATIC
   flex/beam_modes.cpp
   flex/board_beam.cpp
   flex/bent_board.cpp
+  flex/flex_body.cpp
 )
 target_include_directories(snowdem_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(snowdem_solver PUBLIC snowdem_stats Eigen3::Eigen OpenMP::OpenMP_CXX)

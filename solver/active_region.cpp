@@ -13,6 +13,7 @@ namespace {
 
 // Marks mobile particles inside the board's body-frame box grown by `margin`.
 void mark_near_board(const BoardBody& b, const Particles& p, double margin_m, std::vector<std::uint8_t>& active) {
+    if (b.flex) margin_m += flex::bend_reach_m(*b.flex);  // the bent surface lies within this of the unbent board
     const BoardBox box(b.shape, b.state, p.largest_radius_m() + margin_m);
     const std::size_t n = p.size();
     // plain pointers: a byte store may alias anything, so through the vectors

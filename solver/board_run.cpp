@@ -45,6 +45,10 @@ double snow_top_under(const Particles& p, const BoardShape& shape, const Vector3
     return top;
 }
 
+double lowest_camber_m(const flex::ProfileTable& camber) {
+    return *std::min_element(camber.value.begin(), camber.value.end());
+}
+
 bool on_bed(const Vector3d& x, const BedParams& bed) {
     return x.x() >= 0 && x.x() <= bed.length_m && std::abs(x.y()) <= bed.width_m / 2;
 }
@@ -80,9 +84,12 @@ RunRecord run_board(const Study& study, const BoardDesign& board, const SnowBed&
     body.props.mass_kg = board.board_mass_kg + board.rider_mass_kg;  // the rider is a point mass at the centre
     body.props.inertia_kg_m2 = board.inertia_kg_m2;
     body.edge_control = run.edge_control;
+    if (board.flex.flexible) body.flex = flex::flex_at_rest(flex::make_flex_model(board, cfg.dt_s));
     Vector3d start(run.start_from_uphill_m, 0, 0);
-    // the base rests just on the highest snow under it (no initial overlap)
+    // the base rests just on the highest snow under it (no initial overlap),
+    // a rocker's lowest point too
     start.z() = snow_top_under(s.particles, body.shape, start) + board.thickness_m / 2 + 1e-4;
+    if (body.flex) start.z() += std::max(0.0, -lowest_camber_m(body.flex->model->system.properties.camber_m));
     body.state.position_m = start;
     body.state.velocity_m_s = Vector3d(run.initial_speed_m_s, 0, 0);  // down the fall line
     s.board = std::move(body);
@@ -111,8 +118,13 @@ RunRecord run_board(const Study& study, const BoardDesign& board, const SnowBed&
         v.bed_width_m = bed.bed.width_m;
         observer.on_frame(v);
     };
+    // a sample, and over the summary's window the pressure profile's too
+    const auto record = [&] {
+        rec.samples.push_back(make_sample(*s.board, s.t_s, theta));
+        if (s.t_s >= run.steering_end_s) add_to_profile(*s.board, rec.pressure);
+    };
     const auto start_time = std::chrono::steady_clock::now();
-    rec.samples.push_back(make_sample(*s.board, s.t_s, theta));
+    record();
     if (frame_every && observer.on_frame) frame();
     const std::string phase = "run " + board.name + " bed " + std::to_string(bed_index + 1);
     const auto off_bed = [&](const DemState& st) { return !on_bed(st.board->state.position_m, bed.bed); };
@@ -129,10 +141,10 @@ RunRecord run_board(const Study& study, const BoardDesign& board, const SnowBed&
         if (frame_every && observer.on_frame) next = std::min(next, next_multiple(frame_every));
         if (watched) next = std::min(next, next_multiple(progress_every));
         step += dem_steps(cfg, s, next - step, off_bed);
-        if (step % output_every == 0 || step == total_steps) rec.samples.push_back(make_sample(*s.board, s.t_s, theta));
+        if (step % output_every == 0 || step == total_steps) record();
         if (frame_every && observer.on_frame && step % frame_every == 0) frame();
         if (off_bed(s)) {
-            if (step % output_every) rec.samples.push_back(make_sample(*s.board, s.t_s, theta));
+            if (step % output_every) record();
             rec.summary.left_slope = true;
             rec.summary.left_slope_t_s = s.t_s;
             break;
@@ -154,6 +166,7 @@ RunRecord run_board(const Study& study, const BoardDesign& board, const SnowBed&
     }
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
 
+    finish_profile(rec.pressure);
     rec.averages = bin_averages(rec.samples, run.average_window_s);
     const bool left = rec.summary.left_slope;
     const double left_t = rec.summary.left_slope_t_s;

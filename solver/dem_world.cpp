@@ -2,7 +2,7 @@
 
 #include "active_region.h"
 #include "block_claims.h"
-#include "board_box.h"
+#include "board_contacts.h"
 #include "edge_control.h"
 #include "errors.h"
 #include "pair_forces.h"
@@ -78,38 +78,6 @@ void mark_lost(const DemConfig& cfg, Particles& p) {
 
 bool any_lost(const Particles& p) { return std::find(p.flag.begin(), p.flag.end(), kLost) != p.flag.end(); }
 
-// Particles within reach of the board: its body-frame box grown by the
-// particle's radius and twice the skin. The list stays valid while the board's
-// displacement plus the particles' (bounded via the neighbour list's
-// reference, see update_neighbors) stays below 2 skins.
-void refresh_board_candidates(const DemConfig& cfg, DemState& s, double particles_moved_m) {
-    BoardBody& b = *s.board;
-    const Particles& p = s.particles;
-    std::vector<std::uint32_t> next;
-    const BoardBox box(b.shape, b.state, p.largest_radius_m() + 2 * cfg.skin_m);
-    for (std::uint32_t i = 0; i < p.size(); ++i) {
-        if (p.flag[i] == kLost) continue;
-        if (box.contains(&p.position_m[3 * i], p.radius_m[i] + 2 * cfg.skin_m)) next.push_back(i);
-    }
-    // hand springs over (both lists ascending)
-    std::vector<double> spring(3 * next.size(), 0.0);
-    for (std::size_t a = 0, k = 0; k < next.size(); ++k) {
-        while (a < b.candidates.size() && b.candidates[a] < next[k]) ++a;
-        if (a < b.candidates.size() && b.candidates[a] == next[k])
-            for (int c = 0; c < 3; ++c) spring[3 * k + c] = b.spring_m[3 * a + c];
-    }
-    b.candidates.swap(next);
-    b.spring_m.swap(spring);
-    b.at_list_build = b.state;
-    b.particles_moved_at_build_m = particles_moved_m;
-}
-
-// Largest displacement of any point of the board since the last list build (m).
-double board_displacement(const BoardBody& b) {
-    const double angle = b.state.attitude.angularDistance(b.at_list_build.attitude);
-    return (b.state.position_m - b.at_list_build.position_m).norm() + angle * b.shape.bounding_radius();
-}
-
 void set_inverse_masses(DemState& s) {
     const Particles& p = s.particles;
     s.work.inverse_mass_per_kg.resize(p.size());
@@ -141,64 +109,11 @@ void update_neighbors(const DemConfig& cfg, DemState& s, bool force, double move
     }
     if (!s.board) return;
     const BoardBody& b = *s.board;
-    if (rebuild || board_displacement(b) + moved_m + b.particles_moved_at_build_m >= 2 * cfg.skin_m)
+    if (rebuild || board_displacement(cfg, b) + moved_m + b.particles_moved_at_build_m >= 2 * cfg.skin_m)
         refresh_board_candidates(cfg, s, rebuild ? 0.0 : moved_m);
 }
 
 // ---- phase: forces ----------------------------------------------------------
-
-// The board's contacts: its total force and torque, and each candidate's
-// share in b.particle_load (added with the particle's block after the barrier).
-void board_forces(const DemConfig& cfg, DemState& s) {
-    BoardBody& b = *s.board;
-    Particles& p = s.particles;
-    const Eigen::Matrix3d r = b.state.attitude.toRotationMatrix();
-    // the board's velocities predicted to the end of the step, like the particles'
-    const Vector3d velocity = b.state.velocity_m_s + b.predicted_dv_m_s;
-    RigidBodyState predicted = b.state;
-    predicted.angular_momentum += b.predicted_dl;
-    const Vector3d omega = angular_velocity(b.props, predicted);
-    b.snow_force_N.setZero();
-    b.snow_torque_Nm.setZero();
-    b.contacts = 0;
-    b.particle_load.assign(6 * b.candidates.size(), 0.0);
-    for (std::size_t k = 0; k < b.candidates.size(); ++k) {
-        const std::uint32_t i = b.candidates[k];
-        V3Map spring(&b.spring_m[3 * k]);
-        if (p.flag[i] == kLost) {
-            spring.setZero();
-            continue;
-        }
-        const Vector3d xi = V3CMap(&p.position_m[3 * i]);
-        const SurfaceQuery q = b.shape.query(r.transpose() * (xi - b.state.position_m));
-        const double ri = p.radius_m[i];
-        if (q.distance_m >= ri) {
-            spring.setZero();
-            continue;
-        }
-        ++b.contacts;
-        ContactGeometry g;
-        g.normal = r * q.normal;  // from the board towards the particle
-        g.overlap_m = ri - q.distance_m;
-        const Vector3d arm = r * q.closest;  // board centre -> contact point
-        const Vector3d v_particle = V3CMap(&p.velocity_m_s[3 * i]) +
-                                    V3CMap(&p.angular_velocity_rad_s[3 * i]).cross(-ri * g.normal);
-        const Vector3d v_board = velocity + omega.cross(arm);
-        g.relative_velocity = v_particle - v_board;
-        // the board is a rigid wall for the particle: m* = the particle's mass
-        g.effective_mass_kg = p.mass_kg[i];
-        Vector3d xi_spring = spring;
-        const ContactForce cf = contact_force(g, cfg.board, cfg.dt_s, xi_spring);
-        spring = xi_spring;
-        const Vector3d force = cf.normal_N + cf.tangential_N;
-        if (p.flag[i] == kMobile) {
-            V3Map(&b.particle_load[6 * k]) = force;
-            V3Map(&b.particle_load[6 * k + 3]) = (-ri * g.normal).cross(cf.tangential_N);
-        }
-        b.snow_force_N -= force;
-        b.snow_torque_Nm += arm.cross(-force);
-    }
-}
 
 // Forces at t + dt, then (with `kick`) the second half kick. Each block of
 // rows (and its particles) is taken by one thread (block_claims.h), which
@@ -277,6 +192,7 @@ void step_once(const DemConfig& cfg, DemState& s, bool kick_pending, bool leave_
         const Vector3d f = board_total_force(cfg, b), tq = board_total_torque(b, s.t_s);
         kick(b.props, b.state, f, tq, h);
         drift(b.props, b.state, cfg.dt_s);
+        if (b.flex) flex::advance_beam(*b.flex);  // to t + dt with the loads at t
         b.predicted_dv_m_s = f * (h / b.props.mass_kg);
         b.predicted_dl = tq * h;
     }

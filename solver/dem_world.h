@@ -6,6 +6,7 @@
 #include "bonds/bond_set.h"
 #include "contact_law.h"
 #include "edge_control.h"
+#include "flex/flex_body.h"
 #include "neighbor_list.h"
 #include "particles.h"
 #include "rigid_body.h"
@@ -99,7 +100,12 @@ struct DemConfig {
     BondParams bond;                      ///< the bonds' material (DemState::bonds)
 };
 
-/// The rigid board inside the DEM world.
+/// Bins of equal length from tail to nose that the board's contact force
+/// along its length is summed in (BoardBody::profile_base_N): 5 cm on 1.5 m.
+inline constexpr int kProfileBins = 30;
+
+/// The board inside the DEM world: a rigid body, or with `flex` the rigid
+/// body of its mean motion and the beam of its bending and twist about it.
 struct BoardBody {
     BoardShape shape;
     RigidBodyProps props;
@@ -123,6 +129,11 @@ struct BoardBody {
     std::vector<double> particle_load = {};
     EdgeControl edge_control = {};         ///< the rider's edge-angle controller, added to `loads`
     EdgeControlState edge_memory = {};     ///< its integrated error
+    std::optional<flex::FlexBody> flex = {};  ///< the beam (flex/flex_body.h); empty: rigid
+    // the normal force of the last force pass's contacts by length bin, on the
+    // base and on the edges (N): (kProfileBins), tail first
+    std::vector<double> profile_base_N = {};
+    std::vector<double> profile_edge_N = {};
 };
 
 /// A pair's force on a particle that another thread owns: the thread that

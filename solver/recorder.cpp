@@ -51,7 +51,32 @@ Sample make_sample(const BoardBody& b, double t_s, double slope_angle_rad) {
     // edge angle: board y axis against the slope plane (+ : the +y edge is down)
     s.edge_angle_rad = edge_angle_rad(b.state.attitude);
     s.contacts = b.contacts;
+    if (b.flex) {
+        const flex::BoardBend bend = flex::board_bend(*b.flex);
+        s.bend_m = bend.centre_deflection_m;
+        s.twist_rad = bend.twist_rad;
+    }
     return s;
+}
+
+void add_to_profile(const BoardBody& b, PressureProfile& profile) {
+    const double length_m = b.shape.design().length_m, bin_m = length_m / kProfileBins;
+    if (profile.x_m.empty()) {
+        for (int k = 0; k < kProfileBins; ++k) profile.x_m.push_back(-length_m / 2 + (k + 0.5) * bin_m);
+        profile.base_N_m.assign(kProfileBins, 0.0);
+        profile.edge_N_m.assign(kProfileBins, 0.0);
+    }
+    for (std::size_t k = 0; k < b.profile_base_N.size(); ++k) {
+        profile.base_N_m[k] += b.profile_base_N[k] / bin_m;
+        profile.edge_N_m[k] += b.profile_edge_N[k] / bin_m;
+    }
+    ++profile.samples;
+}
+
+void finish_profile(PressureProfile& profile) {
+    if (profile.samples == 0) return;
+    for (double* v : {profile.base_N_m.data(), profile.edge_N_m.data()})
+        for (std::size_t k = 0; k < profile.x_m.size(); ++k) v[k] /= profile.samples;
 }
 
 std::vector<AverageBin> bin_averages(const std::vector<Sample>& samples, double window_s) {

@@ -17,6 +17,11 @@ Eigen::Quaterniond slope_to_global(double slope_angle_rad);
 /// One sample of the board's state, in the global frame.
 Sample make_sample(const BoardBody& board, double t_s, double slope_angle_rad);
 
+/// Adds the board's last force pass to a pressure profile's sums (bins set
+/// up at the first); finish_profile() divides by the samples added.
+void add_to_profile(const BoardBody& board, PressureProfile& profile);
+void finish_profile(PressureProfile& profile);
+
 /// Averages over bins [k w, (k + 1) w).
 std::vector<AverageBin> bin_averages(const std::vector<Sample>& samples, double window_s);
 

@@ -23,6 +23,18 @@ struct Sample {
     double attack_angle_rad = 0;  ///< + when the nose points further into the turn (+Y) than the velocity
     double edge_angle_rad = 0;    ///< angle between board y and the slope plane (+ : +y edge down)
     int contacts = 0;             ///< particle-board contacts
+    double bend_m = 0;            ///< a flexible board's centre deflection from the contact points' chord (+: centre up); 0 rigid (m)
+    double twist_rad = 0;         ///< a flexible board's twist, nose contact point against the tail's; 0 rigid (rad)
+};
+
+/// The board's contact force along its length, averaged over the summary's
+/// samples (t >= steering_end_s): the normal force per length of each bin,
+/// as a pressure tape on a bench shows it, on the base and on the edges.
+struct PressureProfile {
+    std::vector<double> x_m;           ///< (bins) each bin's centre, body frame, tail to nose (m)
+    std::vector<double> base_N_m;      ///< (bins) the base's normal force per length (N/m)
+    std::vector<double> edge_N_m;      ///< (bins) the edges' (and rims') normal force per length (N/m)
+    int samples = 0;                   ///< samples averaged
 };
 
 /// 0.1 s bin averages of the forces and angles.
@@ -62,6 +74,7 @@ struct RunRecord {
     std::vector<Sample> samples;
     std::vector<AverageBin> averages;
     RunSummary summary;
+    PressureProfile pressure;
 };
 
 }  // namespace snowdem::solver

@@ -39,8 +39,6 @@ bool require(std::ostringstream& out, bool ok, const std::string& field, const s
 bool positive(double v) { return std::isfinite(v) && v > 0; }
 
 void check_flex(std::ostringstream& e, const BoardFlex& flex, const std::string& f) {
-    // the run steps a rigid board only: a flexible one is refused at the edge
-    require(e, !flex.flexible, f + ".flexible", "the run does not take a flexible board yet (false only)");
     require(e, flex.elements >= 2, f + ".elements", "must be >= 2");
     require(e, positive(flex.stiffness_scale), f + ".stiffness_scale", "must be > 0");
     require(e, flex.bending_damping_ratio >= 0 && flex.bending_damping_ratio < 1, f + ".bending_damping_ratio",
@@ -151,6 +149,10 @@ std::string check(const Study& s) {
                 f + ".mass", "board and rider masses must be >= 0 with a positive total");
         require(e, b.inertia_kg_m2.allFinite() && (b.inertia_kg_m2.array() > 0).all(), f + ".inertia_kg_m2",
                 "must be > 0");
+        // the bindings carry a flexible board's rider (a rigid one's moves with its centre)
+        require(e, !b.flex.flexible || (positive(b.stance_width_m) &&
+                                        b.stance_width_m / 2 + std::abs(b.stance_setback_m) < b.length_m / 2),
+                f + ".stance_width_m", "must be > 0, the bindings (with the setback) on a flexible board");
         check_flex(e, b.flex, f + ".flex");
     }
     return e.str();

@@ -93,7 +93,9 @@ struct BoardDesign {
     double thickness_m = 0.010;      ///< base thickness (m)
     double kick_height_m = 0.030;    ///< rise of nose and tail tips above the base (m)
     double board_mass_kg = 3.3;      ///< (kg)
-    double rider_mass_kg = 60.0;     ///< point mass at the board centre (kg)
+    double rider_mass_kg = 60.0;     ///< moves with the board's centre; a flexible board takes its load at the bindings (kg)
+    double stance_width_m = 0.53;    ///< between the bindings' centres, a flexible board's rider loads (m)
+    double stance_setback_m = 0.0;   ///< the bindings' midpoint behind the centre, towards the tail (m)
     Eigen::Vector3d inertia_kg_m2{0.02, 0.62, 0.65};  ///< body-frame principal inertia (kg m^2)
     BoardFlex flex;                  ///< rigid unless flex.flexible
 

@@ -29,11 +29,27 @@ TEST(BoardFlexCodec, FlexIsRigidByDefaultAndProfilesAreNull) {
     EXPECT_TRUE(flex["camber_m"].is_null());
 }
 
-TEST(BoardFlexCodec, FlexibleBoardIsRefusedUntilTheRunTakesOne) {
+TEST(BoardFlexCodec, FlexibleBoardDecodesWithItsStance) {
     json doc = one_board();
     doc["boards"][0]["flex"] = {{"flexible", true}};
+    doc["boards"][0]["stance_width_m"] = 0.58;
+    doc["boards"][0]["stance_setback_m"] = 0.02;
+    const auto d = decode_study(doc);
+    ASSERT_TRUE(d.ok()) << listed(d.errors);
+    EXPECT_TRUE(d.value->boards[0].flex.flexible);
+    EXPECT_EQ(d.value->boards[0].stance_width_m, 0.58);
+    EXPECT_EQ(d.value->boards[0].stance_setback_m, 0.02);
+}
+
+// a binding off a flexible board is named by its field
+TEST(BoardFlexCodec, StanceWiderThanTheBoardIsRefused) {
+    json doc = one_board();
+    doc["boards"][0]["flex"] = {{"flexible", true}};
+    doc["boards"][0]["length_m"] = 1.0;
+    doc["boards"][0]["effective_edge_m"] = 0.8;
+    doc["boards"][0]["stance_width_m"] = 1.1;
     const auto errors = errors_of(doc);
-    ASSERT_NE(error_at(errors, "/boards/0/flex/flexible"), nullptr) << listed(errors);
+    ASSERT_NE(error_at(errors, "/boards/0/stance_width_m"), nullptr) << listed(errors);
 }
 
 TEST(BoardFlexCodec, FlexProfileDecodesAndNullMeansDerived) {

@@ -113,7 +113,9 @@ TEST(ScenarioCodec, RoundTripKeepsEveryFieldChangedFromItsDefault) {
     b.board_mass_kg = 2.9;
     b.rider_mass_kg = 75;
     b.inertia_kg_m2 = {0.03, 0.7, 0.72};
-    // every flex field but flexible, which the run refuses (FlexIsRigidByDefault*)
+    b.stance_width_m = 0.56;
+    b.stance_setback_m = 0.03;
+    b.flex.flexible = true;
     b.flex.elements = 24;
     b.flex.stiffness_scale = 2.5;
     b.flex.bending_damping_ratio = 0.005;
@@ -125,7 +127,7 @@ TEST(ScenarioCodec, RoundTripKeepsEveryFieldChangedFromItsDefault) {
     s.boards = {b, solver::BoardDesign{}};
 
     // every field really differs from its default, so a dropped field would show
-    EXPECT_EQ(differences(s, kDefaults).size(), 68u) << joined(differences(s, kDefaults));
+    EXPECT_EQ(differences(s, kDefaults).size(), 71u) << joined(differences(s, kDefaults));
 
     const auto d = decode_study(encode_study(s));
     ASSERT_TRUE(d.ok()) << listed(d.errors);

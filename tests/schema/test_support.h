@@ -116,6 +116,8 @@ inline std::vector<std::string> differences(const solver::Study& a, const solver
         cmp(x.kick_height_m == y.kick_height_m, f + "kick_height_m");
         cmp(x.board_mass_kg == y.board_mass_kg, f + "board_mass_kg");
         cmp(x.rider_mass_kg == y.rider_mass_kg, f + "rider_mass_kg");
+        cmp(x.stance_width_m == y.stance_width_m, f + "stance_width_m");
+        cmp(x.stance_setback_m == y.stance_setback_m, f + "stance_setback_m");
         cmp(x.inertia_kg_m2 == y.inertia_kg_m2, f + "inertia_kg_m2");
         cmp(x.flex.flexible == y.flex.flexible, f + "flex.flexible");
         cmp(x.flex.elements == y.flex.elements, f + "flex.elements");

@@ -2,6 +2,7 @@
 #include "solver/errors.h"
 #include "solver/time_step.h"
 #include "tests/solver/board_scene.h"
+#include "tests/solver/test_beds.h"
 
 #include <gtest/gtest.h>
 
@@ -13,22 +14,10 @@
 namespace snowdem {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180;
+using test::floor_bed;
+using test::loose_layer_bed;
 
-// A "bed" that is only the rough floor: fixed 20 mm spheres in a square
-// lattice, tops level, on the slope plane. The board slides on it like a block.
-solver::SnowBed floor_bed(double length_m, double width_m) {
-    solver::SnowBed bed;
-    bed.bed.length_m = length_m;
-    bed.bed.width_m = width_m;
-    const double d = bed.snow.particle_diameter_m;
-    for (double x = d / 2; x < length_m; x += d)
-        for (double y = -width_m / 2 + d / 2; y < width_m / 2; y += d)
-            bed.particles.add(x, y, d / 2, d / 2, solver::sphere_mass(bed.snow, d), solver::kFixed);
-    bed.surface_height_m = d;
-    bed.key = "floor";
-    return bed;
-}
+constexpr double kDeg = std::numbers::pi / 180;
 
 solver::Study sliding_study(double duration_s) {
     solver::Study s;
@@ -69,6 +58,32 @@ TEST(BoardRun, BoardSlidesDownTheInclineAtGSinMinusMuCos) {
     }
 }
 
+// The pressure profile sums to the snow's normal reaction: sliding on the
+// level floor the board has no normal acceleration, so over the summary's
+// window its base carries M g cos(theta) (the samples' bounce averages out
+// to well within 1 %), the edges nothing, centred within the friction's
+// shift of the centre of pressure (mu t / 2 = 0.5 mm) and the bins' spread.
+TEST(BoardRun, PressureProfileCarriesTheBoardsWeightOnItsBase) {
+    solver::Study study = sliding_study(0.6);
+    const solver::SnowBed bed = floor_bed(2.0, 0.4);
+    const solver::BoardDesign& board = study.boards[0];
+    const solver::RunRecord r = solver::run_board(study, board, bed, 0);
+    const solver::PressureProfile& p = r.pressure;
+    ASSERT_EQ(p.x_m.size(), static_cast<std::size_t>(solver::kProfileBins));
+    EXPECT_NEAR(p.samples, 201, 1);  // 0.4 s to 0.6 s at 1 ms, and the last step's
+    const double bin_m = board.length_m / solver::kProfileBins;
+    double base_N = 0, edge_N = 0, moment_Nm = 0;
+    for (std::size_t k = 0; k < p.x_m.size(); ++k) {
+        base_N += p.base_N_m[k] * bin_m;
+        edge_N += p.edge_N_m[k] * bin_m;
+        moment_Nm += p.x_m[k] * p.base_N_m[k] * bin_m;
+    }
+    const double weight_N = (board.board_mass_kg + board.rider_mass_kg) * 9.81 * std::cos(bed.bed.slope_angle_rad);
+    EXPECT_NEAR(base_N, weight_N, 0.01 * weight_N);
+    EXPECT_EQ(edge_N, 0.0);
+    EXPECT_NEAR(moment_Nm / base_N, 0.0, 0.005);
+}
+
 TEST(BoardRun, RerunIsBitIdentical) {
     const solver::Study study = sliding_study(0.05);
     const solver::SnowBed bed = floor_bed(2.0, 0.4);
@@ -79,20 +94,6 @@ TEST(BoardRun, RerunIsBitIdentical) {
         EXPECT_EQ(a.samples[k].position_m, b.samples[k].position_m);
         EXPECT_EQ(a.samples[k].snow_force_N, b.samples[k].snow_force_N);
     }
-}
-
-// The floor with a layer of loose spheres in its hollows, each touching the
-// four fixed ones under it: over 4096 particles, so the step runs in blocks.
-solver::SnowBed loose_layer_bed(double length_m, double width_m) {
-    solver::SnowBed bed = floor_bed(length_m, width_m);
-    const double d = bed.snow.particle_diameter_m;
-    const double z = d / 2 + d * std::sqrt(0.5);  // resting on four spheres of a square lattice
-    for (double x = d; x + d / 2 < length_m; x += d)
-        for (double y = -width_m / 2 + d; y + d / 2 < width_m / 2; y += d)
-            bed.particles.add(x, y, z, d / 2, solver::sphere_mass(bed.snow, d), solver::kMobile);
-    bed.surface_height_m = z + d / 2;
-    bed.key = "loose-layer";
-    return bed;
 }
 
 // A run's bits do not depend on its threads (kRunForceBlocks): on one thread,
