@@ -169,6 +169,35 @@ std::filesystem::path attack_angle_chart(const SeriesStyle& st, const std::files
     return run_gnuplot(script, png);
 }
 
+// The runs' pressure profiles, the base's and the edges' summed; those
+// without one (no samples in the summary's window) are left out.
+std::filesystem::path pressure_profile_chart(const std::vector<solver::RunRecord>& runs, const SeriesStyle& all,
+                                             const std::filesystem::path& dir, const ChartSettings& settings) {
+    const auto data = dir / "pressure_profile.dat", script = dir / "pressure_profile.gp", png = dir / "pressure_profile.png";
+    SeriesStyle st;
+    {
+        auto out = open_for_writing(data);
+        for (std::size_t i = 0; i < runs.size(); ++i) {
+            const solver::PressureProfile& p = runs[i].pressure;
+            if (p.samples == 0) continue;
+            st.colour.push_back(all.colour[i]), st.dash.push_back(all.dash[i]), st.title.push_back(all.title[i]);
+            out << "# run " << i << " board " << runs[i].board_name << " bed " << runs[i].bed_index
+                << "\n# x_m base_N_m edge_N_m total_N_m (normal force per length, t >= steering_end_s)\n";
+            for (std::size_t k = 0; k < p.x_m.size(); ++k)
+                out << p.x_m[k] << ' ' << p.base_N_m[k] << ' ' << p.edge_N_m[k] << ' ' << p.base_N_m[k] + p.edge_N_m[k]
+                    << '\n';
+            out << "\n\n";
+        }
+    }
+    auto gp = open_for_writing(script);
+    gp << preamble(settings, png)
+       << "set title 'Contact force along the board (base and edges), mean after the steering'\n"
+       << "set xlabel 'x along the board, tail - to nose + (m)'\nset ylabel 'normal force per length (N/m)'\n"
+       << plot_clauses(data, st, "1:4", "steps lw 2", true);
+    gp.close();
+    return run_gnuplot(script, png);
+}
+
 }  // namespace
 
 std::vector<std::filesystem::path> write_study_charts(const std::vector<solver::RunRecord>& runs,
@@ -181,8 +210,12 @@ std::vector<std::filesystem::path> write_study_charts(const std::vector<solver::
     const SeriesStyle st = styles(runs);
     const auto averages = dir / "averages.dat";
     write_averages(runs, averages);
-    return {trajectory_chart(runs, st, dir, settings), lateral_force_chart(st, averages, dir, settings),
-            attack_angle_chart(st, averages, dir, settings)};
+    std::vector<std::filesystem::path> paths = {trajectory_chart(runs, st, dir, settings),
+                                                lateral_force_chart(st, averages, dir, settings),
+                                                attack_angle_chart(st, averages, dir, settings)};
+    if (std::any_of(runs.begin(), runs.end(), [](const solver::RunRecord& r) { return r.pressure.samples > 0; }))
+        paths.push_back(pressure_profile_chart(runs, st, dir, settings));
+    return paths;
 }
 
 std::filesystem::path write_metrics_chart(const std::vector<solver::BoardStats>& table, const std::filesystem::path& dir,

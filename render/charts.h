@@ -22,7 +22,9 @@ struct ChartSettings {
 ///    the start (the paper's Fig. 3);
 ///  - lateral_force.png: F_Y (global) and f_y (board frame), 0.1 s averages
 ///    over time, two panels (Figs. 4 and 6);
-///  - attack_angle.png: attack angle, 0.1 s averages over time (Fig. 5).
+///  - attack_angle.png: attack angle, 0.1 s averages over time (Fig. 5);
+///  - pressure_profile.png, where a run has one: the contact force along the
+///    board's length (RunRecord::pressure).
 /// One colour per board, one dash pattern per bed. Returns the PNG paths in
 /// that order. Throws std::runtime_error when gnuplot is missing or fails, and
 /// std::invalid_argument when there is nothing to plot.

@@ -57,6 +57,8 @@ const Column<Sample> kSampleColumns[] = {
     {"T_X_Nm", [](const Sample& s) { return s.snow_torque_Nm.x(); }},
     {"T_Y_Nm", [](const Sample& s) { return s.snow_torque_Nm.y(); }},
     {"T_Z_Nm", [](const Sample& s) { return s.snow_torque_Nm.z(); }},
+    {"bend_m", [](const Sample& s) { return s.bend_m; }},
+    {"twist_deg", [](const Sample& s) { return s.twist_rad * kDegPerRad; }},
 };
 
 const Column<AverageBin> kAverageColumns[] = {
@@ -185,6 +187,27 @@ std::string timeseries_csv(const solver::RunRecord& run) { return to_csv(kSample
 std::string averages_csv(const solver::RunRecord& run) { return to_csv(kAverageColumns, run.averages); }
 json timeseries_json(const solver::RunRecord& run) { return to_json(kSampleColumns, run.samples); }
 json averages_json(const solver::RunRecord& run) { return to_json(kAverageColumns, run.averages); }
+
+std::string pressure_profile_csv(const solver::RunRecord& run) {
+    const solver::PressureProfile& p = run.pressure;
+    std::string out = "x_m,base_N_m,edge_N_m,total_N_m\n";
+    char line[128];
+    for (std::size_t k = 0; k < p.x_m.size(); ++k) {
+        std::snprintf(line, sizeof line, "%.9g,%.9g,%.9g,%.9g\n", p.x_m[k], p.base_N_m[k], p.edge_N_m[k],
+                      p.base_N_m[k] + p.edge_N_m[k]);
+        out += line;
+    }
+    return out;
+}
+
+json encode_pressure_profile(const solver::PressureProfile& p) {
+    json base = json::array(), edge = json::array();
+    for (std::size_t k = 0; k < p.x_m.size(); ++k) {
+        base.push_back(number_or_null(p.base_N_m[k]));
+        edge.push_back(number_or_null(p.edge_N_m[k]));
+    }
+    return {{"x_m", p.x_m}, {"base_N_m", std::move(base)}, {"edge_N_m", std::move(edge)}, {"samples", p.samples}};
+}
 
 json encode_summary(const solver::RunSummary& s) {
     return {

@@ -13,8 +13,14 @@ namespace snowdem::schema {
 
 /// Header of the time-series CSV: t_s,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,roll_deg,pitch_deg,yaw_deg,
 /// F_X_N,F_Y_N,F_Z_N,f_x_N,f_y_N,f_z_N,attack_angle_deg,edge_angle_deg,contacts, then
-/// qw,qx,qy,qz,wx_radps,wy_radps,wz_radps,T_X_Nm,T_Y_Nm,T_Z_Nm.
+/// qw,qx,qy,qz,wx_radps,wy_radps,wz_radps,T_X_Nm,T_Y_Nm,T_Z_Nm, then a flexible board's
+/// bend_m,twist_deg (0 on a rigid board).
 std::string timeseries_csv(const solver::RunRecord& run);
+/// The pressure profile over the summary's window, a row a length bin, tail
+/// first. Header: x_m,base_N_m,edge_N_m,total_N_m (normal force per length, N/m).
+std::string pressure_profile_csv(const solver::RunRecord& run);
+/// The same as JSON: {"x_m": [...], "base_N_m": [...], "edge_N_m": [...], "samples": n}.
+nlohmann::json encode_pressure_profile(const solver::PressureProfile& profile);
 /// Header: t_start_s,t_end_s,F_X_N,F_Y_N,F_Z_N,f_x_N,f_y_N,f_z_N,attack_angle_deg,edge_angle_deg,y_m,samples.
 std::string averages_csv(const solver::RunRecord& run);
 

@@ -36,13 +36,16 @@ std::string StudyFiles::run_directory(const std::string& board, int bed_index) c
 }
 
 void StudyFiles::add(solver::RunRecord run) {
-    const std::string ts = schema::timeseries_csv(run), av = schema::averages_csv(run);
+    const std::string ts = schema::timeseries_csv(run), av = schema::averages_csv(run),
+                      pp = schema::pressure_profile_csv(run);
     const std::string dir = run_directory(run.board_name, run.bed_index);
     write_text_file(dir + "/timeseries.csv", ts);
     write_text_file(dir + "/averages.csv", av);
+    write_text_file(dir + "/pressure_profile.csv", pp);
     if (study_.bed_count > 1 && run.bed_index == 0) {
         write_text_file(directory_ + "/" + run.board_name + "/timeseries.csv", ts);
         write_text_file(directory_ + "/" + run.board_name + "/averages.csv", av);
+        write_text_file(directory_ + "/" + run.board_name + "/pressure_profile.csv", pp);
     }
     runs_.push_back(std::move(run));
     write_summary("running", "", 0);
@@ -65,6 +68,7 @@ void StudyFiles::write_summary(const std::string& status, const std::string& err
         nlohmann::json j = schema::encode_summary(r.summary);
         j["board"] = r.board_name;
         j["bed"] = r.bed_index + 1;
+        j["pressure_profile"] = schema::encode_pressure_profile(r.pressure);
         runs.push_back(j);
     }
     doc["runs"] = runs;

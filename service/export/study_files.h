@@ -1,6 +1,6 @@
 #pragma once
-// The files of a study run by the CLI: DIR/summary.json, DIR/<board>/timeseries.csv
-// and averages.csv (per bed under DIR/<board>/bed-<k>/ when K > 1, the first
+// The files of a study run by the CLI: DIR/summary.json, DIR/<board>/timeseries.csv,
+// averages.csv and pressure_profile.csv (per bed under DIR/<board>/bed-<k>/ when K > 1, the first
 // bed's also at DIR/<board>/). summary.json is rewritten after every board.
 #include "solver/run_record.h"
 #include "solver/scenario.h"

@@ -72,6 +72,34 @@ TEST(StudyCharts, WritesThreeDecodablePngsWithContent) {
     }
 }
 
+// runs with a pressure profile add pressure_profile.png, each board's colour on it
+TEST(StudyCharts, PressureProfilesAddAFourthChart) {
+    const auto dir = std::filesystem::path(SNOWDEM_RENDER_TEST_OUT) / "charts_pressure";
+    std::filesystem::remove_all(dir);
+    auto runs = fake_study();
+    for (std::size_t b = 0; b < runs.size(); ++b) {
+        solver::PressureProfile& p = runs[b].pressure;
+        for (int k = 0; k < 30; ++k) {
+            p.x_m.push_back(-0.75 + (k + 0.5) * 0.05);
+            p.base_N_m.push_back(400 + 100 * b * std::cos(p.x_m.back() * 4));
+            p.edge_N_m.push_back(50.0 * b);
+        }
+        p.samples = 200;
+    }
+    const auto paths = write_study_charts(runs, dir);
+    ASSERT_EQ(paths.size(), 4u);
+    EXPECT_EQ(paths[3].filename(), "pressure_profile.png");
+    int w = 0, h = 0, c = 0;
+    unsigned char* data = stbi_load(paths[3].c_str(), &w, &h, &c, 3);
+    ASSERT_NE(data, nullptr);
+    std::set<int> colours;
+    for (long i = 0; i < long(w) * h; ++i) colours.insert(data[3 * i] << 16 | data[3 * i + 1] << 8 | data[3 * i + 2]);
+    stbi_image_free(data);
+    for (const int board_colour : {0x0072B2, 0xE69F00, 0x009E73, 0xD55E00}) EXPECT_TRUE(colours.count(board_colour)) << std::hex << board_colour;
+    // and a run without one is no fourth chart
+    EXPECT_EQ(write_study_charts(fake_study(), dir).size(), 3u);
+}
+
 TEST(StudyCharts, NothingToPlotIsAnError) {
     EXPECT_THROW(write_study_charts({}, std::filesystem::temp_directory_path() / "snowdem_charts_empty"),
                  std::invalid_argument);

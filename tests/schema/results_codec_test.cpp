@@ -56,14 +56,15 @@ TEST(ResultsCodec, TimeseriesCsvHeaderIsExactlyAsDocumented) {
     ASSERT_FALSE(l.empty());
     EXPECT_EQ(l[0],
               "t_s,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,roll_deg,pitch_deg,yaw_deg,F_X_N,F_Y_N,F_Z_N,f_x_N,f_y_N,f_z_N,"
-              "attack_angle_deg,edge_angle_deg,contacts,qw,qx,qy,qz,wx_radps,wy_radps,wz_radps,T_X_Nm,T_Y_Nm,T_Z_Nm");
+              "attack_angle_deg,edge_angle_deg,contacts,qw,qx,qy,qz,wx_radps,wy_radps,wz_radps,T_X_Nm,T_Y_Nm,T_Z_Nm,"
+              "bend_m,twist_deg");
 }
 
 TEST(ResultsCodec, TimeseriesCsvHasOneRowPerSample) {
     for (int n : {0, 1, 1200}) {
         const auto l = lines(timeseries_csv(record(n)));
         ASSERT_EQ(l.size(), static_cast<std::size_t>(n) + 1) << n;
-        for (std::size_t k = 1; k < l.size(); ++k) ASSERT_EQ(cells(l[k]).size(), 29u) << l[k];
+        for (std::size_t k = 1; k < l.size(); ++k) ASSERT_EQ(cells(l[k]).size(), 31u) << l[k];
     }
 }
 
@@ -85,10 +86,27 @@ TEST(ResultsCodec, AveragesCsvHeaderAndRows) {
     EXPECT_EQ(l[2], "0.1,0.2,1,-2,600,0,0,0,0,0,0,100");
 }
 
+// a row a bin, the total the base's plus the edges'
+TEST(ResultsCodec, PressureProfileCsvHasABinARowAndItsTotal) {
+    solver::RunRecord r;
+    r.pressure.x_m = {-0.5, 0.0, 0.5};
+    r.pressure.base_N_m = {100, 250.5, 0};
+    r.pressure.edge_N_m = {0, 4, 12};
+    r.pressure.samples = 7;
+    const auto l = lines(pressure_profile_csv(r));
+    ASSERT_EQ(l.size(), 4u);
+    EXPECT_EQ(l[0], "x_m,base_N_m,edge_N_m,total_N_m");
+    EXPECT_EQ(l[2], "0,250.5,4,254.5");
+    EXPECT_EQ(l[3], "0.5,0,12,12");
+    const json j = encode_pressure_profile(r.pressure);
+    EXPECT_EQ(j["samples"], 7);
+    EXPECT_EQ(j["edge_N_m"][2], 12.0);
+}
+
 TEST(ResultsCodec, TimeseriesJsonHasTheCsvColumnsAndRows) {
     const solver::RunRecord r = record(5);
     const json j = timeseries_json(r);
-    ASSERT_EQ(j["columns"].size(), 29u);
+    ASSERT_EQ(j["columns"].size(), 31u);
     EXPECT_EQ(j["columns"][0], "t_s");
     EXPECT_EQ(j["columns"][18], "contacts");
     ASSERT_EQ(j["rows"].size(), 5u);
