@@ -84,6 +84,9 @@ void board_forces(const DemConfig& cfg, DemState& s) {
     const double length_m = b.shape.design().length_m;
     flex::FlexBody* flex = b.flex ? &*b.flex : nullptr;
     if (flex) flex->contact_loads.setZero();
+    // the bent surface lies within the bend's allowance of the unbent one:
+    // a particle further than that from the rigid shape cannot touch it
+    const double bend_allowance = flex ? bend_allowance_m(cfg, *flex) : 0.0;
     for (std::size_t k = 0; k < b.candidates.size(); ++k) {
         const std::uint32_t i = b.candidates[k];
         V3Map spring(&b.spring_m[3 * k]);
@@ -93,9 +96,10 @@ void board_forces(const DemConfig& cfg, DemState& s) {
         }
         const Vector3d xi = V3CMap(&p.position_m[3 * i]);
         const Vector3d local = r.transpose() * (xi - b.state.position_m);
-        const SurfaceQuery q = flex ? flex::bent_query(b.shape, flex->model->system, flex->beam.u, local)
-                                    : b.shape.query(local);
         const double ri = p.radius_m[i];
+        SurfaceQuery q = b.shape.query(local);
+        if (flex && q.distance_m < ri + bend_allowance)
+            q = flex::bent_query(b.shape, flex->model->system, flex->beam.u, local);
         if (q.distance_m >= ri) {
             spring.setZero();
             continue;

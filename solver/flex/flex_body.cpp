@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace snowdem::solver::flex {
 
@@ -19,6 +20,7 @@ std::shared_ptr<const FlexModel> make_flex_model(const BoardDesign& design, doub
     BeamStepper stepper(system, damping, dt_s / sub_steps);
     auto m = std::make_shared<FlexModel>(FlexModel{std::move(system), std::move(stepper)});
     m->sub_steps = sub_steps;
+    std::tie(m->state_map, m->load_map) = composed_steps(m->stepper, m->system.dofs(), sub_steps);
     m->rigid = rigid_modes(m->system);
     m->mass_rigid = m->system.mass * m->rigid;
     m->rigid_mass_inverse = (m->rigid.transpose() * m->mass_rigid).inverse();
@@ -57,7 +59,47 @@ void set_beam_loads(FlexBody& b, const Eigen::Vector3d& snow_force_body_N, const
     b.loads = f - m.mass_rigid * (m.rigid_mass_inverse * (m.rigid.transpose() * f));
 }
 
-void advance_beam(FlexBody& b) { b.model->stepper.step(b.beam, b.loads, b.model->sub_steps); }
+std::pair<Eigen::MatrixXd, Eigen::MatrixXd> composed_steps(const BeamStepper& stepper, int n, int count) {
+    // one step's A and B, column by column: the step of a unit state, of a unit load
+    Eigen::MatrixXd a(2 * n, 2 * n), b(2 * n, n);
+    const Eigen::VectorXd no_load = Eigen::VectorXd::Zero(n);
+    for (int j = 0; j < 2 * n; ++j) {
+        BeamState st{Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n)};
+        (j < n ? st.u : st.v)[j % n] = 1;
+        stepper.step(st, no_load, 1);
+        a.col(j) << st.u, st.v;
+    }
+    for (int j = 0; j < n; ++j) {
+        BeamState st{Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n)};
+        stepper.step(st, Eigen::VectorXd::Unit(n, j), 1);
+        b.col(j) << st.u, st.v;
+    }
+    // m steps are (P_m, Q_m) = (A^m, sum_{j<m} A^j B), and m1 then m2 steps
+    // are (P_2 P_1, P_2 Q_1 + Q_2): by the bits of count, as a power is taken
+    Eigen::MatrixXd power = Eigen::MatrixXd::Identity(2 * n, 2 * n), sum = Eigen::MatrixXd::Zero(2 * n, n);
+    for (int bits = count; bits > 0; bits >>= 1) {
+        if (bits & 1) {
+            sum = a * sum + b;
+            power = a * power;
+        }
+        if (bits > 1) {
+            b = a * b + b;
+            a = a * a;
+        }
+    }
+    return {power, sum};
+}
+
+void advance_beam(FlexBody& b) {
+    const FlexModel& m = *b.model;
+    const int n = m.system.dofs();
+    Eigen::VectorXd x(2 * n);
+    x << b.beam.u, b.beam.v;
+    Eigen::VectorXd next = m.load_map * b.loads;
+    next.noalias() += m.state_map * x;
+    b.beam.u = next.head(n);
+    b.beam.v = next.tail(n);
+}
 
 Eigen::Vector3d bend_velocity(const FlexBody& b, const Eigen::Vector3d& p) {
     const FlexModel& m = *b.model;

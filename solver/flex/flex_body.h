@@ -17,6 +17,7 @@
 #include <Eigen/Geometry>
 
 #include <array>
+#include <utility>
 #include <memory>
 
 namespace snowdem::solver::flex {
@@ -27,6 +28,12 @@ struct FlexModel {
     BeamSystem system;
     BeamStepper stepper;
     int sub_steps = 1;                        ///< beam steps per DEM step
+    /// The sub_steps steps composed: (u, v)' = state_map (u, v) + load_map f
+    /// (2 x 3n x 3n, 2 x 3n x 3n): the stepper's own map, built by stepping
+    /// unit states and loads, so one DEM step's beam is one product whatever
+    /// the sub-steps (each of them 4 dense products).
+    Eigen::MatrixXd state_map = {};
+    Eigen::MatrixXd load_map = {};
     Eigen::MatrixXd rigid = {};               ///< R (3n x 3): translation, pitch, roll
     Eigen::MatrixXd mass_rigid = {};          ///< M R (3n x 3)
     Eigen::Matrix3d rigid_mass_inverse = Eigen::Matrix3d::Zero();  ///< (R^T M R)^-1
@@ -61,7 +68,13 @@ FlexBody flex_at_rest(std::shared_ptr<const FlexModel> model);
 /// their rigid part.
 void set_beam_loads(FlexBody& body, const Eigen::Vector3d& snow_force_body_N, const Eigen::Vector3d& rider_torque_body_Nm);
 
-/// One DEM step of the beam: sub_steps steps with body.loads held.
+/// The map of `count` steps of `stepper` with the loads held:
+/// returns {A^count, (I + A + ... + A^(count-1)) B} for one step's
+/// (u, v)' = A (u, v) + B f.
+std::pair<Eigen::MatrixXd, Eigen::MatrixXd> composed_steps(const BeamStepper& stepper, int dofs, int count);
+
+/// One DEM step of the beam: sub_steps steps with body.loads held (the
+/// composed map: the same to rounding).
 void advance_beam(FlexBody& body);
 
 /// The velocity (body frame, m/s) of the bent surface's point p (body

@@ -26,6 +26,7 @@ add_executable(solver_tests
   flex_beam_test.cpp
   flex_board_test.cpp
   flex_bent_board_test.cpp
+  flex_body_test.cpp
   flex_run_test.cpp
 )
 target_link_libraries(solver_tests PRIVATE snowdem_solver GTest::gtest_main)
