@@ -59,5 +59,27 @@ TEST(ScenarioExamples, QuickExampleDecodesToCoarserBedWithSameBoards) {
     expect_example("examples/quick_study.json", expected);
 }
 
+// a soft and a stiff board of the same sidecut on four_boards.json's settings
+TEST(ScenarioExamples, FlexExampleIsASoftAndAStiffR10OnTheStudysSettings) {
+    solver::Study expected;
+    expected.name = "flex_soft_stiff";
+    expected.bed_count = 4;
+    expected.run.active_region = true;
+    expected.run.duration_s = 0.6;
+    expected.compare.max_bed_count = 8;
+    expected.compare.bed_step = 2;
+    expected.compare.decide_on = {"final_lateral_m"};
+    expected.boards.assign(2, solver::BoardDesign{});
+    for (solver::BoardDesign& b : expected.boards) {
+        b.sidecut_radius_m = 10;
+        b.flex.flexible = true;
+    }
+    expected.boards[0].name = "R10_soft";
+    expected.boards[0].flex.stiffness_scale = 0.5;
+    expected.boards[1].name = "R10_stiff";
+    expected.boards[1].flex.stiffness_scale = 2;
+    expect_example("examples/flex_soft_stiff.json", expected);
+}
+
 }  // namespace
 }  // namespace snowdem::schema
