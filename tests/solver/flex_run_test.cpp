@@ -56,13 +56,6 @@ TEST(FlexRun, BoardOnTwoSupportsBendsAsTheStaticBeam) {
     const solver::SnowBed bed = two_supports(x0, a, board.width_m);
     study.bed = bed.bed;
     study.run.start_from_uphill_m = x0;
-    const solver::RunRecord r = solver::run_board(study, board, bed, 0);
-    double bend_m = 0;
-    int n = 0;
-    for (const auto& s : r.samples)
-        if (s.t_s > 1.5) bend_m += s.bend_m, ++n;
-    bend_m /= n;
-
     using namespace solver::flex;
     const BeamSystem system = assemble_beam(board_beam(board), board.flex.elements);
     const double g = 9.81;
@@ -75,8 +68,19 @@ TEST(FlexRun, BoardOnTwoSupportsBendsAsTheStaticBeam) {
     ASSERT_EQ(fixed.size(), 4u);  // the supports fall on nodes
     const double expected_m = beam_point(system, solve_static(system, loads, fixed), 0.0).deflection_m;
     ASSERT_LT(expected_m, -0.01);  // the rider bends the board by more than a centimetre
-    EXPECT_NEAR(bend_m, expected_m, 0.01 * std::abs(expected_m));
-    EXPECT_NEAR(r.samples.back().twist_rad, 0, 1e-4);  // symmetric: no twist
+    // at the default step (2 beam sub-steps) and at half of it (1)
+    for (const double dt_fraction : {20.0, 40.0}) {
+        study.run.dt_s = solver::shortest_contact_time(study.snow) / dt_fraction;
+        const solver::RunRecord r = solver::run_board(study, board, bed, 0);
+        double bend_m = 0;
+        int n = 0;
+        for (const auto& s : r.samples)
+            if (s.t_s > 1.5) bend_m += s.bend_m, ++n;
+        bend_m /= n;
+        std::printf("dt = t_c/%.0f: mean bend %.5f m, the static beam's %.5f m\n", dt_fraction, bend_m, expected_m);
+        EXPECT_NEAR(bend_m, expected_m, 0.01 * std::abs(expected_m)) << "dt = t_c/" << dt_fraction;
+        EXPECT_NEAR(r.samples.back().twist_rad, 0, 1e-4) << "dt = t_c/" << dt_fraction;  // symmetric: no twist
+    }
 }
 
 // Largest distance between two runs' board centres over their samples (m).
