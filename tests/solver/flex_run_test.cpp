@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <cmath>
 
 namespace snowdem {
@@ -123,6 +125,30 @@ TEST(FlexRun, StiffBoardFollowsTheRigidBoard) {
     EXPECT_GT(soft_bend_m, 1e-3);  // the default board bends by millimetres
     EXPECT_LT(stiff_m, 1e-4);
     EXPECT_GT(soft_m, 10 * stiff_m);
+}
+
+// a flexible board's run gives the same bits on one thread and on two (the
+// beam is stepped and loaded by one thread, in the candidates' order)
+TEST(FlexRun, ThreadCountChangesNoBit) {
+    const solver::SnowBed bed = test::loose_layer_bed(1.7, 0.45);
+    solver::Study study;
+    study.bed = bed.bed;
+    study.run.duration_s = 0.03;
+    study.run.start_from_uphill_m = 0.8;
+    solver::BoardDesign board;
+    board.flex.flexible = true;
+    const int before = omp_get_max_threads();
+    omp_set_num_threads(1);
+    const solver::RunRecord one = solver::run_board(study, board, bed, 0);
+    omp_set_num_threads(2);
+    const solver::RunRecord two = solver::run_board(study, board, bed, 0);
+    omp_set_num_threads(before);
+    ASSERT_EQ(one.samples.size(), two.samples.size());
+    EXPECT_NE(one.samples.back().bend_m, 0.0);
+    for (std::size_t k = 0; k < one.samples.size(); ++k) {
+        ASSERT_EQ(one.samples[k].position_m, two.samples[k].position_m) << k;
+        ASSERT_EQ(one.samples[k].bend_m, two.samples[k].bend_m) << k;
+    }
 }
 
 }  // namespace
