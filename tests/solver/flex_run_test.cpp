@@ -1,5 +1,6 @@
 // A flexible board in a run: on two supports under the rider it bends as
-// the static beam says, and made stiff it follows the rigid board.
+// the static beam says, made stiff it follows the rigid board, and its bits
+// do not depend on the threads.
 #include "solver/board_run.h"
 #include "solver/flex/beam_static.h"
 #include "solver/flex/board_beam.h"
