@@ -4,7 +4,7 @@ run durations: a run of duration T is the first T seconds of a longer run
 (the same bits), so one set of long runs measures the duration lever.
 
   resolving_power.py OUT_DIR [OUT_DIR ...] [--pairs R10:R15,R5:R10] [--ends 0.6,0.8,1.0,1.2]
-                     [--steering-end 0.4] [--window 0.1]
+                     [--steering-end 0.4] [--window 0.1] [--members-csv FILE]
 
 Each OUT_DIR is a `snowdem run` output folder (summary.json, BOARD/bed-K/
 timeseries.csv); member k is the k-th bed over all folders, in the order
@@ -13,7 +13,9 @@ both boards ran: the mean paired difference, the sd of the paired
 differences, the effect size (mean / sd, the issue's definition) and the
 members a 95 % paired t interval needs for 80 % power at that effect.
 Metrics: final Y (Y(T) - Y(0)), peak |F_Y| over 0.1 s bins up to T, and the
-mean attack angle over [steering_end, T].
+mean attack angle over [steering_end, T]. --members-csv adds members kept
+as a table (columns member, bed_seed, board, Y_<T>s_m: final Y only, e.g.
+docs/notes/resolving-power/ensemble-members.csv), ahead of the folders'.
 """
 import csv, json, math, os, statistics, sys
 from pathlib import Path
@@ -72,7 +74,7 @@ def metrics(rows, end_s, steering_end_s, window_s):
     return {"final Y (m)": rows[-1]["y_m"] - y0, "max |F_Y| (N)": peak, "attack (deg)": sum(att) / len(att) if att else float("nan")}
 
 def main(argv):
-    dirs, pairs, ends, steering_end, window = [], None, [0.6, 0.8, 1.0, 1.2], 0.4, 0.1
+    dirs, pairs, ends, steering_end, window, members_csv = [], None, [0.6, 0.8, 1.0, 1.2], 0.4, 0.1, None
     i = 0
     while i < len(argv):
         a = argv[i]
@@ -80,10 +82,17 @@ def main(argv):
         elif a == "--ends": ends = [float(x) for x in argv[i + 1].split(",")]; i += 2
         elif a == "--steering-end": steering_end = float(argv[i + 1]); i += 2
         elif a == "--window": window = float(argv[i + 1]); i += 2
+        elif a == "--members-csv": members_csv = Path(argv[i + 1]); i += 2
         else: dirs.append(Path(a)); i += 1
     runs = {}  # (board, member) -> rows
     member = 0
     boards = []
+    kept = {}  # (board, member) -> {T: final Y}, from --members-csv
+    if members_csv:
+        with open(members_csv) as f:
+            for r in csv.DictReader(f):
+                kept[(r["board"], int(r["member"]))] = {float(k[2:-3]): float(v) for k, v in r.items() if k.startswith("Y_")}
+                member = max(member, int(r["member"]) + 1)
     for d in dirs:
         summary = json.load(open(d / "summary.json"))
         beds = summary["scenario"]["bed_count"]
@@ -104,6 +113,8 @@ def main(argv):
                 for k in range(member):
                     if (a, k) in runs and (b, k) in runs:
                         d.append(metrics(runs[(a, k)], end, steering_end, window)[m] - metrics(runs[(b, k)], end, steering_end, window)[m])
+                    elif m == "final Y (m)" and end in kept.get((a, k), {}) and end in kept.get((b, k), {}):
+                        d.append(kept[(a, k)][end] - kept[(b, k)][end])
                 if len(d) < 2: continue
                 mean, sd = statistics.mean(d), statistics.stdev(d)
                 eff = mean / sd if sd > 0 else float("inf")

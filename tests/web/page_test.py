@@ -36,8 +36,10 @@ from selenium.webdriver.support import expected_conditions as ec
 from selenium.webdriver.support.ui import Select, WebDriverWait
 
 # The smallest study the schema allows that still moves a board over snow: a
-# 0.6 m x 0.5 m bed of one layer of 3 cm grains, 0.1 s of simulated time.
+# 0.6 m x 0.5 m bed of one layer of 3 cm grains, 0.1 s of simulated time, on
+# one bed (the default is 4, more until resolved).
 TINY = {
+    "/bed_count": "1",
     "/snow/particle_diameter_m": "0.03",
     "/snow/normal_stiffness_N_m": "10000",
     "/bed/length_m": "0.6",
@@ -72,8 +74,11 @@ def tiny_study(name):
     """TINY as a study document, for requests made without the page."""
     doc = {"name": name}
     for pointer, value in TINY.items():
-        section, key = pointer.strip("/").split("/")
-        doc.setdefault(section, {})[key] = float(value) if "." in value else int(value)
+        *sections, key = pointer.strip("/").split("/")
+        parent = doc
+        for section in sections:
+            parent = parent.setdefault(section, {})
+        parent[key] = float(value) if "." in value else int(value)
     return doc
 
 
