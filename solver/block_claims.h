@@ -8,9 +8,9 @@
 // the first thread takes them from the front, the second from the back, until
 // they meet. Each thread keeps to its end of the rows, pass after pass (the
 // particles stay in its caches), and a thread on a slower core (a busy
-// neighbour on a shared host) simply takes fewer blocks. With one block a
-// thread, as before, the slower thread set the pace: on the 100 k bench the
-// first thread waited at the barrier for 8-9 % of the samples (perf).
+// neighbour on a shared host) simply takes fewer blocks. With one fixed block
+// a thread the slower thread would set the pace: on the 100 k bench the first
+// thread then waits at the barrier for 8-9 % of the samples (perf).
 #include <omp.h>
 
 #include <atomic>
@@ -20,8 +20,8 @@
 namespace snowdem::solver {
 
 /// Where a block ends: the share num / den of the work before its end. A
-/// fraction, so that a split computes total * num / den, as it always did
-/// for equal blocks (the same bounds to the bit).
+/// fraction, so that a split computes total * num / den, which gives equal
+/// blocks the same bounds to the bit as a division of the rows.
 struct BlockEnd {
     long num = 1, den = 1;
 };
