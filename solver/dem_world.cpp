@@ -99,7 +99,7 @@ void update_neighbors(const DemConfig& cfg, DemState& s, bool force, double move
     if (rebuild) {
         mark_lost(cfg, s.particles);
         // with sleeping snow, most rows are where they were: copy those
-        const bool keep_still = !force && !s.awake.empty() && cfg.active_region.compact;
+        const bool keep_still = !force && !s.awake.empty() && cfg.fast.compact_rows;
         rebuild_neighbor_list(s.particles, cfg.skin_m, s.neighbors, keep_still);
         s.work.lost_may_be_listed = any_lost(s.particles);
         set_active_rows(cfg, s, /*same_list=*/false);

@@ -45,10 +45,28 @@ struct ActiveRegionParams {
     double start_s;          ///< (s) 0: board_margin_m throughout
     double wake_speed_m_s;   ///< an awake particle moving faster keeps itself and its neighbours awake (m/s)
     int update_every = 10;   ///< steps between updates of who sleeps
+};
+
+/// The fast paths' switches, in one place with their defaults: each gives the
+/// bits of the readable path it replaces, which runs with the switch off (the
+/// reference the tests compare with), so none changes a result.
+struct FastPaths {
+    /// The predict in blocks of eight particles with AVX-512 where the CPU has
+    /// it (predict_vector.h): the same bits as the scalar loop, which runs every
+    /// row with false (the reference the tests compare with).
+    bool vector_predict = true;
+    /// The pair pass's filter in blocks of eight pairs with AVX-512 where the
+    /// CPU has it (pair_filter_vector.h): the same batch as the scalar filter,
+    /// which runs with false.
+    bool vector_pair_filter = true;
+    /// A step's predict and force pass in one sweep over the rows where they
+    /// give the same bits as apart (solver/streamed_step.h):
+    /// no board, nobody asleep, and no list rebuild possible this step.
+    bool streamed_steps = true;
     /// Step only the rows that hold an awake particle or pair (StepWorkspace::active_rows)
     /// and, at a rebuild, re-find only the rows near snow that moved. Off: every
     /// row is swept and skips its sleeping pairs (the reference the tests compare with).
-    bool compact = true;
+    bool compact_rows = true;
 };
 
 /// The working precision of the particle pairs' contact law (pair_forces.h).
@@ -86,18 +104,7 @@ struct DemConfig {
     /// same bits on any thread count (the bed build: kBedForceBlocks; board
     /// runs: kRunForceBlocks); threads beyond it idle in that pass.
     int force_blocks = 0;
-    /// The predict in blocks of eight particles with AVX-512 where the CPU has
-    /// it (predict_vector.h): the same bits as the scalar loop, which runs every
-    /// row with false (the reference the tests compare with).
-    bool vector_predict = true;
-    /// The pair pass's filter in blocks of eight pairs with AVX-512 where the
-    /// CPU has it (pair_filter_vector.h): the same batch as the scalar filter,
-    /// which runs with false.
-    bool vector_pair_filter = true;
-    /// A step's predict and force pass in one sweep over the rows where they
-    /// give the same bits as apart (solver/streamed_step.h):
-    /// no board, nobody asleep, and no list rebuild possible this step.
-    bool streamed_steps = true;
+    FastPaths fast;                   ///< the switches of the fast paths, all giving the reference's bits
     PairPrecision pair_precision = pair_precision_of(RunParams{});  ///< the particle pairs' law
     ActiveRegionParams active_region;     ///< sleeping of resting snow far from the board
     BondParams bond;                      ///< the bonds' material (DemState::bonds)
@@ -203,7 +210,7 @@ struct DemState {
     std::vector<std::uint8_t> awake;             ///< (n) 1 = integrated; empty when the active region is off
     long awake_count = 0;                        ///< awake mobile particles (all mobile when off)
     StepWorkspace work;                          ///< not state: recomputed from it
-    long streamed_steps = 0;                     ///< steps done as one sweep (DemConfig::streamed_steps)
+    long streamed_steps = 0;                     ///< steps done as one sweep (FastPaths::streamed_steps)
 };
 
 /// Board-frame load torque at time t: the sum of the active segments (N m).
@@ -226,7 +233,7 @@ void dem_step(const DemConfig& cfg, DemState& s);
 /// pending then). Returns the steps done. On return the state is complete;
 /// after a NumericalFailure the particles' velocities may be a kick short
 /// (or, after a streamed step, the step's forces done). Its steps are
-/// streamed where that gives the same bits (DemConfig::streamed_steps).
+/// streamed where that gives the same bits (FastPaths::streamed_steps).
 long dem_steps(const DemConfig& cfg, DemState& s, long count,
                const std::function<bool(const DemState&)>& stop = {});
 

@@ -285,7 +285,7 @@ void batched_rows(const DemConfig& cfg, DemState& s, std::uint32_t begin, std::u
     const std::uint32_t* row = s.neighbors.row_start.data();
     const bool rolling = cfg.particle.rolling_friction > 0;
     const bool sleepers = !s.awake.empty();
-    const bool vector = cfg.vector_pair_filter && vector_pair_filter_available();
+    const bool vector = cfg.fast.vector_pair_filter && vector_pair_filter_available();
     PairBatch<Real> b;
     for (std::uint32_t r0 = begin; r0 < end;) {
         // rows while their pairs fit the batch

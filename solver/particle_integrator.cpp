@@ -162,7 +162,7 @@ RowPredict predict_row_range(const DemConfig& cfg, DemState& s, std::size_t lo, 
     const bool have_ref = measure_moved && s.neighbors.reference_position_m.size() == 3 * s.particles.size();
     const bool sleepers = !s.awake.empty();
     RowPredict v{0, 0, 0, 0};
-    if (cfg.vector_predict && hi - lo >= 8 && vector_predict_available()) {  // blocks of eight, then the rest one at a time
+    if (cfg.fast.vector_predict && hi - lo >= 8 && vector_predict_available()) {  // blocks of eight, then the rest one at a time
         const VectorPredictResult r = predict_rows_vector(cfg, s, lo, hi, sleepers, have_ref, pending_kick);
         v = {r.moved2_m2, r.speed2_m2_s2, r.speed_m_s, r.old_force_N};
         lo = r.end;

@@ -54,7 +54,7 @@ std::vector<std::uint32_t> split_stepped_rows(const DemState& s, const std::vect
 
 void set_active_rows(const DemConfig& cfg, DemState& s, bool same_list) {
     const auto n = static_cast<std::uint32_t>(s.particles.size());
-    if (!s.awake.empty() && cfg.active_region.compact)
+    if (!s.awake.empty() && cfg.fast.compact_rows)
         s.work.active_rows = awake_rows(s, same_list);
     else
         s.work.active_rows = {0, n};

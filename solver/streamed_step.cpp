@@ -28,7 +28,7 @@ double padded_move_bound_m(const DemConfig& cfg, const DemState& s) {
 // A world whose steps may be streamed at all: nothing but particle pairs
 // (no board, no bonds, nobody asleep), and the switch on.
 bool streams_at_all(const DemConfig& cfg, const DemState& s) {
-    return cfg.streamed_steps && !s.board && s.bonds.empty() && s.awake.empty() && !cfg.active_region.enabled;
+    return cfg.fast.streamed_steps && !s.board && s.bonds.empty() && s.awake.empty() && !cfg.active_region.enabled;
 }
 
 struct StreamedStep {

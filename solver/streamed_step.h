@@ -1,5 +1,5 @@
 #pragma once
-// Streamed steps (DemConfig::streamed_steps): a step's predict and force pass
+// Streamed steps (FastPaths::streamed_steps): a step's predict and force pass
 // in one sweep over each block's rows, so that a particle's state comes into
 // the caches once a step instead of twice, where that gives the bits of the
 // two passes apart (dem_world.cpp's step_once()): no board, nobody asleep, and

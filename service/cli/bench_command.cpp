@@ -78,7 +78,7 @@ int bench(const BenchOptions& o) {
     cfg.gravity_m_s2 = 9.81 * Eigen::Vector3d(std::sin(theta), 0, -std::cos(theta));
     cfg.dt_s = solver::shortest_contact_time(snow) / 20;
     cfg.skin_m = o.skin_m;
-    cfg.streamed_steps = !o.unstreamed;
+    cfg.fast.streamed_steps = !o.unstreamed;
     cfg.pair_precision = o.precision == "mixed" ? solver::PairPrecision::kMixed : solver::PairPrecision::kDouble;
     const long mobile = static_cast<long>(bed.particles.count(solver::kMobile));
     const long total = static_cast<long>(bed.particles.size());
@@ -140,7 +140,7 @@ Command add_bench_command(CLI::App& app) {
     add_bed_cache_option(*sub, o->bed_cache);
     sub->add_option("--lammps-data", o->lammps_data, "also write the bed as a LAMMPS data file")->type_name("FILE");
     sub->add_flag("--unstreamed", o->unstreamed,
-                  "every step's predict and force pass apart (DemConfig::streamed_steps off; the same bits)");
+                  "every step's predict and force pass apart (FastPaths::streamed_steps off; the same bits)");
     sub->add_option("--pair-precision", o->precision,
                     "the pairs' contact law in float on double differences (mixed, as a study runs it: "
                     "run.mixed_precision) or all in double")

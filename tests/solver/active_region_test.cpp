@@ -25,7 +25,7 @@ using test::board_on_bed;
 solver::DemConfig config(bool compact) {
     solver::DemConfig cfg = test::board_scene_config();
     cfg.active_region.enabled = true;
-    cfg.active_region.compact = compact;
+    cfg.fast.compact_rows = compact;
     cfg.active_region.board_margin_m = 0.05;  // a small bed: keep most of it asleep
     cfg.active_region.start_s = 0;  // that margin from the start
     return cfg;

@@ -41,7 +41,7 @@ solver::DemState column(const solver::DemConfig& cfg, const solver::SnowParams& 
 
 // One force pass over all rows with the filter `vector` or not.
 void pass(solver::DemConfig cfg, solver::DemState& s, bool vector) {
-    cfg.vector_pair_filter = vector;
+    cfg.fast.vector_pair_filter = vector;
     std::fill(s.particles.force_N.begin(), s.particles.force_N.end(), 0.0);
     std::fill(s.particles.torque_Nm.begin(), s.particles.torque_Nm.end(), 0.0);
     std::vector<solver::BoundaryForce> out;
@@ -127,8 +127,8 @@ TEST_F(PairFilterVector, DemStepsFindsParticlesFlaggedLostBetweenCalls) {
     a.particles.flag[q] = solver::kLost;
     solver::DemState b = a;
     solver::DemConfig vector = cfg, scalar = cfg;
-    vector.vector_pair_filter = true;
-    scalar.vector_pair_filter = false;
+    vector.fast.vector_pair_filter = true;
+    scalar.fast.vector_pair_filter = false;
     solver::dem_steps(vector, a, 3);
     solver::dem_steps(scalar, b, 3);
     EXPECT_TRUE(a.work.lost_may_be_listed);

@@ -21,7 +21,7 @@ namespace snowdem {
 namespace {
 
 solver::DemConfig scalar(solver::DemConfig cfg) {
-    cfg.vector_predict = false;
+    cfg.fast.vector_predict = false;
     return cfg;
 }
 

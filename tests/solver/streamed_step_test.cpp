@@ -1,5 +1,5 @@
 // A streamed step (the predict and the force pass in one sweep,
-// DemConfig::streamed_steps) must give the bits of the two passes apart: on a
+// FastPaths::streamed_steps) must give the bits of the two passes apart: on a
 // tumbling box of snow that rebuilds its list (so some steps must not be
 // streamed), on one thread and on two (blocks whose predict runs ahead into
 // the next block's rows), and with the settling's damping. It must never be
@@ -61,10 +61,10 @@ void expect_same_state(const solver::DemState& a, const solver::DemState& b) {
 void check_streamed_equals_apart(solver::DemConfig cfg, int threads) {
     const int before = omp_get_max_threads();
     omp_set_num_threads(threads);
-    cfg.streamed_steps = true;
+    cfg.fast.streamed_steps = true;
     solver::DemState streamed = tumbling_box(cfg);
     solver::DemConfig apart_cfg = cfg;
-    apart_cfg.streamed_steps = false;
+    apart_cfg.fast.streamed_steps = false;
     solver::DemState apart = tumbling_box(apart_cfg);
     const long builds0 = apart.neighbors.builds;
     for (long done = 0; done < 400;) done += solver::dem_steps(cfg, streamed, std::min(37L, 400 - done));
@@ -92,7 +92,7 @@ TEST(StreamedSteps, GiveTheBitsOfThePassesApartWithBackgroundDamping) {
 
 TEST(StreamedSteps, AreNotTakenWithABoard) {
     const solver::DemConfig cfg = test::board_scene_config();
-    ASSERT_TRUE(cfg.streamed_steps);
+    ASSERT_TRUE(cfg.fast.streamed_steps);
     solver::DemState s = test::board_on_bed(cfg);
     solver::dem_steps(cfg, s, 100);
     EXPECT_EQ(s.streamed_steps, 0);
