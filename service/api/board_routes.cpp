@@ -1,5 +1,5 @@
 // /v1/boards: board designs saved by name, apart from any study, to start a
-// new design from; listed by name, paged, and deleted.
+// new design from; listed by name, paged, overwritten or renamed, and deleted.
 #include "service/api/handler_support.h"
 #include "service/api/page_token.h"
 #include "service/api/problem.h"
@@ -7,6 +7,8 @@
 #include "service/common/clock.h"
 
 #include "schema/scenario_codec.h"
+
+#include <variant>
 
 namespace snowdem::service {
 namespace {
@@ -38,7 +40,9 @@ json board_errors(const json& board) {
     return errors;
 }
 
-ApiResponse save_board(ServiceContext& ctx, const ApiRequest& req) {
+/// The body of a POST or PUT as a board to keep: its name and canonical
+/// text, or the 400/415/422 answer that refuses it.
+std::variant<NewBoard, ApiResponse> board_to_keep(const ApiRequest& req) {
     if (auto r = require_json_body(req)) return *r;
     const json body = json::parse(req.body, nullptr, /*allow_exceptions=*/false);
     if (body.is_discarded())
@@ -50,15 +54,41 @@ ApiResponse save_board(ServiceContext& ctx, const ApiRequest& req) {
         return validation_problem("a saved board needs its name", field_error("/name", "give the board a name to save it under"));
     if (json errors = board_errors(body); !errors.empty())
         return validation_problem(std::to_string(errors.size()) + " field(s) are not valid; see errors", errors);
-    const std::string name = body["name"].get<std::string>();
-    const auto saved = ctx.stores->acquire()->save_board({name, body.dump()});
-    if (!saved)
-        return problem(409, "board-exists", "A board of this name is saved already",
-                       "a board named '" + name + "' is saved; delete it first or choose another name",
-                       field_error("/name", "a board of this name is saved already"));
+    return NewBoard{body["name"].get<std::string>(), body.dump()};
+}
+
+ApiResponse name_taken(const std::string& name, const std::string& what_to_do) {
+    return problem(409, "board-exists", "A board of this name is saved already",
+                   "a board named '" + name + "' is saved; " + what_to_do,
+                   field_error("/name", "a board of this name is saved already"));
+}
+
+ApiResponse save_board(ServiceContext& ctx, const ApiRequest& req) {
+    auto board = board_to_keep(req);
+    if (auto* r = std::get_if<ApiResponse>(&board)) return *r;
+    const NewBoard& b = std::get<NewBoard>(board);
+    const auto saved = ctx.stores->acquire()->save_board(b);
+    if (!saved) return name_taken(b.name, "overwrite it (PUT on its id), delete it first or choose another name");
     ApiResponse r = json_response(201, board_view(*saved));
     r.headers.emplace_back("Location", "/v1/boards/" + std::to_string(saved->id));
     return r;
+}
+
+/// PUT /v1/boards/{id}: the board in its place, under the name it gives (a rename).
+ApiResponse replace_board(ServiceContext& ctx, const ApiRequest& req) {
+    const auto id = parse_id(req.path_params.at(0));
+    if (!id) return not_found("board '" + req.path_params.at(0) + "'");
+    auto board = board_to_keep(req);
+    if (auto* r = std::get_if<ApiResponse>(&board)) return *r;
+    const NewBoard& b = std::get<NewBoard>(board);
+    const BoardReplaced out = ctx.stores->acquire()->replace_board(*id, b);
+    switch (out.kind) {
+        case BoardReplaced::Kind::no_such_board: return not_found("board " + std::to_string(*id));
+        case BoardReplaced::Kind::name_taken:
+            return name_taken(b.name, "choose another name or delete that board first");
+        case BoardReplaced::Kind::replaced: break;
+    }
+    return json_response(200, board_view(out.board));
 }
 
 ApiResponse list_boards(ServiceContext& ctx, const ApiRequest& req) {
@@ -110,6 +140,7 @@ std::vector<Route> board_routes(ServiceContext& ctx) {
         {"POST", "/v1/boards", true, [c](const ApiRequest& r) { return save_board(*c, r); }},
         {"GET", "/v1/boards", false, [c](const ApiRequest& r) { return list_boards(*c, r); }},
         {"GET", "/v1/boards/{id}", false, [c](const ApiRequest& r) { return get_board(*c, r); }},
+        {"PUT", "/v1/boards/{id}", true, [c](const ApiRequest& r) { return replace_board(*c, r); }},
         {"DELETE", "/v1/boards/{id}", true, [c](const ApiRequest& r) { return delete_board(*c, r); }},
     };
 }

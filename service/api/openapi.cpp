@@ -169,6 +169,17 @@ void add_board_paths(json& paths, bool auth) {
     paths["/v1/boards/{id}"] = {
         {"get", operation("getBoard", "boards", "Read a saved board", "The board as it was saved.",
                           {{"200", json_response("The board", ref("SavedBoard"))}, {"404", not_found}}, {id})},
+        {"put", write_operation(operation("replaceBoard", "boards", "Overwrite or rename a saved board",
+                                          "The board given takes the saved one's place under the name it holds "
+                                          "(a rename when that differs); checked as a study's board is. Its id and "
+                                          "created_at stay.",
+                                          {{"200", json_response("Replaced", ref("SavedBoard"))},
+                                           {"400", problem_response("Malformed JSON")},
+                                           {"404", not_found},
+                                           {"409", problem_response("Another saved board has this name")},
+                                           {"422", problem_response("Invalid field, or no name")}},
+                                          {id}),
+                                auth, body)},
         {"delete", write_operation(operation("deleteBoard", "boards", "Delete a saved board",
                                              "The saved board; studies that used it keep their copy.",
                                              {{"204", {{"description", "Deleted"}}}, {"404", not_found}}, {id}),

@@ -20,6 +20,12 @@ struct NewBoard {
     std::string name, board_json;
 };
 
+/// What renaming and overwriting a saved board came to.
+struct BoardReplaced {
+    enum class Kind { replaced, no_such_board, name_taken } kind = Kind::replaced;
+    BoardRow board;  ///< replaced: the row as it is now
+};
+
 /// Filter and position of one page of GET /v1/boards (ordered by name).
 struct BoardQuery {
     std::optional<std::string> name_contains;  ///< case-insensitive substring of the name

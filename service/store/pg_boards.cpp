@@ -52,6 +52,24 @@ BoardPage PgStore::list_boards(const BoardQuery& q) {
     });
 }
 
+BoardReplaced PgStore::replace_board(std::int64_t id, const NewBoard& board) {
+    try {
+        return transact([&](pqxx::work& tx) -> BoardReplaced {
+            PgParams other;
+            other.add(id).add(board.name);
+            if (!other.exec(tx, "SELECT 1 FROM boards WHERE name = $2 AND id <> $1").empty())
+                return {BoardReplaced::Kind::name_taken, {}};
+            PgParams p;
+            p.add(id).add(board.name).add(board.board_json);
+            const auto r = p.exec(tx, "UPDATE boards SET name = $2, board_json = $3 WHERE id = $1 RETURNING created_at");
+            if (r.empty()) return {BoardReplaced::Kind::no_such_board, {}};
+            return {BoardReplaced::Kind::replaced, {id, board.name, board.board_json, r[0][0].as<double>()}};
+        });
+    } catch (const pqxx::unique_violation&) {
+        return {BoardReplaced::Kind::name_taken, {}};  // another connection took the name meanwhile
+    }
+}
+
 bool PgStore::delete_board(std::int64_t id) {
     return transact([&](pqxx::work& tx) {
         return tx.exec_params("DELETE FROM boards WHERE id = $1", id).affected_rows() > 0;

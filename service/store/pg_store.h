@@ -49,6 +49,7 @@ public:
     std::optional<BoardRow> save_board(const NewBoard& board) override;
     std::optional<BoardRow> get_board(std::int64_t id) override;
     BoardPage list_boards(const BoardQuery& q) override;
+    BoardReplaced replace_board(std::int64_t id, const NewBoard& board) override;
     bool delete_board(std::int64_t id) override;
 
     std::optional<ClaimedJob> claim(const std::string& owner, double lease_s) override;

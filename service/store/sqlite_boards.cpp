@@ -44,6 +44,24 @@ BoardPage SqliteStore::list_boards(const BoardQuery& q) {
     return page;
 }
 
+BoardReplaced SqliteStore::replace_board(std::int64_t id, const NewBoard& board) {
+    Transaction tx(db_);
+    {
+        auto taken = db_.prepare("SELECT 1 FROM boards WHERE name = ?1 AND id <> ?2");
+        taken.bind(1, board.name).bind(2, id);
+        if (taken.step()) return {BoardReplaced::Kind::name_taken, {}};
+    }
+    double created_at = 0;
+    {
+        auto st = db_.prepare("UPDATE boards SET name = ?2, board_json = ?3 WHERE id = ?1 RETURNING created_at");
+        st.bind(1, id).bind(2, board.name).bind(3, board.board_json);
+        if (!st.step()) return {BoardReplaced::Kind::no_such_board, {}};
+        created_at = st.real(0);
+    }
+    tx.commit();
+    return {BoardReplaced::Kind::replaced, {id, board.name, board.board_json, created_at}};
+}
+
 bool SqliteStore::delete_board(std::int64_t id) {
     auto st = db_.prepare("DELETE FROM boards WHERE id = ?1");
     st.bind(1, id);

@@ -106,6 +106,9 @@ public:
     virtual std::optional<BoardRow> get_board(std::int64_t id) = 0;
     /// Saved boards by name (lower case, byte order), then id.
     virtual BoardPage list_boards(const BoardQuery& q) = 0;
+    /// Gives saved board `id` this name and board in one step (its id and
+    /// created_at stay); refused when another saved board has the name.
+    virtual BoardReplaced replace_board(std::int64_t id, const NewBoard& board) = 0;
     /// False when there is no such board.
     virtual bool delete_board(std::int64_t id) = 0;
 

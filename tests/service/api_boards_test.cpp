@@ -1,5 +1,5 @@
-// Saved boards over HTTP (POST, GET, DELETE /v1/boards), and the study list
-// sorted by a metric.
+// Saved boards over HTTP (POST, GET, PUT, DELETE /v1/boards), and the study
+// list sorted by a metric.
 #include "server_fixture.h"
 
 namespace snowdem::test {
@@ -11,6 +11,9 @@ class BoardsApi : public ServerTest {
 protected:
     int status_of(const httplib::Result& res) { return res ? res->status : -1; }
     json problem_of(const httplib::Result& res) { return res ? json::parse(res->body) : json(); }
+    httplib::Result put_json(const std::string& path, const json& body, const httplib::Headers& h = {}) {
+        return http().Put(path.c_str(), h, body.dump(), "application/json");
+    }
 };
 
 TEST_F(BoardsApi, SaveReadListAndDeleteABoard) {
@@ -63,6 +66,45 @@ TEST_F(BoardsApi, RefusesABadFieldANamelessBoardAndATakenName) {
     EXPECT_EQ(status_of(http().Get("/v1/boards?sort=name")), 400);
 }
 
+TEST_F(BoardsApi, PutOverwritesOrRenamesABoardInPlaceAndRefusesAnotherBoardsName) {
+    start_server(0);
+    auto first = post_json("/v1/boards", {{"name", "R10"}, {"sidecut_radius_m", 10}});
+    ASSERT_EQ(status_of(first), 201);
+    const json saved = json::parse(first->body);
+    const std::string self = "/v1/boards/" + std::to_string(saved["id"].get<long>());
+    ASSERT_EQ(status_of(post_json("/v1/boards", {{"name", "R5"}, {"sidecut_radius_m", 5}})), 201);
+    // overwritten under its own name
+    auto over = put_json(self, {{"name", "R10"}, {"sidecut_radius_m", 11}});
+    ASSERT_EQ(status_of(over), 200) << over->body;
+    EXPECT_EQ(json::parse(over->body)["board"]["sidecut_radius_m"], 11);
+    EXPECT_EQ(json::parse(over->body)["id"], saved["id"]);
+    EXPECT_EQ(json::parse(over->body)["created_at"], saved["created_at"]);
+    // renamed: the same id, the old name free for another board
+    const json renamed_board = {{"name", "R11"}, {"sidecut_radius_m", 11}};
+    auto renamed = put_json(self, renamed_board);
+    ASSERT_EQ(status_of(renamed), 200);
+    EXPECT_EQ(get_json(self)["name"], "R11");
+    EXPECT_EQ(get_json(self)["board"], renamed_board);
+    EXPECT_TRUE(get_json("/v1/boards?name=R10")["boards"].empty());
+    EXPECT_EQ(status_of(post_json("/v1/boards", {{"name", "R11"}})), 409);
+    EXPECT_EQ(status_of(post_json("/v1/boards", {{"name", "R10"}})), 201);
+    // another saved board's name: 409 beside the name, as POST answers; nothing changed
+    auto taken = put_json(self, {{"name", "R5"}});
+    ASSERT_EQ(status_of(taken), 409);
+    EXPECT_EQ(problem_of(taken)["type"], problem_of(post_json("/v1/boards", {{"name", "R5"}}))["type"]);
+    EXPECT_EQ(problem_of(taken)["errors"][0]["pointer"], "/name");
+    EXPECT_EQ(get_json(self)["board"], renamed_board);
+    // checked as POST checks
+    auto bad = put_json(self, {{"name", "R11"}, {"length_m", 9}});
+    ASSERT_EQ(status_of(bad), 422);
+    EXPECT_EQ(problem_of(bad)["errors"][0]["pointer"], "/length_m");
+    EXPECT_EQ(problem_of(put_json(self, {{"sidecut_radius_m", 9}}))["errors"][0]["pointer"], "/name");
+    EXPECT_EQ(status_of(http().Put(self.c_str(), "{", "application/json")), 400);
+    EXPECT_EQ(status_of(put_json("/v1/boards/999", {{"name", "R99"}})), 404);
+    EXPECT_EQ(status_of(put_json("/v1/boards/x", {{"name", "R99"}})), 404);
+    EXPECT_EQ(get_json(self)["board"], renamed_board);
+}
+
 TEST_F(BoardsApi, SavingAndDeletingNeedTheTokenReadingDoesNot) {
     auto options = test_serve_options(db(), 0);
     options.token = "s3cret-token";
@@ -71,6 +113,8 @@ TEST_F(BoardsApi, SavingAndDeletingNeedTheTokenReadingDoesNot) {
     EXPECT_EQ(status_of(post_json("/v1/boards", {{"name", "R10"}})), 401);
     ASSERT_EQ(status_of(post_json("/v1/boards", {{"name", "R10"}}, auth)), 201);
     EXPECT_EQ(status_of(http().Get("/v1/boards/1")), 200);
+    EXPECT_EQ(status_of(http().Put("/v1/boards/1", R"({"name":"R9"})", "application/json")), 401);
+    EXPECT_EQ(status_of(http().Put("/v1/boards/1", auth, R"({"name":"R9"})", "application/json")), 200);
     EXPECT_EQ(status_of(http().Delete("/v1/boards/1")), 401);
     EXPECT_EQ(status_of(http().Delete("/v1/boards/1", auth)), 204);
 }

@@ -184,6 +184,7 @@ TEST_F(QueryTest, EveryOpenApiRouteAnswers) {
             // a delete names a missing id: the seeded run must stay for the paths after it
             httplib::Result res = method == "get"      ? http().Get(concrete.c_str())
                                   : method == "delete" ? http().Delete(std::regex_replace(path, std::regex("\\{[a-z_]+\\}"), "999999").c_str())
+                                  : method == "put"    ? http().Put(concrete.c_str(), tiny_run().dump(), "application/json")
                                                        : http().Post(concrete.c_str(), tiny_run().dump(), "application/json");
             ASSERT_TRUE(res) << method << " " << concrete;
             EXPECT_LT(res->status, 500) << method << " " << concrete << ": " << res->body;

@@ -124,6 +124,13 @@ TEST_F(OpenApiAnswers, EveryJsonAnswerIsOfItsDocumentedSchema) {
     expect_documented("/v1/boards", "get", http().Get("/v1/boards?limit=2"));
     expect_documented("/v1/boards/{id}", "get", http().Get("/v1/boards/1"));
     expect_documented("/v1/boards/{id}", "get", http().Get("/v1/boards/9"));
+    const auto put = [&](const json& body) { return http().Put("/v1/boards/1", body.dump(), "application/json"); };
+    expect_documented("/v1/boards/{id}", "put", put({{"name", "R11"}, {"sidecut_radius_m", 11}}));
+    const auto r5 = post_json("/v1/boards", {{"name", "R5"}});
+    ASSERT_TRUE(r5 && r5->status == 201);
+    expect_documented("/v1/boards/{id}", "put", put({{"name", "R5"}}));  // another board's name
+    expect_documented("/v1/boards/{id}", "put", put({{"name", "R11"}, {"length_m", 9}}));
+    expect_documented("/v1/boards/{id}", "put", http().Put("/v1/boards/9", R"({"name":"R9"})", "application/json"));
     expect_documented("/v1/boards/{id}", "delete", http().Delete("/v1/boards/1"));
     expect_documented("/v1/boards/{id}", "delete", http().Delete("/v1/boards/1"));
     expect_documented("/v1/studies/{id}:cancel", "post", http().Post("/v1/studies/1:cancel"));

@@ -1,5 +1,5 @@
 // Saved boards on each backend: a name saved once, read back as sent, listed
-// by name and paged, deleted.
+// by name and paged, overwritten and renamed, deleted.
 #include "store_backend.h"
 
 #include <gtest/gtest.h>
@@ -50,6 +50,37 @@ TEST_P(Boards, ListIsByNameInAnyCaseFilteredAndPaged) {
         q.offset = *p.next_offset;
     }
     EXPECT_EQ(seen, (std::vector<std::string>{"Alpha", "alpha-2", "beta", "Delta", "gamma"}));
+}
+
+TEST_P(Boards, ReplaceOverwritesAndRenamesInPlaceAndRefusesAnotherBoardsName) {
+    auto& st = store();
+    const auto a = st.save_board({"a", R"({"name":"a"})"});
+    const auto b = st.save_board({"b", R"({"name":"b"})"});
+    ASSERT_TRUE(a && b);
+    using Kind = service::BoardReplaced::Kind;
+    // overwritten under its own name: not a conflict with itself
+    auto out = st.replace_board(a->id, {"a", R"({"name":"a","sidecut_radius_m":11})"});
+    ASSERT_EQ(out.kind, Kind::replaced);
+    EXPECT_EQ(out.board.id, a->id);
+    EXPECT_EQ(out.board.board_json, R"({"name":"a","sidecut_radius_m":11})");
+    EXPECT_DOUBLE_EQ(out.board.created_at, a->created_at);
+    // renamed: the same id under the new name, the old name free
+    out = st.replace_board(a->id, {"a2", R"({"name":"a2"})"});
+    ASSERT_EQ(out.kind, Kind::replaced);
+    const auto read = st.get_board(a->id);
+    ASSERT_TRUE(read);
+    EXPECT_EQ(read->name, "a2");
+    EXPECT_EQ(read->board_json, R"({"name":"a2"})");
+    EXPECT_DOUBLE_EQ(read->created_at, a->created_at);
+    EXPECT_EQ(names_of(st.list_boards({})), (std::vector<std::string>{"a2", "b"}));
+    // another board's name: refused, nothing changed
+    EXPECT_EQ(st.replace_board(a->id, {"b", "{}"}).kind, Kind::name_taken);
+    EXPECT_EQ(st.get_board(a->id)->name, "a2");
+    EXPECT_EQ(st.get_board(b->id)->board_json, R"({"name":"b"})");
+    EXPECT_EQ(st.replace_board(b->id + 100, {"c", "{}"}).kind, Kind::no_such_board);
+    EXPECT_EQ(count("boards"), 2);
+    EXPECT_TRUE(st.save_board({"a", "{}"}));
+    EXPECT_FALSE(st.save_board({"a2", "{}"}));
 }
 
 TEST_P(Boards, DeleteRemovesTheBoardAndFreesItsName) {
