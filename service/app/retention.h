@@ -1,7 +1,7 @@
 #pragma once
-// The optional retention limit of `snowdem serve`: studies that finished more
-// than a given age ago are deleted with their runs and results, at start and
-// then periodically, on a thread of their own.
+// The optional retention limits of `snowdem serve`: finished studies older
+// than a given age, or beyond the newest N, are deleted with their runs and
+// results, at start and then periodically, on a thread of their own.
 #include "service/store/store_pool.h"
 
 #include <condition_variable>
@@ -12,12 +12,17 @@
 namespace snowdem::service {
 
 struct RetentionOptions {
-    double max_age_s = 0;     ///< a finished study older than this goes (s); 0 keeps everything
+    double max_age_s = 0;     ///< a finished study older than this goes (s); 0: no age limit
+    long max_studies = 0;     ///< finished studies beyond the newest this many go; 0: no count limit
     double check_every_s = 3600;  ///< time between two purges (s)
+
+    bool any() const { return max_age_s > 0 || max_studies > 0; }
 };
 
-/// Deletes the studies whose runs all ended before `now_s - max_age_s`; returns how many.
-long purge_finished_studies(Store& store, double max_age_s, double now_s);
+/// Deletes the studies whose runs all ended before `now_s - max_age_s`, then
+/// the finished ones beyond the newest max_studies (each limit where set);
+/// returns how many.
+long purge_finished_studies(Store& store, const RetentionOptions& limits, double now_s);
 
 /// Purges at start and every check_every_s until destroyed (joined).
 class RetentionSweeper {

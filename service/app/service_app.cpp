@@ -60,7 +60,7 @@ ServiceApp::ServiceApp(ServeOptions options, JobRunner runner)
 ServiceApp::~ServiceApp() { stop(); }
 
 void ServiceApp::start_workers() {
-    if (!retention_ && options_.retention.max_age_s > 0)
+    if (!retention_ && options_.retention.any())
         retention_ = std::make_unique<RetentionSweeper>(ctx_.stores, options_.retention);
     if (workers_ || options_.workers <= 0) return;
     WorkerOptions w = options_.worker;

@@ -23,7 +23,7 @@ struct ServeOptions {
     Limits limits;
     WorkerOptions worker;  ///< db_path and name are filled in
     int http_threads = 64;  ///< a keep-alive connection holds a thread while open
-    RetentionOptions retention;  ///< max_age_s 0: studies are kept until deleted
+    RetentionOptions retention;  ///< no limit set: studies are kept until deleted
 };
 
 /// "host:port", "[v6]:port" or ":port"; throws std::invalid_argument.

@@ -82,7 +82,8 @@ struct ServeFlags {
     std::string listen = "127.0.0.1:8080";
     std::string token_file;
     CLI::Option* token_option = nullptr;
-    double retention_days = 0;  ///< 0: keep every study
+    double retention_days = 0;  ///< 0: no age limit
+    long retention_count = 0;   ///< 0: no count limit
 };
 
 int serve(const ServeFlags& f) {
@@ -96,6 +97,9 @@ int serve(const ServeFlags& f) {
     o.db_path = f.common.db_path;
     o.worker = f.common.worker;
     o.retention.max_age_s = f.retention_days * 86400;
+    o.retention.max_studies = f.retention_count;
+    // a count is exceeded by the next submissions: look every minute rather than hourly
+    if (f.retention_count > 0) o.retention.check_every_s = 60;
     const std::string& bed_cache = f.common.bed_cache;
     const int threads = *f.common.threads_option ? f.common.threads : std::max(1, core_count() / std::max(1, o.workers));
     // Block the signals before any thread starts; the watcher turns them into a stop.
@@ -180,6 +184,11 @@ Command add_serve_command(CLI::App& app) {
                     "(checked hourly; default: keep them)")
         ->type_name("DAYS")
         ->check(within(0.0001, 36500));
+    sub->add_option("--retention-count", f->retention_count,
+                    "keep the newest N studies; delete older finished ones, with their runs and results "
+                    "(checked every minute; default: keep them)")
+        ->type_name("N")
+        ->check(within(1, 1e9));
     sub->add_option("--http-threads", o.http_threads, "HTTP threads; a keep-alive connection holds one while open")
         ->type_name("N")
         ->check(within(1, 256));

@@ -1,5 +1,5 @@
 // The study list, a study's cancel, the delete of runs and studies (the
-// retention limit's among them), and a study's next look, on PostgreSQL.
+// retention limits' among them), and a study's next look, on PostgreSQL.
 #include "service/common/clock.h"
 #include "service/store/pg_params.h"
 #include "service/store/pg_transact.h"
@@ -94,6 +94,21 @@ std::vector<std::int64_t> PgStore::delete_studies_finished_before(double unix_s)
         return out;
     });
     // one transaction a study, each under the study's row lock (delete_study)
+    std::vector<std::int64_t> deleted;
+    for (std::int64_t id : ids)
+        if (delete_study(id)) deleted.push_back(id);
+    return deleted;
+}
+
+std::vector<std::int64_t> PgStore::delete_studies_beyond_newest(long keep) {
+    const auto ids = transact([&](pqxx::work& tx) {
+        std::vector<std::int64_t> out;
+        PgParams p;
+        p.add(static_cast<std::int64_t>(keep));
+        for (const auto& row : p.exec(tx, studies_beyond_newest_sql("$1::bigint")))
+            out.push_back(row[0].as<std::int64_t>());
+        return out;
+    });
     std::vector<std::int64_t> deleted;
     for (std::int64_t id : ids)
         if (delete_study(id)) deleted.push_back(id);

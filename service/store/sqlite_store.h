@@ -48,6 +48,7 @@ public:
     bool delete_run(std::int64_t id) override;
     bool delete_study(std::int64_t id) override;
     std::vector<std::int64_t> delete_studies_finished_before(double unix_s) override;
+    std::vector<std::int64_t> delete_studies_beyond_newest(long keep) override;
 
     std::optional<BoardRow> save_board(const NewBoard& board) override;
     std::optional<BoardRow> get_board(std::int64_t id) override;

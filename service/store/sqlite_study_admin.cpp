@@ -1,5 +1,5 @@
 // The study list, a study's cancel, the delete of a run or a study, and the
-// retention limit's delete of old finished studies, on SQLite.
+// retention limits' delete of old finished studies, on SQLite.
 #include "service/common/clock.h"
 #include "service/store/sqlite_store.h"
 #include "service/store/study_list_sql.h"
@@ -98,6 +98,19 @@ std::vector<std::int64_t> SqliteStore::delete_studies_finished_before(double uni
         while (st.step()) ids.push_back(st.int64(0));
     }
     // one transaction a study: a long purge never holds the writers off for long
+    std::vector<std::int64_t> deleted;
+    for (std::int64_t id : ids)
+        if (delete_study(id)) deleted.push_back(id);
+    return deleted;
+}
+
+std::vector<std::int64_t> SqliteStore::delete_studies_beyond_newest(long keep) {
+    std::vector<std::int64_t> ids;
+    {
+        auto st = db_.prepare(studies_beyond_newest_sql("?1"));
+        st.bind(1, static_cast<std::int64_t>(keep));
+        while (st.step()) ids.push_back(st.int64(0));
+    }
     std::vector<std::int64_t> deleted;
     for (std::int64_t id : ids)
         if (delete_study(id)) deleted.push_back(id);

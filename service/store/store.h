@@ -98,6 +98,10 @@ public:
     /// running and whose last run ended before `unix_s` (a study without runs:
     /// created before it). Returns the ids deleted, oldest first.
     virtual std::vector<std::int64_t> delete_studies_finished_before(double unix_s) = 0;
+    /// Deletes (as delete_study) every study none of whose runs is queued or
+    /// running that is not among the newest `keep` (by created_at, then id).
+    /// Returns the ids deleted, oldest first.
+    virtual std::vector<std::int64_t> delete_studies_beyond_newest(long keep) = 0;
 
     // --- saved boards ---
 

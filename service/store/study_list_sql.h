@@ -49,6 +49,15 @@ inline std::string studies_finished_before_sql(const std::string& param) {
            "AND coalesce(max(r.finished_at), s.created_at) < " + param + " ORDER BY s.id";
 }
 
+/// Ids of the studies none of whose runs is queued or running that are not
+/// among the newest `param` studies (by created_at, then id), oldest first;
+/// `param` is the engine's first placeholder, typed for a LIMIT ("?1", "$1::bigint").
+inline std::string studies_beyond_newest_sql(const std::string& param) {
+    return "SELECT s.id FROM studies s LEFT JOIN runs r ON r.study_id = s.id "
+           "WHERE s.id NOT IN (SELECT id FROM studies ORDER BY created_at DESC, id DESC LIMIT " + param + ") "
+           "GROUP BY s.id HAVING count(r.id) FILTER (WHERE r.status IN ('queued', 'running')) = 0 ORDER BY s.id";
+}
+
 /// ORDER BY of a sort, ties broken by id in the same direction. Names sort by
 /// their lower case in byte order (`byte_order`: the engine's clause for it),
 /// the same on every backend whatever the server's locale.

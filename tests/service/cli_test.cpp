@@ -30,7 +30,7 @@ struct CommandOptions {
     std::vector<std::string> flags;
 };
 
-// Every option each command had before CLI11, by the name scripts and the README use.
+// The options of each command, by the name scripts and the README use.
 const std::vector<CommandOptions> kCommands = {
     {"run", {"--out", "--threads", "--jobs", "--bed-cache", "--frame-interval", "--vtk-every"}, {"--frames", "--top-view"}},
     {"validate", {}, {}},
@@ -40,7 +40,7 @@ const std::vector<CommandOptions> kCommands = {
     {"serve",
      {"--listen", "--workers", "--max-queued", "--max-particles", "--max-duration-s", "--max-attempts",
       "--http-threads", "--db", "--bed-cache", "--lease-s", "--renew-s", "--poll-s", "--threads",
-      "--frame-interval-s"},
+      "--frame-interval-s", "--retention-days", "--retention-count"},
      {}},
     {"worker",
      {"--id", "--db", "--bed-cache", "--lease-s", "--renew-s", "--poll-s", "--threads", "--frame-interval-s"},

@@ -1,5 +1,6 @@
-// serve's retention limit: a purge at start and then periodically deletes the
-// studies whose runs all ended longer ago than the limit.
+// serve's retention limits: a purge at start and then periodically deletes the
+// studies whose runs all ended longer ago than the age limit, and the finished
+// ones beyond the newest N.
 #include "server_fixture.h"
 
 namespace snowdem::test {
@@ -28,6 +29,29 @@ TEST_F(Retention, DeletesFinishedStudiesOnceOlderThanTheLimitAndKeepsQueuedOnes)
     EXPECT_TRUE(wait_for([&] { return status(http().Get(ended.c_str())) == 404; }, 10.0));
     EXPECT_EQ(count_rows(db(), "runs", "study_id IS NOT NULL"), 1);
     EXPECT_EQ(status(http().Get(queued.c_str())), 200);  // never finished: kept
+}
+
+TEST_F(Retention, KeepsTheNewestStudiesByCountAndUnfinishedOlderOnes) {
+    auto options = test_serve_options(db(), 0);
+    options.retention.max_studies = 1;
+    options.retention.check_every_s = 0.05;
+    start_server(options);
+    std::vector<std::string> studies;
+    for (int k = 0; k < 3; ++k) {
+        auto res = post_json("/v1/studies", tiny_study());
+        ASSERT_EQ(status(res), 202);
+        studies.push_back("/v1/studies/" + std::to_string(json::parse(res->body)["id"].get<long>()));
+    }
+    // no worker: all three stay queued, and a queued study is never deleted
+    ASSERT_EQ(status(http().Post((studies[0] + ":cancel").c_str(), "", "application/json")), 200);
+    EXPECT_TRUE(wait_for([&] { return status(http().Get(studies[0].c_str())) == 404; }, 10.0));
+    EXPECT_EQ(status(http().Get(studies[1].c_str())), 200);  // older than the newest, but queued
+    EXPECT_EQ(status(http().Get(studies[2].c_str())), 200);  // the newest
+    ASSERT_EQ(status(http().Post((studies[2] + ":cancel").c_str(), "", "application/json")), 200);
+    ASSERT_EQ(status(http().Post((studies[1] + ":cancel").c_str(), "", "application/json")), 200);
+    EXPECT_TRUE(wait_for([&] { return status(http().Get(studies[1].c_str())) == 404; }, 10.0));
+    EXPECT_EQ(status(http().Get(studies[2].c_str())), 200);  // finished, but the newest: kept
+    EXPECT_EQ(count_rows(db(), "studies"), 1);
 }
 
 }  // namespace

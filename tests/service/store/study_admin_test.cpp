@@ -167,6 +167,31 @@ TEST_P(StudyAdmin, RetentionDeletesOnlyStudiesThatEndedBeforeTheCutOff) {
     EXPECT_EQ(count("runs", "study_id = 1"), 0);
 }
 
+TEST_P(StudyAdmin, RetentionByCountKeepsTheNewestAndEveryUnfinishedStudy) {
+    auto& st = store();
+    for (const char* name : {"s1", "s2", "s3", "s4", "s5"}) st.submit(study_submission(name, 1));  // run k: study k
+    const auto job = st.claim("w", 10);  // run 1
+    ASSERT_TRUE(job);
+    ASSERT_TRUE(st.succeed(*job, "w", some_results()));
+    ASSERT_EQ(count("frames"), 1);
+    ASSERT_TRUE(st.claim("w", 10));  // run 2 runs: study 2 is not finished
+    ASSERT_TRUE(st.cancel_study(3));
+    // studies 4 and 5 are the newest two (queued: kept either way); of 1-3 the finished go
+    EXPECT_EQ(st.delete_studies_beyond_newest(2), (std::vector<std::int64_t>{1, 3}));
+    EXPECT_FALSE(st.get_study(1));
+    EXPECT_FALSE(st.get_study(3));
+    for (std::int64_t id : {2, 4, 5}) EXPECT_TRUE(st.get_study(id)) << id;
+    for (const char* table : {"samples", "averages", "summaries", "frames", "run_files"})
+        EXPECT_EQ(count(table), 0) << table;
+    EXPECT_EQ(count("runs"), 3);
+    // beyond the newest one: 2 runs and 4 is queued, so nothing goes
+    EXPECT_TRUE(st.delete_studies_beyond_newest(1).empty());
+    ASSERT_TRUE(st.cancel_study(4));
+    EXPECT_EQ(st.delete_studies_beyond_newest(1), (std::vector<std::int64_t>{4}));
+    EXPECT_TRUE(st.delete_studies_beyond_newest(10).empty());
+    EXPECT_EQ(count("studies"), 2);
+}
+
 TEST_P(StudyAdmin, CancelStudyEndsQueuedRunsAndAsksRunningOnesToStop) {
     auto& st = store();
     st.submit(study_submission("s", 3));
