@@ -4,18 +4,22 @@
 Starts the server on a free loopback port with a fresh SQLite file, then, at
 1280x720: designs a study with one bad field and sees the server's error beside
 it, fixes it, submits a tiny study, sees every run reach succeeded, the table,
-the comparisons and a frame image; saves one of its boards (and sees a second
-save under the same name refused beside the name); starts a new design from
+the comparisons and a frame image; saves one of its boards (a second save
+under the same name, not confirmed, is refused beside the name; confirmed, it
+overwrites the saved board); renames the saved board; starts a new design from
 the saved board and from a past study's board, then deletes the saved board.
 At 390 px wide: submits a design by keyboard alone (Tab to the button, Enter),
 follows it to the end, finds every study in the server's list of past studies
 with its runs counted, filters it by name, deletes the cancelled study from its
 page, and opens its own study again from the list; every table stays inside
-the screen (it scrolls in its box), measured. At 1280 again: a sweep study shows
-its slopes and its chart; the list sorted by a metric in both directions is the
-server's order; two studies ticked open side by side, next to each other at
-1280 px and one above the other at 390 px. Fails on any JavaScript console
-error, a failed request among them. Screenshots go to --artifacts.
+the screen (it scrolls in its box), measured. At 1280 again: a sweep designed
+in the form (a bad step count refused beside its field first) shows its slopes
+and its chart; the list sorted by a metric in both directions is the server's
+order; two studies ticked open side by side, next to each other at 1280 px and
+one above the other at 390 px; a study opened beside another while it runs
+follows to its end in place. At 390 px the sweep form fits the screen. Fails
+on any JavaScript console error, a failed request among them. Screenshots go
+to --artifacts.
 """
 import argparse
 import json
@@ -285,8 +289,18 @@ def desktop(args, base):
         boards = api_json(p.base, "/v1/boards")["boards"]
         assert [b["name"] for b in boards] == ["R10"] and boards[0]["board"]["sidecut_radius_m"] == 10, boards
         p.click(By.CSS_SELECTOR, "button[data-save-board='0']")
+        p.wait.until(ec.alert_is_present()).dismiss()  # "Overwrite it?" no
         err = p.wait.until(ec.visibility_of_element_located((By.ID, field_id("/boards/0/name") + "-err")))
         assert "saved already" in err.text, f"error beside the name: {err.text!r}"
+        assert api_json(p.base, "/v1/boards")["boards"][0]["board"]["sidecut_radius_m"] == 10
+        # saved again, the overwrite confirmed: the saved board is this one now
+        p.set("/boards/0/sidecut_radius_m", "12")
+        p.click(By.CSS_SELECTOR, "button[data-save-board='0']")
+        p.wait.until(ec.alert_is_present()).accept()
+        p.wait.until(lambda d: "overwritten" in p.text_of("library-status"))
+        boards = api_json(p.base, "/v1/boards")["boards"]
+        assert [b["name"] for b in boards] == ["R10"] and boards[0]["board"]["sidecut_radius_m"] == 12, boards
+        assert not p.error_of("/boards/0/name").is_displayed(), "the refusal stayed beside the name"
         errors = console_errors(d, REFUSED_BOARD)
         assert not errors, f"console errors: {errors}"
         # a study of 8 runs (one worker: about a second each), cancelled while the first runs
@@ -303,11 +317,21 @@ def desktop(args, base):
         p.click(By.ID, "reset-form")
         p.click(By.CSS_SELECTOR, "#board-library > summary")
         p.wait.until(lambda d: p.texts("#saved-boards option") == ["R10"])
+        # renamed in place: the same id under the new name
+        saved_id = api_json(p.base, "/v1/boards")["boards"][0]["id"]
+        p.click(By.ID, "rename-saved-board")
+        prompt = p.wait.until(ec.alert_is_present())
+        prompt.send_keys("R12")
+        prompt.accept()
+        p.wait.until(lambda d: p.texts("#saved-boards option") == ["R12"])
+        assert "renamed" in p.text_of("library-status"), p.text_of("library-status")
+        boards = api_json(p.base, "/v1/boards")["boards"]
+        assert [(b["id"], b["name"]) for b in boards] == [(saved_id, "R12")], boards
         p.click(By.ID, "add-saved-board")
-        assert p.field("/boards/0/name").get_attribute("value") == "R10"
-        assert p.field("/boards/0/sidecut_radius_m").get_attribute("value") == "10"
+        assert p.field("/boards/0/name").get_attribute("value") == "R12"
+        assert p.field("/boards/0/sidecut_radius_m").get_attribute("value") == "12"
         assert not d.find_elements(By.ID, field_id("/boards/1/name")), "the saved board did not take the first one's place"
-        p.set("/boards/0/name", "R10b")  # the form's own: keeps its place when the past one comes in
+        p.set("/boards/0/name", "R12b")  # the form's own: keeps its place when the past one comes in
         past = d.find_element(By.ID, "past-study-id")
         past.clear()
         past.send_keys(tiny_id)
@@ -315,7 +339,7 @@ def desktop(args, base):
         p.wait.until(lambda d: p.texts("#past-boards option") == ["R10", "R5"])
         Select(d.find_element(By.ID, "past-boards")).select_by_visible_text("R5")
         p.click(By.ID, "add-past-board")
-        assert p.field("/boards/0/name").get_attribute("value") == "R10b"
+        assert p.field("/boards/0/name").get_attribute("value") == "R12b"
         assert p.field("/boards/1/name").get_attribute("value") == "R5"
         assert p.field("/boards/1/sidecut_radius_m").get_attribute("value") == "5"
         p.shot("1280-design-from-boards")
@@ -402,6 +426,18 @@ def phone(args, base):
         assert p.texts("#studies-list tbody tr td:nth-child(2)") == ["browser-phone", "browser-tiny"]
         link.click()
         p.wait.until(lambda d: p.study_badge() == "succeeded")
+        # the sweep form at this width: every box inside the screen
+        p.load("#/design")
+        p.click(By.CSS_SELECTOR, f"#{field_id('/sweep')} > summary")
+        Select(p.field("/sweep/field")).select_by_value("sidecut_radius_m")
+        p.click(By.CSS_SELECTOR, f"#{field_id('/sweep/fit')}")
+        assert d.execute_script("return document.documentElement.scrollWidth") <= 390, "the sweep form scrolls sideways"
+        wide = d.execute_script(
+            "return [...document.querySelectorAll('#sweep-fields .field')].filter((f) => f.offsetParent)"
+            ".map((f) => f.getBoundingClientRect()).filter((r) => r.left < 0 || r.right > document.documentElement.clientWidth).length")
+        assert wide == 0, f"{wide} sweep fields outside the screen"
+        d.execute_script("document.getElementById(arguments[0]).scrollIntoView()", field_id("/sweep"))
+        p.shot("390-sweep-form")
         errors = console_errors(d)
         assert not errors, f"console errors: {errors}"
     finally:
@@ -422,16 +458,64 @@ def sorted_by(p, sort):
     return server
 
 
+def sweep_box(p, key):
+    """The box of a sweep form field (label, control, hint, error)."""
+    return p.d.find_element(By.CSS_SELECTOR, f".field[data-pointer='/sweep/{key}']")
+
+
+def design_sweep(p):
+    """A sweep of the sidecut radius from the form: a bad step count is refused
+    beside its field, then a list of two values fitted against 1/R runs. Answers
+    the study's id, its page open."""
+    d = p.d
+    p.load("#/design")
+    p.click(By.ID, "reset-form")
+    p.open_groups()
+    p.set("/name", "browser-sweep")
+    for pointer, value in TINY.items():
+        p.set(pointer, value)
+    p.set("/boards/0/name", "S")
+    p.click(By.CSS_SELECTOR, f"#{field_id('/sweep')} > summary")
+    assert not sweep_box(p, "from").is_displayed(), "the range shows before a field is picked"
+    fields = [o.get_attribute("value") for o in Select(p.field("/sweep/field")).options]
+    assert "sidecut_radius_m" in fields and "length_m" in fields and "name" not in fields, f"sweepable: {fields}"
+    Select(p.field("/sweep/field")).select_by_value("sidecut_radius_m")
+    assert "(m)" in sweep_box(p, "from").find_element(By.TAG_NAME, "label").text, "no unit beside from"
+    assert not sweep_box(p, "values").is_displayed(), "the list shows in range mode"
+    p.set("/sweep/from", "6")
+    p.set("/sweep/to", "12")
+    p.set("/sweep/steps", "1")
+    p.click(By.CSS_SELECTOR, f"#{field_id('/sweep/fit')}")
+    sent = json.loads(p.text_of("study-json"))
+    assert "boards" not in sent and sent["sweep"] == {
+        "board": {"name": "S"}, "field": "sidecut_radius_m", "from": 6, "to": 12, "steps": 1, "fit": "inverse"}, sent
+    d.find_element(By.ID, "submit-study").click()
+    err = p.wait.until(ec.visibility_of_element_located((By.ID, field_id("/sweep/steps") + "-err")))
+    assert "2" in err.text, f"error beside the steps: {err.text!r}"
+    assert p.field("/sweep/steps").get_attribute("aria-invalid") == "true"
+    assert not p.error_of("/sweep/from").is_displayed(), "an error beside a field the server did not name"
+    p.shot("1280-sweep-form-error")
+    errors = console_errors(d, REFUSED_STUDY)
+    assert not errors, f"console errors: {errors}"
+    Select(p.field("/sweep/mode")).select_by_value("list")
+    p.set("/sweep/values", "6, 12")
+    sent = json.loads(p.text_of("study-json"))
+    assert sent["sweep"]["values"] == [6, 12] and "from" not in sent["sweep"], sent
+    p.shot("1280-sweep-form")
+    d.find_element(By.ID, "submit-study").click()
+    p.wait.until(lambda d: re.match(r".*#/studies/\d+$", d.current_url))
+    return int(d.current_url.rsplit("/", 1)[1])
+
+
 def sweep_sort_and_compare(args, base):
     d = make_driver(args, 1280, 900)
     try:
         p = Page(d, base, args.artifacts)
-        # a sweep of the sidecut radius, queued without the page (the form has no sweep)
-        doc = tiny_study("browser-sweep")
-        doc["sweep"] = {"field": "sidecut_radius_m", "values": [6, 12], "board": {"name": "S"}}
-        sweep_id = api_json(base, "/v1/studies", doc)["id"]
-        p.load(f"#/studies/{sweep_id}")
+        sweep_id = design_sweep(p)
         assert p.wait_study_done() == "succeeded"
+        boards = p.texts("#stats-table tbody th")
+        assert boards == ["S6", "S12"], f"the sweep's boards: {boards}"
+        assert "1/sidecut_radius_m" in d.find_element(By.ID, "sweep-note").text, "not fitted against 1/R"
         p.wait.until(lambda d: len(p.texts("#sweep-table tbody tr")) >= 1)
         assert d.find_element(By.ID, "sweep-block").is_displayed()
         assert "sidecut_radius_m" in d.find_element(By.ID, "sweep-note").text
@@ -486,6 +570,29 @@ def sweep_sort_and_compare(args, base):
         assert boxes[1]["top"] >= boxes[0]["bottom"] - 1, f"not one above the other at 390 px: {boxes}"
         p.assert_fits("two studies at 390 px")
         p.shot("390-compare")
+
+        # a study opened beside another while it runs: its column follows it to the end, in place
+        d.set_window_size(1280, 900)
+        doc = tiny_study("browser-live")
+        doc["boards"] = [{"name": "L8", "sidecut_radius_m": 8}, {"name": "L14", "sidecut_radius_m": 14}]
+        doc["bed_count"] = 3
+        doc["compare"] = {"max_bed_count": 3}  # 6 runs, no more beds added
+        live = api_json(base, "/v1/studies", doc)["id"]
+        d.execute_script("window.sameDocument = true; location.hash = arguments[0]", f"#/compare/{a}/{live}")
+        column = f".study-column[data-study='{live}']"
+
+        def live_status():
+            return d.execute_script("return document.querySelector(arguments[0])?.dataset.status ?? ''", column)
+        p.wait.until(lambda d: live_status() in ("queued", "running"))
+        p.shot("1280-compare-running")
+        WebDriverWait(d, 120).until(
+            lambda d: live_status() == "succeeded" and len(p.texts(f"{column} table.stats tbody tr")) == 2)
+        assert d.execute_script("return window.sameDocument === true"), "the page was loaded again"
+        assert "6 of 6 runs succeeded" in p.texts(f"{column} .study-status")[0], p.texts(f"{column} .study-status")
+        assert len(p.texts(f".study-column[data-study='{a}'] table.stats tbody tr")) == 2
+        p.wait.until(lambda d: d.execute_script(
+            "return [...document.querySelectorAll('#compare-columns figure')].every((f) => !f.hasAttribute('aria-busy'))"))
+        p.shot("1280-compare-live-done")
         errors = console_errors(d)
         assert not errors, f"console errors: {errors}"
     finally:

@@ -4,9 +4,11 @@ import * as api from "./api.js";
 import { BoardLibrary } from "./board_library.js";
 import { ComparePage } from "./compare_page.js";
 import { el } from "./dom.js";
+import { show_field_errors } from "./field_errors.js";
 import { SchemaForm } from "./schema_form.js";
 import { StudiesPage, remember_study } from "./studies_page.js";
 import { StudyPage } from "./study_page.js";
+import { SweepForm, form_pointer, split_sweep, study_with_sweep } from "./sweep_form.js";
 
 const kDraftKey = "snowdem.draft";
 
@@ -42,21 +44,33 @@ class DesignPage {
   constructor(schema) {
     this.form = new SchemaForm(schema, document.getElementById("form-fields"));
     this.form.on_change = () => this.preview();
+    this.sweep = new SweepForm(schema, document.getElementById("sweep-fields"));
+    this.sweep.on_change = () => this.preview();
     this.library = new BoardLibrary({ add_board: (b) => this.add_board(b), show_errors: (e, t) => this.show_errors(e, t) });
     this.form.on_save_board = (board, pointer) => this.library.save(board, pointer);
     let draft = null;
     try { draft = JSON.parse(sessionStorage.getItem(kDraftKey) || "null"); } catch { /* a fresh form */ }
-    this.form.render(draft ?? { name: "my-study" });
+    this.render(draft ?? { name: "my-study" });
     document.getElementById("study-form").addEventListener("submit", (e) => { e.preventDefault(); this.submit(); });
     document.getElementById("reset-form").addEventListener("click", () => this.load({ name: "my-study" }));
     this.preview();
   }
 
+  // the form's document apart from its sweep, each into its own form
+  render(doc) {
+    const parts = split_sweep(doc);
+    this.form.render(parts.doc);
+    this.sweep.render(parts.sweep);
+  }
+
   load(doc) {
-    this.form.render(doc);
+    this.render(doc);
     this.show_errors([]);
     this.preview();
   }
+
+  /// The study as it is sent: the form's fields with the sweep's.
+  value() { return study_with_sweep(this.form.value(), this.sweep.value(), this.sweep.board_field()); }
 
   /// Adds a board to the study (in place of the untouched first board), renamed when its name is taken.
   add_board(board) {
@@ -68,18 +82,22 @@ class DesignPage {
     const base = board.name || "board";
     let name = base;
     for (let k = 2; names.has(name); ++k) name = `${base}-${k}`;
-    this.load({ ...doc, boards: [...boards, { ...board, name }] });
+    this.form.render({ ...doc, boards: [...boards, { ...board, name }] });  // the sweep stays as it is
+    this.show_errors([]);
+    this.preview();
   }
 
   preview() {
-    const doc = this.form.value();
+    const doc = this.value();
     document.getElementById("study-json").textContent = JSON.stringify(doc, null, 2);
     sessionStorage.setItem(kDraftKey, JSON.stringify(doc));
   }
 
   show_errors(errors, title) {
     const summary = document.getElementById("form-errors");
-    const placed = this.form.show_errors(errors);
+    // the sweep's board is the form's first board
+    const at = this.value().sweep?.board ? (p) => form_pointer(p) : (p) => p;
+    const placed = show_field_errors(document.getElementById("study-form"), errors.map((e) => ({ ...e, pointer: at(e.pointer) })));
     if (!errors.length && !title) { summary.hidden = true; summary.replaceChildren(); return; }
     const items = placed.map(({ pointer, message, control }) => {
       const text = `${pointer || "the study"}: ${message}`;
@@ -101,7 +119,7 @@ class DesignPage {
     button.disabled = true;
     notify("");
     try {
-      const doc = this.form.value();
+      const doc = this.value();
       const accepted = await api.json("POST", "/v1/studies", doc);
       this.show_errors([]);
       remember_study(accepted.id, doc.name || "study");
@@ -137,6 +155,7 @@ async function main() {
     const hash = location.hash || "#/design";
     const m = hash.match(/^#\/studies\/(\d+)$/);
     notify("");
+    compare.close();
     if (m) { show_view("study"); study.open(Number(m[1])); return; }
     study.close();
     const pair = hash.match(/^#\/compare\/(\d+)\/(\d+)$/);

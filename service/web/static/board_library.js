@@ -1,5 +1,6 @@
 // Boards kept apart from any study: saved on the server by name (/v1/boards)
-// from the form's "Save board" buttons, and added back to a design; or the
+// from the form's "Save board" buttons (a name saved already is overwritten
+// once confirmed), renamed, deleted, and added back to a design; or the
 // boards of a past study, added to a design the same way.
 import * as api from "./api.js";
 import { el } from "./dom.js";
@@ -16,6 +17,7 @@ export class BoardLibrary {
     this.past = [];
     document.getElementById("board-library").addEventListener("toggle", (e) => { if (e.target.open) this.refresh(); });
     document.getElementById("add-saved-board").addEventListener("click", () => this.add_saved());
+    document.getElementById("rename-saved-board").addEventListener("click", () => this.rename_saved());
     document.getElementById("delete-saved-board").addEventListener("click", () => this.delete_saved());
     document.getElementById("past-study-form").addEventListener("submit", (e) => { e.preventDefault(); this.list_past(); });
     document.getElementById("add-past-board").addEventListener("click", () => this.add_past());
@@ -23,18 +25,26 @@ export class BoardLibrary {
 
   say(text) { document.getElementById("library-status").textContent = text; }
 
+  /// The saved boards by name, those whose name holds `name` where given.
+  async list(name = "") {
+    const boards = [];
+    let token = "";
+    do {
+      const q = new URLSearchParams({ page_size: String(kPageSize) });
+      if (name) q.set("name", name);
+      if (token) q.set("page_token", token);
+      const page = await api.json("GET", `/v1/boards?${q}`);
+      boards.push(...page.boards);
+      token = page.next_page_token;
+    } while (token && boards.length < kMaxListed);
+    return boards;
+  }
+
   /// Reads the saved boards (by name) into their list.
   async refresh() {
-    const boards = [];
+    let boards = [];
     try {
-      let token = "";
-      do {
-        const q = new URLSearchParams({ page_size: String(kPageSize) });
-        if (token) q.set("page_token", token);
-        const page = await api.json("GET", `/v1/boards?${q}`);
-        boards.push(...page.boards);
-        token = page.next_page_token;
-      } while (token && boards.length < kMaxListed);
+      boards = await this.list();
     } catch (err) {
       this.say(api.unsupported(err) ? "This server keeps no boards." : `Saved boards: ${err.message}`);
     }
@@ -44,18 +54,28 @@ export class BoardLibrary {
     select.replaceChildren(...boards.map((b) => el("option", { value: String(b.id) }, b.name)));
     if (!boards.length) select.append(el("option", { value: "" }, "none saved yet"));
     else if (boards.some((b) => String(b.id) === keep)) select.value = keep;
-    document.getElementById("add-saved-board").disabled = !boards.length;
-    document.getElementById("delete-saved-board").disabled = !boards.length;
+    for (const id of ["add-saved-board", "rename-saved-board", "delete-saved-board"])
+      document.getElementById(id).disabled = !boards.length;
   }
 
-  /// Saves one board of the form; the server's errors go beside its fields (`pointer` is the board's).
+  /// Saves one board of the form, over the saved board of its name once
+  /// confirmed; the server's errors go beside its fields (`pointer` is the board's).
   async save(board, pointer) {
     try {
-      const saved = await api.json("POST", "/v1/boards", board);
+      let saved = null, verb = "saved";
+      try {
+        saved = await api.json("POST", "/v1/boards", board);
+      } catch (err) {
+        if (err.status !== 409) throw err;
+        const same = (await this.list(board.name)).find((b) => b.name === board.name);
+        if (!same || !confirm(`A board named '${board.name}' is saved already. Overwrite it with this one?`)) throw err;
+        saved = await api.json("PUT", `/v1/boards/${same.id}`, board);
+        verb = "overwritten";
+      }
       this.show_errors([]);
       await this.refresh();
       document.getElementById("saved-boards").value = String(saved.id);
-      this.say(`Board '${saved.name}' saved.`);
+      this.say(`Board '${saved.name}' ${verb}.`);
     } catch (err) {
       const p = err.problem || {};
       const errors = (p.errors || []).map((e) => ({ pointer: `${pointer}${e.pointer ?? ""}`, message: e.message ?? "" }));
@@ -75,6 +95,21 @@ export class BoardLibrary {
     if (!b) return;
     this.add_board(b.board);
     this.say(`Board '${b.name}' added to the study.`);
+  }
+
+  /// Renames the selected saved board: its board under the new name, in its place.
+  async rename_saved() {
+    const b = this.selected_saved();
+    const name = b && prompt(`A new name for the saved board '${b.name}'`, b.name)?.trim();
+    if (!name || name === b.name) return;
+    try {
+      const saved = await api.json("PUT", `/v1/boards/${b.id}`, { ...b.board, name });
+      await this.refresh();
+      document.getElementById("saved-boards").value = String(saved.id);
+      this.say(`Board '${b.name}' renamed '${saved.name}'.`);
+    } catch (err) {
+      this.say(`Rename: ${err.message}`);
+    }
   }
 
   async delete_saved() {

@@ -23,6 +23,9 @@ export function num(x, digits = 4) {
   return Number(x.toPrecision(digits)).toString();
 }
 
+/// A time left, rounded up: "40 s", "3 min".
+export function duration_text(s) { return s < 60 ? `${Math.ceil(s)} s` : `${Math.ceil(s / 60)} min`; }
+
 /// Saves a Blob under a file name through a temporary link.
 export function save_blob(blob, name) {
   const url = URL.createObjectURL(blob);

@@ -3,6 +3,7 @@
 // (empty fields left out, so they take their defaults); the server's errors
 // shown beside the field their JSON pointer names.
 import { el, field_id } from "./dom.js";
+import { show_field_errors } from "./field_errors.js";
 
 const kUnits = [  // key suffix -> unit, longest first
   ["_kg_m2", "kg m²"], ["_kg_m3", "kg/m³"], ["_Nm2", "N m²"], ["_N_m", "N/m"], ["_m_s", "m/s"],
@@ -16,20 +17,20 @@ export function unit_of(key) {
   return "";
 }
 
-function label_of(key) {
+export function label_of(key) {
   if (kLabels[key]) return kLabels[key];
   const unit = unit_of(key);
   const bare = unit ? key.slice(0, key.length - kUnits.find(([s]) => key.endsWith(s))[0].length) : key;
   return bare.replaceAll("_", " ");
 }
 
-function range_text(s) {
+export function range_text(s) {
   const lo = s.exclusiveMinimum ?? s.minimum, hi = s.exclusiveMaximum ?? s.maximum;
   if (lo === undefined && hi === undefined) return "";
   return `${s.exclusiveMinimum !== undefined ? "(" : "["}${lo ?? "−∞"}, ${hi ?? "∞"}${s.exclusiveMaximum !== undefined ? ")" : "]"}`;
 }
 
-function default_text(s) {
+export function default_text(s) {
   if (!("default" in s)) return "";
   if (s.default === null) return "none";
   if (typeof s.default === "number") return String(Number(s.default.toPrecision(6)));
@@ -37,6 +38,21 @@ function default_text(s) {
 }
 
 function types_of(s) { return Array.isArray(s.type) ? s.type : s.type ? [s.type] : []; }
+
+/// A field's box: its label (name and unit), the control, a hint line and an
+/// error line, with ids from the JSON pointer so the server's errors find it.
+export function labelled_field({ pointer, label, unit = "", hint = "", description = "", control }) {
+  const id = field_id(pointer);
+  const hint_line = el("span", { class: "hint", id: `${id}-hint` }, hint);
+  const err = el("span", { class: "field-error", id: `${id}-err`, hidden: true });
+  const name = el("label", { for: control.id || id, title: description || "" },
+    el("span", { class: "name" }, label), unit ? el("span", { class: "unit" }, ` (${unit})`) : "");
+  const wrap = el("div", { class: "field", "data-pointer": pointer }, name, control, hint_line, err);
+  if (description) wrap.append(el("span", { class: "sr-only", id: `${id}-desc` }, description));
+  for (const c of control.matches?.("input,select,textarea") ? [control] : control.querySelectorAll("input"))
+    c.setAttribute("aria-describedby", `${id}-hint ${id}-err${description ? ` ${id}-desc` : ""}`);
+  return wrap;
+}
 
 export class SchemaForm {
   constructor(schema, container) {
@@ -52,7 +68,7 @@ export class SchemaForm {
     return s;
   }
 
-  /// The study's fields: the settings, then boards and compare (a sweep is sent as JSON).
+  /// The study's fields: the settings, then boards and compare (the sweep has its own form, sweep_form.js).
   study_schema() {
     const settings = this.resolve({ $ref: this.schema.$ref });
     const p = { ...settings.properties, boards: this.schema.properties.boards, compare: this.schema.properties.compare };
@@ -112,23 +128,14 @@ export class SchemaForm {
   }
 
   field(key, pointer, s, control, extra_hint = "") {
-    const id = field_id(pointer);
-    const unit = unit_of(key);
     const hint_parts = [];
     const d = default_text(s);
     if (d !== "") hint_parts.push(`default ${d}`);
     const r = range_text(s.items ? this.resolve(s.items) : s);
     if (r) hint_parts.push(`range ${r}`);
     if (extra_hint) hint_parts.push(extra_hint);
-    const hint = el("span", { class: "hint", id: `${id}-hint` }, hint_parts.join(" · "));
-    const err = el("span", { class: "field-error", id: `${id}-err`, hidden: true });
-    const label = el("label", { for: control.id || id, title: s.description || "" },
-      el("span", { class: "name" }, label_of(key)), unit ? el("span", { class: "unit" }, ` (${unit})`) : "");
-    const wrap = el("div", { class: "field", "data-pointer": pointer }, label, control, hint, err);
-    if (s.description) wrap.append(el("span", { class: "sr-only", id: `${id}-desc` }, s.description));
-    for (const c of control.matches?.("input,select,textarea") ? [control] : control.querySelectorAll("input"))
-      c.setAttribute("aria-describedby", `${id}-hint ${id}-err${s.description ? ` ${id}-desc` : ""}`);
-    return wrap;
+    return labelled_field({ pointer, label: label_of(key), unit: unit_of(key), hint: hint_parts.join(" · "),
+                            description: s.description, control });
   }
 
   build_input(s, key, pointer, value, parent) {
@@ -304,34 +311,6 @@ export class SchemaForm {
     };
   }
 
-  clear_errors() {
-    for (const e of this.container.querySelectorAll(".field-error")) { e.hidden = true; e.textContent = ""; }
-    for (const e of this.container.querySelectorAll("[aria-invalid]")) e.removeAttribute("aria-invalid");
-  }
-
-  /// Shows each {pointer, message} beside its field (or the nearest enclosing one);
-  /// answers the elements, first error first, for a summary to link to.
-  show_errors(errors) {
-    this.clear_errors();
-    const placed = [];
-    for (const { pointer, message } of errors) {
-      let p = pointer || "";
-      let target = null;
-      while (true) {
-        target = this.container.querySelector(`#${CSS.escape(field_id(p))}-err`);
-        if (target || p === "") break;
-        p = p.slice(0, p.lastIndexOf("/"));
-      }
-      const control = target ? this.container.querySelector(`#${CSS.escape(field_id(p))}`) : null;
-      if (!target) { placed.push({ pointer, message, control: null }); continue; }
-      target.hidden = false;
-      target.textContent = target.textContent ? `${target.textContent}; ${message}` : message;
-      if (control) {
-        control.setAttribute("aria-invalid", "true");
-        for (let d = control.closest("details"); d; d = d.parentElement.closest("details")) d.open = true;
-      }
-      placed.push({ pointer, message, control });
-    }
-    return placed;
-  }
+  /// Shows each {pointer, message} beside its field (field_errors.js).
+  show_errors(errors) { return show_field_errors(this.container, errors); }
 }

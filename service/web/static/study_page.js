@@ -2,16 +2,13 @@
 // over the beds, the comparisons with their intervals and verdicts, a sweep's
 // slopes, the charts (study_results.js draws these),
 // a frame player and the downloads. Cancel and delete where the server allows.
-// It follows a study by its event stream (GET /v1/studies/{id}/events), or by
-// reading the study every second where the server has none.
+// It follows a study while it runs with a StudyFollower (study_follow.js).
 import * as api from "./api.js";
-import { el, num, save_blob } from "./dom.js";
+import { duration_text, el, num, save_blob } from "./dom.js";
+import { StudyFollower } from "./study_follow.js";
 import { chart_figures, comparisons_table, stats_table, sweep_table } from "./study_results.js";
 
-const kPollMs = 1000;
 const kTerminal = new Set(["succeeded", "failed", "cancelled"]);
-
-function duration_text(s) { return s < 60 ? `${Math.ceil(s)} s` : `${Math.ceil(s / 60)} min`; }
 
 // The event stream's eta_s, else the run's elapsed time scaled by what is left.
 function eta_text(run) {
@@ -27,9 +24,7 @@ export class StudyPage {
     this.notify = notify;
     this.reuse = reuse;
     this.id = null;
-    this.timer = null;
-    this.source = null;      // the EventSource while one is open
-    this.has_events = true;  // false once the server showed it has no event stream
+    this.follower = null;    // follows the open study while it runs (study_follow.js)
     this.view = null;
     this.details = new Map();  // run id -> the full run view (phase, elapsed_s)
     this.results_drawn = false;
@@ -53,81 +48,32 @@ export class StudyPage {
     document.getElementById("study-status").textContent = "Loading…";
     document.querySelector("#runs-table tbody").replaceChildren();
     document.getElementById("results").hidden = true;
-    this.poll();
+    const follower = new StudyFollower(id, {
+      on_view: (view, how) => this.show(follower, view, how),
+      on_error: (err) => {
+        document.getElementById("study-status").textContent =
+          err.status === 404 ? `Study ${id} does not exist.` : `Cannot read study ${id}: ${err.message}`;
+      },
+    });
+    this.follower = follower;
+    follower.start();
   }
 
   close() {
-    clearTimeout(this.timer);
-    this.timer = null;
-    this.source?.close();
-    this.source = null;
+    this.follower?.stop();
+    this.follower = null;
     this.stop_play();
     this.id = null;
   }
 
-  /// Reads the whole study, draws it, and keeps following it while it runs.
-  async poll() {
-    const id = this.id;
-    try {
-      const view = await api.json("GET", `/v1/studies/${id}`);
-      if (id !== this.id) return;
-      this.view = view;
-      if (!this.has_events) await this.load_running(view);
-      if (id !== this.id) return;
-      this.draw_progress(view);
-      if (view.succeeded > 0 && (view.complete || view.succeeded !== this.drawn_succeeded)) this.draw_results(view);
-      if (view.complete) return;
-      if (this.has_events && typeof EventSource === "function") this.follow(id);
-      else this.timer = setTimeout(() => this.poll(), kPollMs);
-    } catch (err) {
-      if (id !== this.id) return;
-      document.getElementById("study-status").textContent =
-        err.status === 404 ? `Study ${id} does not exist.` : `Cannot read study ${id}: ${err.message}`;
-      if (err.status !== 404) this.timer = setTimeout(() => this.poll(), 3 * kPollMs);
-    }
-  }
-
-  follow(id) {
-    if (this.source) return;
-    const source = new EventSource(`/v1/studies/${id}/events`);
-    this.source = source;
-    let heard = false;
-    source.addEventListener("progress", (e) => {
-      heard = true;
-      if (id !== this.id) return;
-      const snap = JSON.parse(e.data);
-      const view = { ...this.view, status: snap.status, complete: snap.complete, succeeded: snap.succeeded,
-                     eta_s: snap.eta_s, runs: snap.runs };
-      this.view = view;
-      this.draw_progress(view);
-      // a run more succeeded: the table and comparisons grow
-      if (snap.succeeded !== this.drawn_succeeded && !snap.complete) this.refresh();
-    });
-    source.addEventListener("done", () => {
-      source.close();
-      if (this.source === source) this.source = null;
-      if (id === this.id) this.refresh();
-    });
-    source.onerror = () => {
-      if (heard) return;  // the browser reconnects by itself
-      // a server without the event stream: read the study every second instead
-      source.close();
-      if (this.source === source) this.source = null;
-      this.has_events = false;
-      if (id === this.id) this.timer = setTimeout(() => this.poll(), kPollMs);
-    };
-  }
-
-  /// Reads the whole study once more (results), without opening another stream.
-  async refresh() {
-    const id = this.id;
-    try {
-      const view = await api.json("GET", `/v1/studies/${id}`);
-      if (id !== this.id) return;
-      this.view = view;
-      this.draw_progress(view);
-      if (view.succeeded > 0) this.draw_results(view);
-    } catch { /* the next event tries again */ }
+  // A whole read draws the results when more runs succeeded; an event the progress alone.
+  async show(follower, view, how) {
+    if (how === "read" && follower.polling) await this.load_running(view);
+    if (follower !== this.follower) return;
+    this.view = view;
+    this.draw_progress(view);
+    if (how === "read" && view.succeeded > 0 && (view.complete || view.succeeded !== this.drawn_succeeded || !this.results_drawn))
+      this.draw_results(view);
   }
 
   // Phase and elapsed time of the running runs, for the ETA.
@@ -283,7 +229,7 @@ export class StudyPage {
         try { await api.json("POST", `/v1/runs/${r.id}:cancel`); } catch (e) { if (e.status !== 409) { this.notify(`Cancel run ${r.id}: ${e.message}`); return; } }
     }
     this.notify("Cancel requested: queued runs stop now, running ones at their next check.");
-    if (!this.source) { clearTimeout(this.timer); this.poll(); }
+    this.follower?.nudge();
   }
 
   async remove() {
