@@ -48,10 +48,12 @@ public:
     bool delete_run(std::int64_t id) override;
     bool delete_study(std::int64_t id) override;
     std::vector<std::int64_t> delete_studies_finished_before(double unix_s) override;
+    std::vector<std::int64_t> delete_studies_beyond_newest(long keep) override;
 
     std::optional<BoardRow> save_board(const NewBoard& board) override;
     std::optional<BoardRow> get_board(std::int64_t id) override;
     BoardPage list_boards(const BoardQuery& q) override;
+    BoardReplaced replace_board(std::int64_t id, const NewBoard& board) override;
     bool delete_board(std::int64_t id) override;
 
     std::optional<ClaimedJob> claim(const std::string& owner, double lease_s) override;

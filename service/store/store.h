@@ -98,6 +98,10 @@ public:
     /// running and whose last run ended before `unix_s` (a study without runs:
     /// created before it). Returns the ids deleted, oldest first.
     virtual std::vector<std::int64_t> delete_studies_finished_before(double unix_s) = 0;
+    /// Deletes (as delete_study) every study none of whose runs is queued or
+    /// running that is not among the newest `keep` (by created_at, then id).
+    /// Returns the ids deleted, oldest first.
+    virtual std::vector<std::int64_t> delete_studies_beyond_newest(long keep) = 0;
 
     // --- saved boards ---
 
@@ -106,6 +110,9 @@ public:
     virtual std::optional<BoardRow> get_board(std::int64_t id) = 0;
     /// Saved boards by name (lower case, byte order), then id.
     virtual BoardPage list_boards(const BoardQuery& q) = 0;
+    /// Gives saved board `id` this name and board in one step (its id and
+    /// created_at stay); refused when another saved board has the name.
+    virtual BoardReplaced replace_board(std::int64_t id, const NewBoard& board) = 0;
     /// False when there is no such board.
     virtual bool delete_board(std::int64_t id) = 0;
 
