@@ -30,6 +30,7 @@ add_library(snowdem_solver STATIC
   study_comparison.cpp
   study_metrics.cpp
   sweep_response.cpp
+  run_sweep.cpp
   bench_bed.cpp
   flex/profile_table.cpp
   flex/beam_properties.cpp

@@ -57,8 +57,9 @@ bool on_bed(const Vector3d& x, const BedParams& bed) {
 
 RunRecord run_board(const Study& study, const BoardDesign& board, const SnowBed& bed, int bed_index,
                     const Observer& observer) {
-    if (const std::string why = check(one_board_study(study, board)); !why.empty()) throw InvalidScenario(why);
-    const RunParams& run = study.run;
+    const Study one = one_board_study(study, board);  // its run holds a run sweep's value of this board
+    if (const std::string why = check(one); !why.empty()) throw InvalidScenario(why);
+    const RunParams& run = one.run;
     const double theta = bed.bed.slope_angle_rad;
 
     DemConfig cfg;

@@ -1,5 +1,6 @@
 #include "scenario.h"
 
+#include "run_sweep.h"
 #include "study_metrics.h"
 
 #include <algorithm>
@@ -34,6 +35,9 @@ Study paper_study() {
 
 Study one_board_study(const Study& study, const BoardDesign& board) {
     Study one = study;
+    const auto it = std::find_if(study.boards.begin(), study.boards.end(),
+                                 [&](const BoardDesign& b) { return b.name == board.name; });
+    if (it != study.boards.end()) one.run = run_of_board(study, static_cast<std::size_t>(it - study.boards.begin()));
     one.boards = {board};
     one.compare.pairs.clear();
     one.sweep = SweepParams{};

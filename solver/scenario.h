@@ -172,10 +172,11 @@ struct CompareParams {
     std::vector<std::string> decide_on = {"final_lateral_m"};
 };
 
-/// A board parameter swept over values: the study's boards are one base
-/// board at each value, and each metric's response to the value is fitted.
+/// A board or run parameter swept over values: the study's boards are one
+/// base board at each value (a run parameter's value in that board's run:
+/// solver/run_sweep.h), and each metric's response to the value is fitted.
 struct SweepParams {
-    std::string field;           ///< a numeric board key ("sidecut_radius_m"); empty: no sweep
+    std::string field;           ///< a numeric board key ("sidecut_radius_m") or "run.<key>" ("run.initial_speed_m_s"); empty: no sweep
     std::vector<double> values;  ///< the field's value on each board, in board order
     bool fit_inverse = false;    ///< fit the metrics against 1 / value (final Y against 1/R)
 };
@@ -198,7 +199,8 @@ Study paper_study();
 
 /// The study of one of its boards, as one run sees it: the shared settings
 /// and that board, without what names the study's other boards (the
-/// compared pairs, the sweep's one value a board).
+/// compared pairs, the sweep's one value a board); a run sweep's value of
+/// that board (found by name) set in its run.
 Study one_board_study(const Study& study, const BoardDesign& board);
 
 /// Returns the first violated constraint as "field: message", or "" when valid.

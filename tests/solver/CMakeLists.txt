@@ -9,6 +9,7 @@ add_executable(solver_tests
   board_shape_test.cpp
   board_box_test.cpp
   board_run_test.cpp
+  run_sweep_test.cpp
   snow_bed_test.cpp
   bonded_bed_test.cpp
   recorder_test.cpp
