@@ -6,6 +6,7 @@ add_library(snowdem_schema STATIC
   json_text.cpp
   value_checks.cpp
   profile_codec.cpp
+  sweep_fields.cpp
   study_decoder.cpp
   study_checks.cpp
   scenario_decode.cpp

@@ -2,6 +2,8 @@
 
 #include "scenario_codec.h"
 
+#include "solver/run_sweep.h"
+
 #include <nlohmann/json.hpp>
 
 #include <exception>
@@ -76,6 +78,12 @@ void check_study(const Study& s, const StudyLayout& at, ErrorList& errors) {
     shared.boards = {BoardDesign{}};  // a valid board: only the shared settings can fail
     shared.compare.pairs.clear();     // they name boards: checked with the whole study
     if (const std::string m = solver::check(shared); !m.empty()) report(m, 0);
+    else if (solver::find_run_sweep_field(s.sweep.field))  // each value of a run sweep, as its board's run sees it
+        for (std::size_t k = 0; k < s.sweep.values.size(); ++k) {
+            Study swept = shared;
+            swept.run = solver::run_of_board(s, k);
+            if (const std::string m = solver::check(swept); !m.empty()) errors.add(child_pointer("/sweep/values", k), m);
+        }
     for (std::size_t k = 0; k < s.boards.size(); ++k) {
         Study one;  // valid shared settings: only this board can fail
         one.boards = {s.boards[k]};

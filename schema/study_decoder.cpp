@@ -1,6 +1,7 @@
 #include "study_decoder.h"
 
 #include "profile_codec.h"
+#include "sweep_fields.h"
 
 #include "solver/snow_presets.h"
 #include "solver/study_metrics.h"
@@ -89,7 +90,8 @@ void StudyDecoder::run(const json& doc, const StudyLayout& at, solver::RunParams
 
 /// {"board", "field", "values" | "from", "to", "steps", "fit"}: with a
 /// board, the study's boards are made from it; without, the boards given
-/// must hold the values (an encoded sweep).
+/// must hold the values (an encoded sweep). A run parameter's values stay in
+/// the sweep: each board's run takes its own (solver::one_board_study).
 void StudyDecoder::sweep(const json& doc, Study& s) {
     const std::string ptr = "/sweep";
     if (!expect_object(doc, ptr)) return;
@@ -97,20 +99,17 @@ void StudyDecoder::sweep(const json& doc, Study& s) {
         if (!std::set<std::string>{"board", "field", "values", "from", "to", "steps", "fit"}.count(item.key()))
             errors.add(child_pointer(ptr, item.key()), "unknown key; allowed keys here: board, field, values, from, to, steps, fit");
     solver::SweepParams& w = s.sweep;
-    const auto table = board_fields();
-    const auto field = doc.contains("field") && doc["field"].is_string()
-                           ? std::find_if(table.begin(), table.end(),
-                                          [&](const auto& f) { return f.rule.key == doc["field"].get<std::string>(); })
-                           : table.end();
-    if (field == table.end() ||
-        (field->rule.type != FieldType::number && field->rule.type != FieldType::number_or_null)) {
-        std::string numeric;
-        for (const auto& f : table)
-            if (f.rule.type == FieldType::number || f.rule.type == FieldType::number_or_null)
-                numeric += (numeric.empty() ? "" : ", ") + std::string(f.rule.key);
-        return errors.add(ptr + "/field", "is required: a numeric board key (" + numeric + ")");
+    const std::string key = doc.contains("field") && doc["field"].is_string() ? doc["field"].get<std::string>() : "";
+    const FieldRule* rule = sweep_field_rule(key);
+    if (!rule) {
+        std::string keys;
+        for (const std::string& k : sweep_field_keys()) keys += (keys.empty() ? "" : ", ") + k;
+        return errors.add(ptr + "/field", "is required: a numeric board key or a run parameter (" + keys + ")");
     }
-    w.field = std::string(field->rule.key);
+    const Field<BoardDesign>* board_field = swept_board_field(key);  // nullptr: a run parameter
+    if (!board_field && key.starts_with("run.edge_control.") && !s.run.edge_control.enabled)
+        errors.add(ptr + "/field", key + " acts only on a rider who holds the edge: set run.edge_control.enabled");
+    w.field = key;
     if (doc.contains("fit")) {
         if (doc["fit"] == "inverse") w.fit_inverse = true;
         else if (doc["fit"] != "linear") errors.add(ptr + "/fit", "must be \"linear\" or \"inverse\" (against 1 / value)");
@@ -121,10 +120,10 @@ void StudyDecoder::sweep(const json& doc, Study& s) {
         const json& list = doc["values"];
         if (!expect_array(list, ptr + "/values")) return;
         for (std::size_t k = 0; k < list.size(); ++k)
-            if (const auto x = number(list[k], child_pointer(ptr + "/values", k), field->rule)) w.values.push_back(*x);
+            if (const auto x = number(list[k], child_pointer(ptr + "/values", k), *rule)) w.values.push_back(*x);
     } else {
-        const auto from = doc.contains("from") ? number(doc["from"], ptr + "/from", field->rule) : std::nullopt;
-        const auto to = doc.contains("to") ? number(doc["to"], ptr + "/to", field->rule) : std::nullopt;
+        const auto from = doc.contains("from") ? number(doc["from"], ptr + "/from", *rule) : std::nullopt;
+        const auto to = doc.contains("to") ? number(doc["to"], ptr + "/to", *rule) : std::nullopt;
         const FieldRule steps_rule{"steps", FieldType::integer, 2, double(kMaxBoards)};
         const auto steps = doc.contains("steps") ? number(doc["steps"], ptr + "/steps", steps_rule) : std::nullopt;
         if (!from || !to || !steps) return errors.add(ptr, "needs from, to and steps (2 to 64)");
@@ -139,21 +138,25 @@ void StudyDecoder::sweep(const json& doc, Study& s) {
         if (s.boards.size() != w.values.size())
             return errors.add(ptr + "/values", "has " + std::to_string(w.values.size()) + " values for " +
                                                   std::to_string(s.boards.size()) + " boards");
-        for (std::size_t k = 0; k < s.boards.size(); ++k)
-            if (encode_field(*field, s.boards[k]) != json(w.values[k]))
+        for (std::size_t k = 0; board_field && k < s.boards.size(); ++k)
+            if (encode_field(*board_field, s.boards[k]) != json(w.values[k]))
                 errors.add(child_pointer("/boards", k) + "/" + w.field, "differs from the sweep's value " + format_number(w.values[k]));
         return;
     }
     json base = doc["board"];
     if (!expect_object(base, ptr + "/board")) return;
-    const std::string name = base.value("name", std::string("board"));
+    // a board named by the value: R5, R7.5; a run sweep's unnamed board by its key, initial_speed_m_s_2
+    const std::string name = base.value("name", board_field ? std::string("board") : key.substr(key.rfind('.') + 1) + "_");
     s.boards.clear();
+    std::map<std::string, std::size_t> first_with_name;
     for (std::size_t k = 0; k < w.values.size(); ++k) {
         json one = base;
-        one[w.field] = w.values[k];
+        if (board_field) one[w.field] = w.values[k];
         one["name"] = name + format_number(w.values[k]);
         BoardDesign b;
         if (!board(one, ptr + "/board", b)) return;
+        if (const auto [it, fresh] = first_with_name.emplace(b.name, k); !fresh)
+            return errors.add(child_pointer(ptr + "/values", k), "repeats the value at /sweep/values/" + std::to_string(it->second));
         s.boards.push_back(b);
     }
 }

@@ -2,6 +2,8 @@
 // key, type, bound and default (defaults as the solver structs initialise them).
 #include "schema/field_rules.h"
 #include "schema/scenario_codec.h"
+#include "schema/sweep_fields.h"
+#include "solver/run_sweep.h"
 #include "solver/snow_presets.h"
 #include "test_support.h"
 
@@ -195,6 +197,18 @@ TEST(SchemaAgreement, StructureAndListLimitsMatchTheCodec) {
     EXPECT_EQ(torques["items"]["$ref"], "#/$defs/torque_segment");
     // the default load program is the solver's
     EXPECT_EQ(torques["default"], encode_study(kDefault<solver::Study>)["run"]["torques"]);
+}
+
+TEST(SchemaAgreement, SweepFieldsAreTheCodecsBoardAndRunKeys) {
+    EXPECT_EQ(defs()["sweep"]["properties"]["field"]["enum"], json(sweep_field_keys()));
+    // every run parameter the solver sweeps has the run table's rule, in the run's own unit
+    for (const auto& f : solver::run_sweep_fields()) {
+        const FieldRule* rule = sweep_field_rule(f.field);
+        ASSERT_NE(rule, nullptr) << f.field;
+        EXPECT_EQ(rule->type, FieldType::number) << f.field;
+        EXPECT_EQ(rule->unit, FieldUnit::same) << f.field;
+        EXPECT_EQ(std::string(f.field).substr(std::string(f.field).rfind('.') + 1), rule->key) << f.field;
+    }
 }
 
 TEST(SchemaAgreement, EncodedStudyUsesOnlySchemaKeys) {

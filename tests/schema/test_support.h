@@ -103,6 +103,9 @@ inline std::vector<std::string> differences(const solver::Study& a, const solver
         cmp(x.end_s == y.end_s, f + "end_s");
         cmp(x.torque_Nm == y.torque_Nm, f + "torque_Nm");
     }
+    cmp(a.sweep.field == b.sweep.field, "sweep.field");
+    cmp(a.sweep.values == b.sweep.values, "sweep.values");
+    cmp(a.sweep.fit_inverse == b.sweep.fit_inverse, "sweep.fit_inverse");
     cmp(a.boards.size() == b.boards.size(), "boards.size");
     for (std::size_t k = 0; k < std::min(a.boards.size(), b.boards.size()); ++k) {
         const auto &x = a.boards[k], &y = b.boards[k];
