@@ -2,6 +2,8 @@
 
 #include "process.h"
 
+#include "solver/run_sweep.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -287,7 +289,7 @@ std::filesystem::path write_sweep_chart(const std::vector<solver::SweepResponse>
        << quote_single("Sweep of " + sweep.field + ": mean over the beds with its interval, and the fitted " +
                        (sweep.fit_inverse ? "line against 1/" + sweep.field : std::string("line")))
        << " noenhanced\nunset key\nset offsets graph 0.06, graph 0.06, graph 0.06, graph 0.06\n"
-       << "set xlabel " << quote_single(sweep.field) << " noenhanced\n";
+       << "set xlabel " << quote_single(solver::sweep_axis_label(sweep)) << " noenhanced\n";
     for (std::size_t m = 0; m < shown.size(); ++m) {
         const stats::LineFit& f = shown[m]->fit;
         std::ostringstream title, line;

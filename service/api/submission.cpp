@@ -4,6 +4,7 @@
 #include "service/store/study_looks.h"
 #include "solver/study_comparison.h"
 #include "schema/scenario_codec.h"
+#include "solver/run_sweep.h"
 #include "solver/snow_bed.h"
 
 #include <nlohmann/json.hpp>
@@ -27,10 +28,15 @@ json limit_errors(const solver::Study& study, const Limits& limits, const std::s
             "the bed would hold " + std::to_string(particles) + " particles, above this service's limit of " +
             std::to_string(limits.max_particles) +
             " (reduce bed/length_m, bed/width_m or bed/layers, or raise snow/particle_diameter_m)"));
-    if (study.run.duration_s > limits.max_duration_s)
-        errors.push_back(field_error(prefix + "/run/duration_s",
-            json(study.run.duration_s).dump() + " s is above this service's limit of " +
-            json(limits.max_duration_s).dump() + " s"));
+    // each board's run: a sweep of run.duration_s gives each its own
+    for (std::size_t k = 0; k < study.boards.size(); ++k) {
+        const double duration_s = solver::run_of_board(study, k).duration_s;
+        if (duration_s <= limits.max_duration_s) continue;
+        const bool swept = study.sweep.field == "run.duration_s";
+        errors.push_back(field_error(swept ? "/sweep/values/" + std::to_string(k) : prefix + "/run/duration_s",
+            json(duration_s).dump() + " s is above this service's limit of " + json(limits.max_duration_s).dump() + " s"));
+        if (!swept) break;  // the same for every board
+    }
     if (static_cast<int>(study.boards.size()) > limits.max_boards)
         errors.push_back(field_error("/boards", std::to_string(study.boards.size()) +
             " boards are above this service's limit of " + std::to_string(limits.max_boards)));

@@ -3,6 +3,7 @@
 #include "service/cli/commands.h"
 #include "service/cli/option_help.h"
 #include "service/cli/shared_options.h"
+#include "solver/run_sweep.h"
 #include "solver/study_comparison.h"
 
 #include <CLI/CLI.hpp>
@@ -28,6 +29,10 @@ int validate_study(const std::string& path) {
     std::printf("valid: %zu boards x %d beds, %zu runs of %g s simulated each, bed %g x %g m, study '%s'\n",
                 s.boards.size(), s.bed_count, runs, s.run.duration_s, s.bed.length_m, s.bed.width_m,
                 s.name.c_str());
+    if (!s.sweep.field.empty())
+        std::printf("sweep: %s over %zu values, %g to %g, one board each%s\n", s.sweep.field.c_str(),
+                    s.sweep.values.size(), s.sweep.values.front(), s.sweep.values.back(),
+                    solver::find_run_sweep_field(s.sweep.field) ? " (the same board, the value in its run)" : "");
     if (solver::until_resolved(s))
         std::printf("until resolved: up to %d beds (%zu runs), %d at a time\n", s.compare.max_bed_count,
                     s.boards.size() * static_cast<std::size_t>(s.compare.max_bed_count), s.compare.bed_step);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 
 namespace snowdem::render {
@@ -149,6 +150,18 @@ TEST(StudyCharts, SweepChartShowsEachStepAndTheFit) {
     int rows = 0;
     while (std::getline(data, line)) rows += !line.empty() && line[0] != '#';
     EXPECT_EQ(rows, 12);
+}
+
+TEST(StudyCharts, ARunSweepsChartLabelsItsAxisWithTheFieldAndItsUnit) {
+    const auto dir = std::filesystem::path(SNOWDEM_RENDER_TEST_OUT) / "sweep_run";  // kept to look at
+    std::filesystem::remove_all(dir);
+    solver::SweepParams sweep;
+    sweep.field = "run.initial_speed_m_s";
+    sweep.values = {5, 10, 15, 20};  // fake_sweep's values: the chart only draws them
+    write_sweep_chart(fake_sweep(), sweep, dir);
+    std::ifstream script(dir / "sweep.gp");
+    const std::string text{std::istreambuf_iterator<char>(script), {}};
+    EXPECT_NE(text.find("set xlabel 'run.initial_speed_m_s (m/s)'"), std::string::npos) << text;
 }
 
 TEST(StudyCharts, SweepChartWithoutASweepIsAnError) {

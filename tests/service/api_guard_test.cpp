@@ -55,6 +55,11 @@ TEST_F(GuardTest, MalformedWrongTypedUnknownAndOutOfRangeBodiesAreRefused) {
     negative["run"]["duration_s"] = -1.0;
     expect_refused("/v1/studies", negative.dump(), 422, "/run/duration_s");
 
+    json unsweepable = tiny_study(0);
+    unsweepable.erase("boards");
+    unsweepable["sweep"] = {{"field", "run.skin_m"}, {"values", {0.001, 0.002}}, {"board", json::object()}};
+    expect_refused("/v1/studies", unsweepable.dump(), 422, "/sweep/field");
+
     json run_unknown = tiny_run();
     run_unknown["extra"] = 1;
     expect_refused("/v1/runs", run_unknown.dump(), 422, "/extra");
@@ -69,6 +74,10 @@ TEST_F(GuardTest, ServiceLimitsNameTheField) {
     json long_run = tiny_study();
     long_run["run"]["duration_s"] = 2.0;
     expect_refused("/v1/studies", long_run.dump(), 422, "/run/duration_s");
+    json long_value = tiny_study(0);  // a sweep's duration above the limit: named at its value
+    long_value.erase("boards");
+    long_value["sweep"] = {{"field", "run.duration_s"}, {"values", {0.1, 2.0}}, {"board", json::object()}};
+    expect_refused("/v1/studies", long_value.dump(), 422, "/sweep/values/1");
 
     json huge_bed = tiny_study();
     huge_bed["bed"]["length_m"] = 10.0;

@@ -3,6 +3,9 @@
 #include "service/store/open_store.h"
 #include "server_fixture.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace snowdem::test {
 namespace {
 
@@ -74,6 +77,47 @@ TEST_F(SubmitTest, StudyRunsEveryBoardOnOneBedAndShowsTheTable) {
     ASSERT_TRUE(text);
     ASSERT_EQ(text->status, 200);
     EXPECT_NE(text->body.find("R5"), std::string::npos) << text->body;
+}
+
+// The speed of a run's first sample, from its timeseries (columns and rows).
+double first_speed_m_s(const json& ts) {
+    const auto& columns = ts["columns"];
+    double sum = 0;
+    for (const char* name : {"vx_mps", "vy_mps", "vz_mps"}) {
+        const auto it = std::find(columns.begin(), columns.end(), name);
+        if (it == columns.end()) ADD_FAILURE() << "no column " << name;
+        const double v = it == columns.end() ? 0 : ts["rows"][0][it - columns.begin()].get<double>();
+        sum += v * v;
+    }
+    return std::sqrt(sum);
+}
+
+TEST_F(SubmitTest, RunSweepRunsEachValueOnTheWorkersOnTheSameBed) {
+    start_server(2);
+    json doc = tiny_study(0);
+    doc.erase("boards");
+    doc["sweep"] = {{"field", "run.initial_speed_m_s"}, {"values", {0.5, 1.5}}, {"board", {{"name", "v"}}}};
+    auto res = post_json("/v1/studies", doc);
+    ASSERT_TRUE(res);
+    ASSERT_EQ(res->status, 202) << res->body;
+    const json accepted = json::parse(res->body);
+    ASSERT_EQ(accepted["run_ids"].size(), 2u);
+    for (const auto& id : accepted["run_ids"]) ASSERT_TRUE(wait_run(id.get<long>(), "succeeded"));
+    std::vector<json> runs;
+    for (const auto& id : accepted["run_ids"]) runs.push_back(get_json("/v1/runs/" + std::to_string(id.get<long>())));
+    EXPECT_EQ(runs[0]["bed_key"], runs[1]["bed_key"]);
+    const double speeds[] = {0.5, 1.5};
+    for (std::size_t k = 0; k < 2; ++k) {
+        EXPECT_EQ(runs[k]["board"], k == 0 ? "v0.5" : "v1.5");
+        EXPECT_EQ(runs[k]["scenario"]["run"]["initial_speed_m_s"], speeds[k]);
+        const json ts = get_json("/v1/runs/" + std::to_string(runs[k]["id"].get<long>()) + "/timeseries");
+        ASSERT_GT(ts["rows"].size(), 0u);
+        EXPECT_NEAR(first_speed_m_s(ts), speeds[k], 1e-12) << runs[k]["board"];  // stored as doubles
+    }
+    const json view = get_json("/v1/studies/" + std::to_string(accepted["id"].get<long>()));
+    ASSERT_TRUE(view["sweep"].is_object()) << view.dump(2);
+    EXPECT_EQ(view["sweep"]["field"], "run.initial_speed_m_s");
+    EXPECT_EQ(view["sweep"]["metrics"]["final_lateral_m"]["value"], json::parse("[0.5, 1.5]"));
 }
 
 TEST_F(SubmitTest, IdempotencyKeyReturnsTheSameRunAndRefusesAnotherBody) {

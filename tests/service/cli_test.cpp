@@ -168,6 +168,10 @@ TEST(Cli, ValidateAcceptsEveryExampleAndCountsItsRuns) {
                                      std::to_string(decoded.value->bed_count) + " beds, ";
         EXPECT_EQ(r.out.rfind(expected, 0), 0u) << r.out;
         EXPECT_NE(r.out.find("'" + decoded.value->name + "'"), std::string::npos) << r.out;
+        if (!decoded.value->sweep.field.empty())  // sweep_edge_angle.json
+            EXPECT_NE(r.out.find("\nsweep: " + decoded.value->sweep.field + " over " +
+                                 std::to_string(decoded.value->sweep.values.size()) + " values"),
+                      std::string::npos) << r.out;
     }
 }
 

@@ -8,12 +8,14 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <map>
 #include <set>
+#include <sstream>
 
 namespace snowdem::test {
 namespace {
@@ -83,6 +85,44 @@ TEST(RunCommand, TwoJobsAtATimeGiveTheResultsOfOneAtATime) {
     EXPECT_EQ(b[0]["board"], "R5");
     EXPECT_EQ(b[2]["board"], "R15");
     EXPECT_TRUE(std::filesystem::exists(dir.file("two") + "/R15/timeseries.csv"));
+}
+
+// The first data row of a run's timeseries.csv, by column name.
+std::map<std::string, double> first_row(const std::string& csv_path) {
+    std::ifstream in(csv_path);
+    std::string header, row;
+    std::getline(in, header);
+    std::getline(in, row);
+    std::map<std::string, double> out;
+    std::istringstream names(header), cells(row);
+    for (std::string name, cell; std::getline(names, name, ',') && std::getline(cells, cell, ',');)
+        out[name] = std::stod(cell);
+    return out;
+}
+
+// `snowdem run` of a sweep of the initial speed: one run a value, each
+// starting at its value, on the same bed; summary.json's sweep names the field.
+TEST(RunCommand, ARunSweepStartsEachBoardAtItsValue) {
+    TempDir dir;
+    json study = tiny_study(0, 0.02);
+    study.erase("boards");
+    study["sweep"] = {{"field", "run.initial_speed_m_s"}, {"values", {0.5, 1.5}}, {"board", {{"name", "v"}}}};
+    {
+        std::ofstream file(dir.file("study.json"));
+        file << study.dump();
+    }
+    ASSERT_EQ(Child({"run", dir.file("study.json"), "--out", dir.file("out"), "--bed-cache", shared_bed_cache(),
+                     "--threads", "1"}).wait(120), 0);
+    for (const auto& [board, speed_m_s] : {std::pair{"v0.5", 0.5}, std::pair{"v1.5", 1.5}}) {
+        const auto row = first_row(dir.file("out") + "/" + board + "/timeseries.csv");
+        ASSERT_EQ(row.count("vx_mps") + row.count("vz_mps"), 2u) << board;
+        const double speed = std::hypot(row.at("vx_mps"), row.at("vy_mps"), row.at("vz_mps"));
+        EXPECT_NEAR(speed, speed_m_s, 1e-8) << board;  // the CSV's 9 digits
+    }
+    std::ifstream in(dir.file("out") + "/summary.json");
+    const json summary = json::parse(in);
+    EXPECT_EQ(summary["sweep"]["field"], "run.initial_speed_m_s") << summary.dump(2).substr(0, 2000);
+    ASSERT_EQ(summary["runs"].size(), 2u);
 }
 
 // With --frames, two runs at a time each render their own frames (a GL

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <map>
 
 namespace snowdem::test {
 namespace {
@@ -38,6 +39,28 @@ TEST(RunsForBeds, EachRunOfASweepHoldsAStudyOfItsOneBoardThatDecodes) {
     }
     EXPECT_EQ(runs[0].board_name, runs[1].board_name);  // board-major: both beds of the first value
     EXPECT_NE(runs[0].board_name, runs[2].board_name);
+}
+
+TEST(RunsForBeds, EachRunOfARunSweepHoldsItsValueOnTheBedsOfTheUnsweptStudy) {
+    // the worker runs the scenario a run holds: its run must carry the board's value, its beds the study's
+    const auto d = schema::decode_study(nlohmann::json::parse(
+        R"({"bed_count": 2, "sweep": {"field": "run.initial_speed_m_s", "values": [0.5, 2], "board": {"name": "v"}}})"));
+    ASSERT_TRUE(d.ok()) << schema::format_errors(d.errors);
+    const auto plain = schema::decode_study(nlohmann::json::parse(R"({"bed_count": 2, "boards": [{"name": "v"}]})"));
+    ASSERT_TRUE(plain.ok());
+    const auto runs = service::runs_for_beds(*d.value, 0, 2);
+    const auto plain_runs = service::runs_for_beds(*plain.value, 0, 2);
+    ASSERT_EQ(runs.size(), 4u);
+    const std::map<std::string, double> speed_of = {{"v0.5", 0.5}, {"v2", 2.0}};
+    for (const auto& r : runs) {
+        const auto one = schema::decode_study(nlohmann::json::parse(r.scenario_json));
+        ASSERT_TRUE(one.ok()) << r.board_name << ": " << schema::format_errors(one.errors);
+        ASSERT_EQ(speed_of.count(r.board_name), 1u) << r.board_name;
+        EXPECT_EQ(one.value->run.initial_speed_m_s, speed_of.at(r.board_name)) << r.board_name;
+        EXPECT_TRUE(one.value->sweep.field.empty());
+        EXPECT_EQ(r.bed_key, plain_runs[static_cast<std::size_t>(r.bed_index)].bed_key) << r.board_name;
+    }
+    EXPECT_NE(runs[0].bed_key, runs[1].bed_key);  // two beds, each shared by both values
 }
 
 TEST(RunsForBeds, EachRunOfAStudyWithComparedPairsHoldsAStudyThatDecodes) {
