@@ -102,5 +102,26 @@ TEST(ScenarioExamples, FlexExampleIsASoftAndAStiffR10OnTheStudysSettings) {
     expect_example("examples/flex_soft_stiff.json", expected);
 }
 
+// one R10 at three held edge angles on the defaults: the rider holds the
+// edge (no open-loop edging torque), the steering torque as the paper's
+TEST(ScenarioExamples, EdgeAngleSweepIsOneR10AtThreeHeldEdgeAnglesOnTheDefaults) {
+    solver::Study expected;
+    expected.name = "sweep_edge_angle";
+    expected.run.edge_control.enabled = true;
+    expected.run.torques = {{0.0, 0.4, Eigen::Vector3d(0, 0, 5)}};
+    expected.boards.assign(3, solver::BoardDesign{});
+    const double angles_deg[] = {20, 30, 40};
+    for (std::size_t k = 0; k < 3; ++k) {
+        expected.boards[k].name = "R10_edge" + std::to_string(static_cast<int>(angles_deg[k]));
+        expected.boards[k].sidecut_radius_m = 10;
+        expected.sweep.values.push_back(angles_deg[k]);
+    }
+    expected.sweep.field = "run.edge_control.target_edge_angle_deg";
+    expect_example("examples/sweep_edge_angle.json", expected);
+    // the paper's steering torque, its edging torque left to the rider
+    EXPECT_EQ(solver::RunParams{}.torques[1].torque_Nm, expected.run.torques[0].torque_Nm);
+    EXPECT_EQ(solver::RunParams{}.torques[1].end_s, expected.run.torques[0].end_s);
+}
+
 }  // namespace
 }  // namespace snowdem::schema
