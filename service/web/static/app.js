@@ -70,7 +70,7 @@ class DesignPage {
   }
 
   /// The study as it is sent: the form's fields with the sweep's.
-  value() { return study_with_sweep(this.form.value(), this.sweep.value(), this.sweep.board_field()); }
+  value() { return study_with_sweep(this.form.value(), this.sweep.value()); }
 
   /// Adds a board to the study (in place of the untouched first board), renamed when its name is taken.
   add_board(board) {

@@ -1,9 +1,9 @@
 // The study form's sweep: a field (sweep_fields.js), its values as a range
 // (from, to, steps) or a list, and the fit against the value or 1 / value;
 // read back as the study's `sweep` object as the API takes it. With one
-// board in the form and a board field swept, that board is the sweep's
-// `board` and the server makes the study's boards from it; with several,
-// the boards go as they are and must hold the values in order.
+// board in the form, that board is the sweep's `board` and the server makes
+// the study's boards from it (a run field's sweep needs it so); with several,
+// the boards go as they are and must hold a board field's values in order.
 import { el, field_id } from "./dom.js";
 import { default_text, labelled_field, range_text } from "./schema_form.js";
 import { sweep_fields } from "./sweep_fields.js";
@@ -14,10 +14,10 @@ export function parse_values(text) {
 }
 
 /// The study to send: the form's document with the sweep's (the one board moved into it).
-export function study_with_sweep(doc, sweep, board_field) {
+export function study_with_sweep(doc, sweep) {
   if (!sweep) return doc;
   const boards = doc.boards ?? [];
-  if (!board_field || boards.length > 1) return { ...doc, sweep };
+  if (boards.length > 1) return { ...doc, sweep };
   const { boards: _, ...rest } = doc;
   return { ...rest, sweep: { board: boards[0] ?? {}, ...sweep } };
 }
@@ -51,8 +51,8 @@ export class SweepForm {
     details.open = !!sweep;
     details.append(el("summary", {}, "Sweep"),
       el("p", { class: "hint" }, "One field over several values, one board each: the study fits each metric against the value. " +
-        "A board field with one board in the form makes the boards from it, named by its name and the value; " +
-        "with several, each board must hold its value."));
+        "One board in the form makes the boards from it, named by its name and the value; " +
+        "with several, each board must hold its value of a board field."));
     const body = el("div", { class: "fields" });
     details.append(body, el("p", { class: "field-error", id: `${field_id("/sweep")}-err`, hidden: true }));
 
@@ -128,9 +128,6 @@ export class SweepForm {
     boxes.from.querySelector(".hint").textContent = about;
     boxes.to.querySelector(".hint").textContent = about;
   }
-
-  /// True when the swept field is a board's (the form's one board can then be the sweep's).
-  board_field() { return this.selected()?.group === "board" || (!!this.controls?.field.value && !this.selected()); }
 
   /// The sweep as the API takes it, without its board; undefined for none.
   value() {
