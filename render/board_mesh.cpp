@@ -1,5 +1,7 @@
 #include "board_mesh.h"
 
+#include "solver/flex/bent_board.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -66,6 +68,12 @@ TriangleMesh make_board_mesh(const solver::BoardShape& shape, int stations) {
     add(0, 2, 3, BoardFace::kCap);
     add(n + 0, n + 2, n + 1, BoardFace::kCap);  // nose cap faces +x
     add(n + 0, n + 3, n + 2, BoardFace::kCap);
+    return mesh;
+}
+
+TriangleMesh bend_board_mesh(TriangleMesh mesh, const solver::flex::FlexBody& flex) {
+    for (Eigen::Vector3f& v : mesh.vertices)
+        v = solver::flex::bent_point(flex.model->system, flex.beam.u, v.cast<double>()).cast<float>();
     return mesh;
 }
 

@@ -3,6 +3,7 @@
 // half_width(x) and kick(x) the physics uses: the planform with its sidecut,
 // the kick at nose and tail, and the thickness. Body frame (m).
 #include "solver/board_shape.h"
+#include "solver/flex/flex_body.h"
 
 #include <Eigen/Core>
 
@@ -28,6 +29,12 @@ struct TriangleMesh {
 /// rounded nose and tail change fastest. Every edge is shared by exactly two
 /// triangles.
 TriangleMesh make_board_mesh(const solver::BoardShape& shape, int stations = 161);
+
+/// The mesh carried onto the board as its beam bends and twists it
+/// (flex/bent_board.h's bent_point: the surface the contacts see), each
+/// vertex by its own station's deflection, slope and twist; the faces as
+/// they were. Body frame (m).
+TriangleMesh bend_board_mesh(TriangleMesh mesh, const solver::flex::FlexBody& flex);
 
 /// Body x of the nose tip (> 0) where half_width falls to zero (m).
 double board_tip_x(const solver::BoardShape& shape);

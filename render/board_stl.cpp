@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -13,19 +14,18 @@
 namespace snowdem::render {
 
 namespace {
+
 void put_floats(std::ofstream& out, const Eigen::Vector3f& v) {
     // STL is little-endian IEEE 754, as is every machine we build on.
     out.write(reinterpret_cast<const char*>(v.data()), 3 * sizeof(float));
 }
-}  // namespace
 
-void write_board_stl(const solver::BoardShape& shape, const std::filesystem::path& path) {
-    const TriangleMesh mesh = make_board_mesh(shape);
+// The mesh as binary STL with `text` in its 80-byte header.
+void write_mesh_stl(const TriangleMesh& mesh, const std::string& text, const std::filesystem::path& path) {
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error("cannot open " + path.string() + " for writing");
 
     char header[80] = {};
-    const std::string text = "snowdem board '" + shape.design().name + "' units mm, body frame x nose y left z up";
     std::memcpy(header, text.data(), std::min(text.size(), sizeof(header)));
     out.write(header, sizeof(header));
     const auto count = static_cast<std::uint32_t>(mesh.triangles.size());
@@ -45,6 +45,19 @@ void write_board_stl(const solver::BoardShape& shape, const std::filesystem::pat
         out.write(reinterpret_cast<const char*>(&attribute), sizeof(attribute));
     }
     if (!out) throw std::runtime_error("cannot write " + path.string());
+}
+
+}  // namespace
+
+void write_board_stl(const solver::BoardShape& shape, const std::filesystem::path& path) {
+    write_mesh_stl(make_board_mesh(shape),
+                   "snowdem board '" + shape.design().name + "' units mm, body frame x nose y left z up", path);
+}
+
+void write_bent_board_stl(const solver::BoardShape& shape, const solver::flex::FlexBody& flex,
+                          const std::filesystem::path& path) {
+    write_mesh_stl(bend_board_mesh(make_board_mesh(shape), flex),
+                   "snowdem board '" + shape.design().name + "' bent, units mm, body frame x nose y left z up", path);
 }
 
 }  // namespace snowdem::render

@@ -35,9 +35,11 @@ void put(MeshVertex& v, const Eigen::Vector3f& p, const Eigen::Vector3f& n, cons
     std::memcpy(v.colour, c.data(), 4);
 }
 
-/// Triangle soup with face normals and per-face colours.
-std::vector<MeshVertex> board_vertices(const solver::BoardShape& shape) {
-    const TriangleMesh mesh = make_board_mesh(shape);
+/// Triangle soup with face normals and per-face colours; bent by `flex`
+/// where given (the colours stay those of the unbent stations).
+std::vector<MeshVertex> board_vertices(const solver::BoardShape& shape, const solver::flex::FlexBody* flex) {
+    const TriangleMesh unbent = make_board_mesh(shape);
+    const TriangleMesh mesh = flex ? bend_board_mesh(unbent, *flex) : unbent;
     const double half_edge = shape.design().effective_edge_m / 2;
     std::vector<MeshVertex> out(3 * mesh.triangles.size());
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
@@ -52,7 +54,9 @@ std::vector<MeshVertex> board_vertices(const solver::BoardShape& shape) {
                 // The nose beyond its contact point in a lighter colour (the heading reads at a
                 // glance) and two darker stance bands (the top's plane reads in perspective).
                 // mid x of the quad between two stations: both its triangles get the same colour
-                const double x = 0.5 * (std::min({a.x(), b.x(), c.x()}) + std::max({a.x(), b.x(), c.x()}));
+                const Eigen::Vector3f &ua = unbent.vertices[tri[0]], &ub = unbent.vertices[tri[1]],
+                                      &uc = unbent.vertices[tri[2]];
+                const double x = 0.5 * (std::min({ua.x(), ub.x(), uc.x()}) + std::max({ua.x(), ub.x(), uc.x()}));
                 const bool stance = std::abs(std::abs(x) - 0.27 * shape.design().length_m / 1.5) < 0.05;
                 colour = x > half_edge ? kBoardNoseColour : stance ? kBoardStanceColour : kBoardTopColour;
                 break;
@@ -98,9 +102,14 @@ struct FrameRenderer::Gl {
 
     Gl(int width, int height) : backend(make_gl_backend(width, height)) {}
 
-    void upload_board(const solver::BoardShape& shape) {
+    void upload_board(const solver::BoardShape& shape, const solver::flex::FlexBody* flex) {
+        if (flex) {  // a bent board changes every frame: nothing to keep
+            backend->set_board(board_vertices(shape, flex));
+            have_board = false;
+            return;
+        }
         if (have_board && same_geometry(board_design, shape.design())) return;
-        backend->set_board(board_vertices(shape));
+        backend->set_board(board_vertices(shape, nullptr));
         board_design = shape.design();
         have_board = true;
     }
@@ -140,7 +149,7 @@ Image FrameRenderer::render(const solver::FrameView& view) {
     const std::vector<MeshVertex> slope = slope_vertices(view, settings_.slope_margin_m);
     scene.slope = slope;
     if (view.shape) {
-        gl.upload_board(*view.shape);
+        gl.upload_board(*view.shape, view.flex);
         const Eigen::Affine3d model = Eigen::Translation3d(view.board_position_m) * view.board_attitude.normalized();
         scene.board = true;
         scene.board_model = model.matrix().cast<float>();
@@ -189,6 +198,12 @@ Image FrameRenderer::render(const solver::FrameView& view) {
         lines.emplace_back(buf);
         std::snprintf(buf, sizeof buf, "%zu particles, %s view", drawn, cam.orthographic ? "top" : "chase");
         lines.emplace_back(buf);
+        if (view.flex) {  // the time series' bend_m and twist_deg
+            const solver::flex::BoardBend bend = solver::flex::board_bend(*view.flex);
+            std::snprintf(buf, sizeof buf, "bend %+.1f mm   twist %+.2f deg", bend.centre_deflection_m * 1000 + 0.0,
+                          bend.twist_rad * 180 / std::numbers::pi + 0.0);
+            lines.emplace_back(buf);
+        }
         const int below = draw_info_panel(image, lines, s);
         if (view.shape) draw_edge_gauge(image, 8 * s, below + 4 * s, edge_angle_rad(view), s);
     }

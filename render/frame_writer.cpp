@@ -1,6 +1,7 @@
 #include "frame_writer.h"
 
 #include "solver/board_shape.h"
+#include "solver/flex/flex_body.h"
 
 #include <algorithm>
 #include <chrono>
@@ -15,6 +16,7 @@ struct FrameWriter::Snapshot {
     int index = 0;
     solver::Particles particles;  // only position, settled position, radius, flag
     std::optional<solver::BoardShape> shape;
+    std::optional<solver::flex::FlexBody> flex;
     solver::FrameView view;
 
     Snapshot(const solver::FrameView& v, int n) : index(n), view(v) {
@@ -28,6 +30,10 @@ struct FrameWriter::Snapshot {
         if (v.shape) {
             shape.emplace(*v.shape);
             view.shape = &*shape;
+        }
+        if (v.flex) {
+            flex.emplace(*v.flex);
+            view.flex = &*flex;
         }
     }
 };

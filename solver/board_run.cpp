@@ -111,6 +111,7 @@ RunRecord run_board(const Study& study, const BoardDesign& board, const SnowBed&
         v.board_position_m = s.board->state.position_m;
         v.board_attitude = s.board->state.attitude;
         v.shape = &s.board->shape;
+        v.flex = s.board->flex ? &*s.board->flex : nullptr;
         v.slope_angle_rad = theta;
         v.bed_length_m = bed.bed.length_m;
         v.bed_width_m = bed.bed.width_m;

@@ -10,6 +10,9 @@
 namespace snowdem::solver {
 
 class BoardShape;
+namespace flex {
+struct FlexBody;
+}
 
 /// Progress of one phase ("settle bed 1/3", "run R5 bed 1").
 struct Progress {
@@ -27,6 +30,7 @@ struct FrameView {
     Eigen::Vector3d board_position_m = Eigen::Vector3d::Zero();        ///< slope frame (m)
     Eigen::Quaterniond board_attitude = Eigen::Quaterniond::Identity();  ///< body -> slope frame
     const BoardShape* shape = nullptr;
+    const flex::FlexBody* flex = nullptr;  ///< a flexible board's beam at t_s (flex/flex_body.h); null: rigid
     double slope_angle_rad = 0;
     double bed_length_m = 0, bed_width_m = 0;
 };

@@ -76,8 +76,10 @@ solver::RunRecord run_with_extras(const solver::Study& study, const solver::Boar
     // first frame time past each multiple of vtk_every_s
     observer.frame_interval_s = x.frames ? x.frame_interval_s : x.vtk_every_s;
     long vtk_written = 0;
+    std::optional<solver::flex::FlexBody> last_bend;  // a flexible board's beam at the last frame
     observer.on_frame = [&](const solver::FrameView& v) {
         if (png) (*png)(v);
+        if (png && v.flex) last_bend = *v.flex;
         if (vtk && v.t_s + 1e-9 >= vtk_written * x.vtk_every_s) {
             vtk->write(v);
             ++vtk_written;
@@ -87,6 +89,8 @@ solver::RunRecord run_with_extras(const solver::Study& study, const solver::Boar
     solver::RunRecord r = solver::run_board(study, board, bed, bed_index, observer);
     if (png) {
         png->finish();
+        if (last_bend)
+            render::write_bent_board_stl(solver::BoardShape(board), *last_bend, board_dir + "/board_bent.stl");
         const auto anim = render::make_animation(png->frames_dir(), board_dir + "/run.mp4");
         if (!anim.written) std::fprintf(stderr, "snowdem run: no animation: %s\n", anim.message.c_str());
     }

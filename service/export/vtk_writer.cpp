@@ -1,6 +1,8 @@
 #include "service/export/vtk_writer.h"
 
 #include "solver/board_shape.h"
+#include "solver/flex/bent_board.h"
+#include "solver/flex/flex_body.h"
 #include "solver/recorder.h"
 
 #include <cmath>
@@ -24,7 +26,7 @@ void VtkWriter::write(const solver::FrameView& v) {
     std::vector<std::size_t> live;
     for (std::size_t i = 0; i < p.size(); ++i)
         if (p.flag[i] != solver::kLost) live.push_back(i);
-    // board outline: the planform at the base, global frame
+    // board outline: the planform at the base, bent as the beam is, global frame
     std::vector<Eigen::Vector3d> outline;
     const auto& d = v.shape->design();
     const int m = 64;
@@ -32,7 +34,9 @@ void VtkWriter::write(const solver::FrameView& v) {
         for (int k = 0; k <= m; ++k) {
             const double x = (side ? 1 : -1) * (-d.length_m / 2 + d.length_m * k / m);
             const double y = (side ? -1 : 1) * v.shape->half_width(x);
-            const Eigen::Vector3d body(x, y, -d.thickness_m / 2 + v.shape->kick(x));
+            const Eigen::Vector3d unbent(x, y, -d.thickness_m / 2 + v.shape->kick(x));
+            const Eigen::Vector3d body =
+                v.flex ? solver::flex::bent_point(v.flex->model->system, v.flex->beam.u, unbent) : unbent;
             outline.push_back(g * (v.board_position_m + v.board_attitude * body));
         }
     std::ofstream out(directory_ + "/" + name);

@@ -1,6 +1,7 @@
 #pragma once
-// ParaView frames of a run: particles and the board's outline as VTK
-// PolyData (.vtp, ASCII XML) plus a .pvd index with the frame times.
+// ParaView frames of a run: particles and the board's outline (bent by a
+// flexible board's beam) as VTK PolyData (.vtp, ASCII XML) plus a .pvd
+// index with the frame times.
 #include "solver/observer.h"
 
 #include <string>

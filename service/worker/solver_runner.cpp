@@ -15,6 +15,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -106,15 +107,20 @@ JobRunner make_solver_runner(const BedSupplyOptions& beds, int threads, double f
         };
         // Frames: PNGs every frame_interval_s rendered off-screen in this worker
         // thread, kept as BLOBs with the results (one transaction: a retried run
-        // leaves no orphan files), plus the board's STL and an animation.
+        // leaves no orphan files), plus the board's STL (a flexible board's also as
+        // bent at the last frame, board_bent.stl) and an animation.
         RunResults results;
         std::unique_ptr<ScratchDir> scratch;
         std::unique_ptr<render::FrameWriter> frames;
+        std::optional<solver::flex::FlexBody> last_bend;  // a flexible board's beam at the last frame
         if (frame_interval_s > 0) {
             scratch = std::make_unique<ScratchDir>(std::to_string(job.run_id));
             frames = std::make_unique<render::FrameWriter>(scratch->path());
             run_observer.frame_interval_s = frame_interval_s;
-            run_observer.on_frame = [&](const solver::FrameView& v) { (*frames)(v); };
+            run_observer.on_frame = [&](const solver::FrameView& v) {
+                (*frames)(v);
+                if (v.flex) last_bend = *v.flex;
+            };
         }
         results.record = solver::run_board(study, study.boards[0], bed, job.bed_index, run_observer);
         if (frames) {
@@ -124,6 +130,11 @@ JobRunner make_solver_runner(const BedSupplyOptions& beds, int threads, double f
             const auto stl = scratch->path() / "board.stl";
             render::write_board_stl(solver::BoardShape(study.boards[0]), stl);
             results.files.push_back({"board.stl", "model/stl", read_bytes(stl)});
+            if (last_bend) {
+                const auto bent = scratch->path() / "board_bent.stl";
+                render::write_bent_board_stl(solver::BoardShape(study.boards[0]), *last_bend, bent);
+                results.files.push_back({"board_bent.stl", "model/stl", read_bytes(bent)});
+            }
             const auto mp4 = scratch->path() / "animation.mp4";
             if (render::make_animation(frames->frames_dir(), mp4).written)
                 results.files.push_back({"animation.mp4", "video/mp4", read_bytes(mp4)});

@@ -51,6 +51,10 @@ SurfaceQuery bent_query(const BoardShape& shape, const BeamSystem& system, const
     return out;
 }
 
+Eigen::Vector3d bent_point(const BeamSystem& system, const Eigen::VectorXd& u, const Eigen::Vector3d& q) {
+    return bend(section(system, u, q.x()), q);
+}
+
 void add_contact_load(const BeamSystem& system, const Eigen::VectorXd& u, const Eigen::Vector3d& point,
                       const Eigen::Vector3d& force, Eigen::VectorXd& loads) {
     const Section c = section(system, u, point.x());

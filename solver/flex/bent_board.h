@@ -20,6 +20,12 @@ namespace snowdem::solver::flex {
 SurfaceQuery bent_query(const BoardShape& shape, const BeamSystem& system, const Eigen::VectorXd& u,
                         const Eigen::Vector3d& p_body);
 
+/// The unbent board's body-frame point `q_unbent_m` carried onto the bent
+/// board (the map bent_query takes its closest points forward by): lifted by
+/// the section's z0 + w, turned by phi about the length axis, tilted by the
+/// slope. The identity with u = 0 and no camber, to the bit.
+Eigen::Vector3d bent_point(const BeamSystem& system, const Eigen::VectorXd& u, const Eigen::Vector3d& q_unbent_m);
+
 /// Adds to the beam's loads those of a force (N, body frame) on the bent
 /// board's surface at `point_m` (body frame): its z component (the
 /// deflection's direction) and its torque about the section's axis (the

@@ -7,6 +7,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 add_executable(render_tests
   frame_renderer_test.cpp
   board_mesh_test.cpp
+  bent_board_test.cpp
   charts_test.cpp
   frame_writer_test.cpp
   run_frames_test.cpp

@@ -59,6 +59,7 @@ add_executable(service_tests
   api_boards_test.cpp
   retention_test.cpp
   api_renders_test.cpp
+  vtk_writer_test.cpp
   api_query_test.cpp
   api_guard_test.cpp
   process_test.cpp
@@ -70,7 +71,7 @@ add_executable(service_tests
   study_events_test.cpp
   worker/bed_supply_test.cpp
 )
-target_link_libraries(service_tests PRIVATE service_test_support PkgConfig::HTTPLIB GTest::gtest_main)
+target_link_libraries(service_tests PRIVATE service_test_support snowdem_service_export PkgConfig::HTTPLIB GTest::gtest_main)
 add_dependencies(service_tests snowdem)
 gtest_discover_tests(service_tests
   PROPERTIES LABELS service TIMEOUT 120
@@ -79,9 +80,9 @@ gtest_discover_tests(service_tests
 # The same service suite with every server on the PostgreSQL test server (a
 # schema each, tests/service/server_fixture.h): the HTTP behaviour on both backends.
 # DiskFullTest fills a SQLite file's tmpfs, so it stays on SQLite alone; the suites
-# without a store (the bed lock, the CLI, routing, page tokens) run once.
+# without a store (the bed lock, the CLI, routing, page tokens, VTK frames) run once.
 add_test(NAME service_tests_postgresql COMMAND service_tests
-         --gtest_filter=-DiskFullTest.*:BedFileLock.*:BedSupply.*:Cli.*:RouteMatch.*:PageToken.*)
+         --gtest_filter=-DiskFullTest.*:BedFileLock.*:BedSupply.*:Cli.*:RouteMatch.*:PageToken.*:VtkWriter.*)
 set_tests_properties(service_tests_postgresql PROPERTIES FIXTURES_REQUIRED postgresql LABELS "service;store" TIMEOUT 900
                      ENVIRONMENT "SNOWDEM_TEST_SERVICE_BACKEND=postgresql;SNOWDEM_TEST_POSTGRESQL_URL_FILE=${SNOWDEM_TEST_PG_DIR}/url"
                      SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
