@@ -42,7 +42,8 @@ json run_view(Store& store, const RunRow& r, bool with_details) {
         {"elapsed_s", r.started_at ? json(r.finished_at.value_or(unix_now_s()) - *r.started_at) : json(nullptr)},
         {"error", r.error ? json(*r.error) : json(nullptr)},
         {"links", {{"self", self}, {"cancel", self + ":cancel"}, {"timeseries", self + "/timeseries"},
-                   {"averages", self + "/averages"}, {"frames", self + "/frames"}}},
+                   {"averages", self + "/averages"}, {"pressure_profile", self + "/pressure_profile"},
+                   {"frames", self + "/frames"}}},
     };
     if (r.study_id) j["links"]["study"] = "/v1/studies/" + std::to_string(*r.study_id);
     if (with_details) {

@@ -120,6 +120,18 @@ void add_run_paths(json& paths, bool auth) {
                                {"406", problem_response("Accept names neither JSON nor CSV")},
                                {"409", problem_response("The run has not succeeded")}},
                               {id})}};
+    paths["/v1/runs/{id}/pressure_profile"] = {
+        {"get", operation("getPressureProfile", "runs", "The contact force along the board's length",
+                          "The normal force per length on the base and on the edges, by length bin, averaged over "
+                          "t >= steering_end_s, as a pressure tape on a bench shows it; the CLI's "
+                          "pressure_profile.csv with Accept: text/csv.",
+                          {{"200", {{"description", "The profile"},
+                                    {"content", {{"application/json", {{"schema", ref("PressureProfile")}}},
+                                                 {"text/csv", {{"schema", {{"type", "string"}}}}}}}}},
+                           {"404", not_found},
+                           {"406", problem_response("Accept names neither JSON nor CSV")},
+                           {"409", problem_response("The run has not succeeded")}},
+                          {id})}};
     paths["/v1/runs/{id}/frames"] = {
         {"get", operation("listFrames", "runs", "List a run's frames", "The rendered frames, each with its time and link.",
                           {{"200", json_response("Frames", ref("FrameList"))}, {"404", not_found}}, {id})}};
@@ -129,6 +141,8 @@ void add_run_paths(json& paths, bool auth) {
                           {id, path_id("n", "frame number from 0")})}};
     for (const auto& [route, op, summary, type] :
          {std::tuple{"/v1/runs/{id}/board.stl", "getBoardStl", "The board's closed mesh (binary STL, mm, body frame)", "model/stl"},
+          std::tuple{"/v1/runs/{id}/board_bent.stl", "getBentBoardStl",
+                     "A flexible board's mesh as bent at the last frame (binary STL, mm, body frame)", "model/stl"},
           std::tuple{"/v1/runs/{id}/animation", "getAnimation", "The frames as an MP4 animation", "video/mp4"}})
         paths[route] = {{"get", operation(op, "runs", summary, std::string(summary) + ", once rendered.",
                                           {{"200", bytes_response(type, type)}, {"404", problem_response("No such run or file")}},
@@ -236,15 +250,17 @@ void add_study_paths(json& paths, bool auth) {
                           {id})}};
     paths["/v1/studies/{id}/charts/{name}.png"] = {
         {"get", operation("getStudyChart", "studies", "Draw a chart of a study",
-                          "trajectory, lateral_force, attack_angle (every succeeded run on one chart), metrics (each "
+                          "trajectory, lateral_force, attack_angle, pressure_profile (every succeeded run on one "
+                          "chart), metrics (each "
                           "board's mean with its interval), or sweep (a sweep's response curves with the fitted line).",
                           {{"200", bytes_response("PNG", "image/png")},
                            {"404", problem_response("No such study or chart")},
-                           {"409", problem_response("No run of the study has succeeded yet")},
+                           {"409", problem_response("None of its runs has succeeded (pressure_profile: none has a profile)")},
                            {"503", problem_response("gnuplot is not installed, or a sweep chart of a study without a sweep")}},
                           {id, {{"name", "name"}, {"in", "path"}, {"required", true}, {"description", "the chart"},
                                 {"schema", {{"type", "string"},
-                                            {"enum", {"trajectory", "lateral_force", "attack_angle", "metrics", "sweep"}}}}}})}};
+                                            {"enum", {"trajectory", "lateral_force", "attack_angle",
+                                                      "pressure_profile", "metrics", "sweep"}}}}}})}};
 }
 
 void add_ops_paths(json& paths) {

@@ -114,9 +114,10 @@ json run_schema(const json& status) {
                          {"cancel", typed("string", "POST here to cancel")},
                          {"timeseries", typed("string", "every output step")},
                          {"averages", typed("string", "the 0.1 s averages")},
+                         {"pressure_profile", typed("string", "the contact force along the board's length")},
                          {"frames", typed("string", "the rendered frames")},
                          {"study", typed("string", "the study it belongs to, if any")}},
-                        {"self", "cancel", "timeseries", "averages", "frames"}, "Related resources");
+                        {"self", "cancel", "timeseries", "averages", "pressure_profile", "frames"}, "Related resources");
     return object(
         {{"id", typed("integer", "run id")},
          {"study_id", nullable("integer", "the study it belongs to; null for a run submitted alone")},
@@ -248,6 +249,16 @@ json openapi_components() {
                                   {"items", {{"type", "array"}, {"items", {{"type", {"number", "null"}}}}}},
                                   {"description", "one array a row, in the columns' order"}}}},
                        {"columns", "rows"}, "A table of numbers, as the CLI's CSV");
+    const auto per_bin = [](const std::string& what) {
+        return json{{"type", "array"}, {"items", {{"type", {"number", "null"}}}}, {"description", what}};
+    };
+    json pressure_profile =
+        object({{"x_m", per_bin("each length bin's centre, body frame, tail first (m)")},
+                {"base_N_m", per_bin("the base's normal force per length in each bin (N/m)")},
+                {"edge_N_m", per_bin("the edges' and rims' normal force per length in each bin (N/m)")},
+                {"samples", typed("integer", "samples averaged (t >= steering_end_s); 0: none stored")}},
+               {"x_m", "base_N_m", "edge_N_m", "samples"},
+               "The contacts' normal force along the board's length, averaged over the summary's window");
     json frame = object({{"n", typed("integer", "frame number from 0")},
                          {"t_s", typed("number", "simulated time (s)")},
                          {"bytes", typed("integer", "PNG size")},
@@ -296,6 +307,7 @@ json openapi_components() {
                                                       {"unevaluatedProperties", false}}}}},
                         {"additionalProperties", false}}},
         {"Rows", rows},
+        {"PressureProfile", pressure_profile},
         {"FrameList", object({{"run_id", typed("integer", "run id")},
                               {"status", ref("RunStatus")},
                               {"frames", {{"type", "array"}, {"items", frame}, {"description", "in time order"}}}},

@@ -117,6 +117,23 @@ ApiResponse results(ServiceContext& ctx, const ApiRequest& req, bool timeseries)
                          /*compact=*/true);
 }
 
+// The contacts' normal force along the board's length over the summary's
+// window as JSON, or the CLI's pressure_profile.csv with Accept: text/csv.
+ApiResponse pressure_profile(ServiceContext& ctx, const ApiRequest& req) {
+    const auto format = negotiate(req, Format::csv);
+    if (!format) return not_acceptable("application/json or text/csv");
+    auto rec = finished_record(ctx, req, /*with_samples=*/false);
+    if (auto* r = std::get_if<ApiResponse>(&rec)) return *r;
+    const auto& record = std::get<solver::RunRecord>(rec);
+    if (*format == Format::csv) {
+        ApiResponse r;
+        r.content_type = "text/csv; charset=utf-8";
+        r.body = schema::pressure_profile_csv(record);
+        return r;
+    }
+    return json_response(200, schema::encode_pressure_profile(record.pressure));
+}
+
 ApiResponse list_frames_route(ServiceContext& ctx, const ApiRequest& req) {
     const auto id = parse_id(req.path_params.at(0));
     if (!id) return not_found(run_name(req));
@@ -170,9 +187,12 @@ std::vector<Route> run_routes(ServiceContext& ctx) {
         {"POST", "/v1/runs/{id}:cancel", true, [c](const ApiRequest& r) { return cancel_run(*c, r); }},
         {"GET", "/v1/runs/{id}/timeseries", false, [c](const ApiRequest& r) { return results(*c, r, true); }},
         {"GET", "/v1/runs/{id}/averages", false, [c](const ApiRequest& r) { return results(*c, r, false); }},
+        {"GET", "/v1/runs/{id}/pressure_profile", false, [c](const ApiRequest& r) { return pressure_profile(*c, r); }},
         {"GET", "/v1/runs/{id}/frames", false, [c](const ApiRequest& r) { return list_frames_route(*c, r); }},
         {"GET", "/v1/runs/{id}/frames/{n}.png", false, [c](const ApiRequest& r) { return get_frame(*c, r); }},
         {"GET", "/v1/runs/{id}/board.stl", false, [c](const ApiRequest& r) { return get_file(*c, r, "board.stl"); }},
+        {"GET", "/v1/runs/{id}/board_bent.stl", false,
+         [c](const ApiRequest& r) { return get_file(*c, r, "board_bent.stl"); }},
         {"GET", "/v1/runs/{id}/animation", false,
          [c](const ApiRequest& r) { return get_file(*c, r, "animation.mp4"); }},
     };

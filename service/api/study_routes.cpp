@@ -15,6 +15,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -60,8 +61,10 @@ ApiResponse get_chart(ServiceContext& ctx, const ApiRequest& req) {
     const auto id = parse_id(req.path_params.at(0));
     if (!id) return not_found("study '" + req.path_params.at(0) + "'");
     const std::string& name = req.path_params.at(1);
-    if (name != "trajectory" && name != "lateral_force" && name != "attack_angle" && name != "metrics" && name != "sweep")
-        return not_found("chart '" + name + "' (trajectory, lateral_force, attack_angle, metrics or sweep)");
+    if (name != "trajectory" && name != "lateral_force" && name != "attack_angle" && name != "pressure_profile" &&
+        name != "metrics" && name != "sweep")
+        return not_found("chart '" + name +
+                         "' (trajectory, lateral_force, attack_angle, pressure_profile, metrics or sweep)");
     std::vector<solver::RunRecord> records;
     std::string scenario_json;
     {
@@ -73,6 +76,10 @@ ApiResponse get_chart(ServiceContext& ctx, const ApiRequest& req) {
             if (auto rec = store->read_record(r.id, /*with_samples=*/true)) records.push_back(std::move(*rec));
     }
     if (records.empty()) return problem(409, "not-ready", "No run of the study has succeeded yet", "charts need results");
+    if (name == "pressure_profile" &&
+        std::none_of(records.begin(), records.end(), [](const solver::RunRecord& r) { return r.pressure.samples > 0; }))
+        return problem(409, "not-ready", "No succeeded run has a pressure profile",
+                       "no sample of the runs reached run.steering_end_s");
     const auto dir = std::filesystem::temp_directory_path() /
                      ("snowdem-chart-" + std::to_string(::getpid()) + "-" +
                       std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id())));

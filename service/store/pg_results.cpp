@@ -1,6 +1,6 @@
-// A run's results on PostgreSQL: samples and averages as multi-row INSERTs
-// (numbers only, written as literals), the summary, frames and files as
-// parameters (bytea sent binary).
+// A run's results on PostgreSQL: samples, averages and the pressure profile
+// as multi-row INSERTs (numbers only, written as literals), the summary,
+// frames and files as parameters (bytea sent binary).
 #include "service/store/pg_params.h"
 #include "service/store/pg_transact.h"
 #include "service/store/result_columns.h"
@@ -43,7 +43,12 @@ void sample_values(std::string& sql, std::int64_t run_id, std::size_t k, const s
     literal(sql, s.attack_angle_rad);
     sql += ", ";
     literal(sql, s.edge_angle_rad);
-    sql += ", " + std::to_string(s.contacts) + ")";
+    sql += ", " + std::to_string(s.contacts);
+    for (double v : {s.bend_m, s.twist_rad}) {
+        sql += ", ";
+        literal(sql, v);
+    }
+    sql += ")";
 }
 
 void average_values(std::string& sql, std::int64_t run_id, std::size_t k, const solver::AverageBin& b) {
@@ -58,6 +63,21 @@ void average_values(std::string& sql, std::int64_t run_id, std::size_t k, const 
         literal(sql, v);
     }
     sql += ", " + std::to_string(b.samples) + ")";
+}
+
+// One bin of a pressure profile (the profile's three columns at k).
+struct ProfileBin {
+    const solver::PressureProfile* profile;
+    std::size_t k;
+};
+
+void profile_values(std::string& sql, std::int64_t run_id, std::size_t k, const ProfileBin& b) {
+    sql += "(" + std::to_string(run_id) + ", " + std::to_string(k);
+    for (double v : {b.profile->x_m[b.k], b.profile->base_N_m[b.k], b.profile->edge_N_m[b.k]}) {
+        sql += ", ";
+        literal(sql, v);
+    }
+    sql += ", " + std::to_string(b.profile->samples) + ")";
 }
 
 template <class Row, class Values>
@@ -81,12 +101,16 @@ Eigen::Vector3d read3(const pqxx::row& row, int col) {
 }  // namespace
 
 void pg_write_results(pqxx::transaction_base& tx, std::int64_t run_id, const RunResults& results) {
-    for (const char* table : {"samples", "averages", "summaries", "frames", "run_files"})
+    for (const char* table : {"samples", "averages", "summaries", "pressure_profiles", "frames", "run_files"})
         tx.exec_params(std::string("DELETE FROM ") + table + " WHERE run_id = $1", run_id);
     insert_rows(tx, std::string("INSERT INTO samples (run_id, step, ") + kSampleColumns + ") VALUES ", run_id,
                 results.record.samples, sample_values);
     insert_rows(tx, std::string("INSERT INTO averages (run_id, bin, ") + kAverageColumns + ") VALUES ", run_id,
                 results.record.averages, average_values);
+    std::vector<ProfileBin> bins;
+    for (std::size_t k = 0; k < results.record.pressure.x_m.size(); ++k) bins.push_back({&results.record.pressure, k});
+    insert_rows(tx, std::string("INSERT INTO pressure_profiles (run_id, ") + kProfileColumns + ") VALUES ", run_id, bins,
+                profile_values);
     const solver::RunSummary& s = results.record.summary;
     PgParams p;
     p.add(run_id).add(s.final_lateral_m).add(s.max_lateral_m).add(s.max_abs_force_Y_N).add(s.mean_attack_angle_rad);
@@ -158,6 +182,8 @@ std::optional<solver::RunRecord> pg_read_record(pqxx::transaction_base& tx, std:
             s.attack_angle_rad = pg_real_or(row, 26, nan);
             s.edge_angle_rad = pg_real_or(row, 27, nan);
             s.contacts = row[28].is_null() ? 0 : row[28].as<int>();
+            s.bend_m = pg_real_or(row, 29, nan);
+            s.twist_rad = pg_real_or(row, 30, nan);
             rec.samples.push_back(s);
         }
     }
@@ -174,6 +200,14 @@ std::optional<solver::RunRecord> pg_read_record(pqxx::transaction_base& tx, std:
         b.y_m = pg_real_or(row, 10, nan);
         b.samples = row[11].is_null() ? 0 : row[11].as<int>();
         rec.averages.push_back(b);
+    }
+    for (const auto& row : tx.exec_params(std::string("SELECT ") + kProfileColumns +
+                                              " FROM pressure_profiles WHERE run_id = $1 ORDER BY bin",
+                                          run_id)) {
+        rec.pressure.x_m.push_back(pg_real_or(row, 1, nan));
+        rec.pressure.base_N_m.push_back(pg_real_or(row, 2, nan));
+        rec.pressure.edge_N_m.push_back(pg_real_or(row, 3, nan));
+        rec.pressure.samples = row[4].as<int>();
     }
     return rec;
 }

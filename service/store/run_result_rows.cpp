@@ -40,6 +40,7 @@ void write_samples(Db& db, std::int64_t run_id, const std::vector<solver::Sample
         i = bind3(st, i, s.snow_force_board_N);
         i = bind3(st, i, s.snow_torque_Nm);
         st.bind_finite(i, s.attack_angle_rad).bind_finite(i + 1, s.edge_angle_rad).bind(i + 2, s.contacts);
+        st.bind_finite(i + 3, s.bend_m).bind_finite(i + 4, s.twist_rad);
         st.run();
         st.reset();
     }
@@ -61,6 +62,29 @@ void write_averages(Db& db, std::int64_t run_id, const std::vector<solver::Avera
     }
 }
 
+void write_profile(Db& db, std::int64_t run_id, const solver::PressureProfile& p) {
+    auto st = db.prepare(std::string("INSERT INTO pressure_profiles (run_id, ") + kProfileColumns +
+                         ") VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
+    for (std::size_t k = 0; k < p.x_m.size(); ++k) {
+        st.bind(1, run_id).bind(2, static_cast<std::int64_t>(k)).bind_finite(3, p.x_m[k]);
+        st.bind_finite(4, p.base_N_m[k]).bind_finite(5, p.edge_N_m[k]).bind(6, p.samples);
+        st.run();
+        st.reset();
+    }
+}
+
+void read_profile(Db& db, std::int64_t run_id, solver::PressureProfile& p) {
+    auto st = db.prepare(std::string("SELECT ") + kProfileColumns + " FROM pressure_profiles WHERE run_id = ?1 ORDER BY bin");
+    st.bind(1, run_id);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    while (st.step()) {
+        p.x_m.push_back(st.real(1));
+        p.base_N_m.push_back(st.real_or(2, nan));
+        p.edge_N_m.push_back(st.real_or(3, nan));
+        p.samples = static_cast<int>(st.int64(4));
+    }
+}
+
 void write_summary(Db& db, std::int64_t run_id, const solver::RunSummary& s) {
     auto st = db.prepare(std::string("INSERT INTO summaries (run_id, ") + kSummaryColumns + ") VALUES (?1, " +
                          placeholders(2, 16) + ")");
@@ -77,7 +101,7 @@ void write_summary(Db& db, std::int64_t run_id, const solver::RunSummary& s) {
 }  // namespace
 
 void write_results(Db& db, std::int64_t run_id, const RunResults& results) {
-    for (const char* table : {"samples", "averages", "summaries", "frames", "run_files"}) {
+    for (const char* table : {"samples", "averages", "summaries", "pressure_profiles", "frames", "run_files"}) {
         auto del = db.prepare(std::string("DELETE FROM ") + table + " WHERE run_id = ?1");
         del.bind(1, run_id);
         del.run();
@@ -85,6 +109,7 @@ void write_results(Db& db, std::int64_t run_id, const RunResults& results) {
     write_samples(db, run_id, results.record.samples);
     write_averages(db, run_id, results.record.averages);
     write_summary(db, run_id, results.record.summary);
+    write_profile(db, run_id, results.record.pressure);
     auto fr = db.prepare("INSERT INTO frames (run_id, n, t_s, png) VALUES (?1, ?2, ?3, ?4)");
     for (const Frame& f : results.frames) {
         fr.bind(1, run_id).bind(2, f.n).bind_finite(3, f.t_s).bind_blob(4, f.png);
@@ -156,6 +181,8 @@ std::optional<solver::RunRecord> read_record(Db& db, std::int64_t run_id, bool w
             s.attack_angle_rad = st.real_or(26, nan);
             s.edge_angle_rad = st.real_or(27, nan);
             s.contacts = static_cast<int>(st.int64(28));
+            s.bend_m = st.real_or(29, nan);
+            s.twist_rad = st.real_or(30, nan);
             rec.samples.push_back(s);
         }
     }
@@ -174,6 +201,7 @@ std::optional<solver::RunRecord> read_record(Db& db, std::int64_t run_id, bool w
         b.samples = static_cast<int>(st.int64(11));
         rec.averages.push_back(b);
     }
+    read_profile(db, run_id, rec.pressure);
     return rec;
 }
 

@@ -62,7 +62,7 @@ void SqliteStore::delete_runs_where(const char* where, std::int64_t id) {
                                         "(SELECT '/v1/runs/' || id FROM runs WHERE ") + where + ")");
     keys.bind(1, id);
     keys.run();
-    // samples, averages, summaries, frames, run_files and attempts go by ON DELETE CASCADE
+    // samples, averages, summaries, pressure profiles, frames, run_files and attempts go by ON DELETE CASCADE
     auto runs = db_.prepare(std::string("DELETE FROM runs WHERE ") + where);
     runs.bind(1, id);
     runs.run();

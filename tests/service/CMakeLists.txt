@@ -21,6 +21,7 @@ add_executable(store_tests
   store/study_admin_test.cpp
   store/board_store_test.cpp
   store/shared_bed_test.cpp
+  store/flex_results_test.cpp
 )
 target_link_libraries(store_tests PRIVATE service_test_support GTest::gtest_main)
 gtest_discover_tests(store_tests
@@ -59,6 +60,7 @@ add_executable(service_tests
   api_boards_test.cpp
   retention_test.cpp
   api_renders_test.cpp
+  api_flex_outputs_test.cpp
   vtk_writer_test.cpp
   api_query_test.cpp
   api_guard_test.cpp

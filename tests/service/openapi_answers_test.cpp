@@ -111,6 +111,7 @@ TEST_F(OpenApiAnswers, EveryJsonAnswerIsOfItsDocumentedSchema) {
     expect_documented("/v1/runs/{id}/frames", "get", http().Get("/v1/runs/1/frames"));
     expect_documented("/v1/runs/{id}/timeseries", "get", http().Get("/v1/runs/1/timeseries"));
     expect_documented("/v1/runs/{id}/averages", "get", http().Get("/v1/runs/1/averages"));
+    expect_documented("/v1/runs/{id}/pressure_profile", "get", http().Get("/v1/runs/1/pressure_profile"));
     expect_documented("/v1/runs/{id}:cancel", "post", http().Post("/v1/runs/1:cancel"));
     expect_documented("/v1/studies", "get", http().Get("/v1/studies"));
     expect_documented("/v1/studies", "get", http().Get("/v1/studies?limit=5"));
