@@ -9,6 +9,7 @@ add_library(snowdem_solver STATIC
   board_shape.cpp
   rigid_body.cpp
   edge_control.cpp
+  rider_leg.cpp
   pair_forces.cpp
   pair_filter_vector.cpp
   dem_world.cpp

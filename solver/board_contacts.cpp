@@ -133,7 +133,17 @@ void board_forces(const DemConfig& cfg, DemState& s) {
         if (flex) flex::add_contact_load(flex->model->system, flex->beam.u, q.closest, r.transpose() * -force,
                                          flex->contact_loads);
     }
-    if (flex) {
+    if (b.rider) {
+        // the rider's load at its centre of mass, leaning for the controller's roll torque
+        const Vector3d asked_Nm = edge_control_torque_Nm(b.edge_control, b.edge_memory, b.props, b.state, s.t_s);
+        set_rider_load(*b.rider, b.state, b.snow_force_N, b.props.mass_kg, (r.transpose() * asked_Nm).x());
+    }
+    if (flex && b.rider) {
+        // through the bindings, with its moment about them and the torque program's roll
+        const Vector3d arm_body = r.transpose() * (b.rider->position_m - b.state.position_m) - b.rider->hinge_body_m;
+        flex::set_beam_loads(*flex, flex::leg_binding_loads(*flex->model, r.transpose() * b.rider->force_N, arm_body,
+                                                            load_torque(b.loads, s.t_s).x()));
+    } else if (flex) {
         // the rider's roll torque reaches the board through the bindings
         const Vector3d rider_torque_body = load_torque(b.loads, s.t_s) +
             b.state.attitude.conjugate() * edge_control_torque_Nm(b.edge_control, b.edge_memory, b.props, b.state, s.t_s);

@@ -79,9 +79,10 @@ RunRecord run_board(const Study& study, const BoardDesign& board, const SnowBed&
     s.bonds.bonds = bed.bonds;
 
     BoardBody body{BoardShape(board), {}, {}, run.torques, {}, {}, 0, {}, {}, {}};
-    body.props.mass_kg = board.board_mass_kg + board.rider_mass_kg;  // the rider is a point mass at the centre
+    body.props.mass_kg = board.board_mass_kg + board.rider_mass_kg;  // the rider moves with the centre
     body.props.inertia_kg_m2 = board.inertia_kg_m2;
     body.edge_control = run.edge_control;
+    if (run.rider.at_height) body.rider = make_rider_leg(run.rider, board);
     if (board.flex.flexible) body.flex = flex::flex_at_rest(flex::make_flex_model(board, cfg.dt_s));
     Vector3d start(run.start_from_uphill_m, 0, 0);
     // the base rests just on the highest snow under it (no initial overlap),

@@ -58,7 +58,9 @@ Vector3d board_total_force(const DemConfig& cfg, const BoardBody& b) {
     return b.snow_force_N + cfg.gravity_m_s2 * b.props.mass_kg;
 }
 
+// the rider at height makes the controller's torque by its lean (rider_leg.h)
 Vector3d board_total_torque(const BoardBody& b, double t_s) {
+    if (b.rider) return b.snow_torque_Nm + b.state.attitude * load_torque(b.loads, t_s) + b.rider->torque_Nm;
     return b.snow_torque_Nm + b.state.attitude * load_torque(b.loads, t_s) +
            edge_control_torque_Nm(b.edge_control, b.edge_memory, b.props, b.state, t_s);
 }

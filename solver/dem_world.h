@@ -9,6 +9,7 @@
 #include "flex/flex_body.h"
 #include "neighbor_list.h"
 #include "particles.h"
+#include "rider_leg.h"
 #include "rigid_body.h"
 #include "scenario.h"
 
@@ -137,6 +138,9 @@ struct BoardBody {
     // base and on the edges (N): (kProfileBins), tail first
     std::vector<double> profile_base_N = {};
     std::vector<double> profile_edge_N = {};
+    /// the rider's centre of mass at its height, its load set with the
+    /// snow's (rider_leg.h); empty: the rider's load at the centre
+    std::optional<RiderLeg> rider = {};
 };
 
 /// A pair's force on a particle that another thread owns: the thread that

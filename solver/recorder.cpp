@@ -56,6 +56,10 @@ Sample make_sample(const BoardBody& b, double t_s, double slope_angle_rad) {
         s.bend_m = bend.centre_deflection_m;
         s.twist_rad = bend.twist_rad;
     }
+    if (b.rider) {
+        s.rider_position_m = g * b.rider->position_m;
+        s.rider_lean_rad = b.rider->lean_rad;
+    }
     return s;
 }
 

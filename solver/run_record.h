@@ -25,6 +25,8 @@ struct Sample {
     int contacts = 0;             ///< particle-board contacts
     double bend_m = 0;            ///< a flexible board's centre deflection from the contact points' chord (+: centre up); 0 rigid (m)
     double twist_rad = 0;         ///< a flexible board's twist, nose contact point against the tail's; 0 rigid (rad)
+    Eigen::Vector3d rider_position_m = Eigen::Vector3d::Zero();  ///< the rider at height's centre of mass, global; 0 without (m)
+    double rider_lean_rad = 0;    ///< the rider at height's lean about the board's x axis from up (+: toward the +y edge); 0 without (rad)
 };
 
 /// The board's contact force along its length, averaged over the summary's

@@ -115,6 +115,9 @@ std::string check(const Study& s) {
     require(e, ec.stiffness_Nm_per_rad >= 0 && ec.damping_Nm_s_per_rad >= 0 && ec.integral_Nm_per_rad_s >= 0 &&
                    ec.max_torque_Nm >= 0,
             "run.edge_control", "needs stiffness, damping, integral and max_torque >= 0");
+    const RiderParams& rider = s.run.rider;
+    require(e, positive(rider.com_height_m) && rider.com_height_m <= 2.5, "run.rider.com_height_m",
+            "must lie in (0, 2.5] m");
     for (std::size_t k = 0; k < s.run.torques.size(); ++k) {
         const auto& seg = s.run.torques[k];
         const std::string f = "run.torques[" + std::to_string(k) + "]";
@@ -158,6 +161,8 @@ std::string check(const Study& s) {
         require(e, b.kick_height_m >= 0, f + ".kick_height_m", "must be >= 0");
         require(e, positive(b.board_mass_kg + b.rider_mass_kg) && b.board_mass_kg >= 0 && b.rider_mass_kg >= 0,
                 f + ".mass", "board and rider masses must be >= 0 with a positive total");
+        require(e, !s.run.rider.at_height || positive(b.rider_mass_kg), f + ".rider_mass_kg",
+                "must be > 0 with the rider at height (run.rider.at_height)");
         require(e, b.inertia_kg_m2.allFinite() && (b.inertia_kg_m2.array() > 0).all(), f + ".inertia_kg_m2",
                 "must be > 0");
         // the bindings carry a flexible board's rider (a rigid one's moves with its centre)

@@ -68,6 +68,16 @@ struct EdgeControl {
     double max_torque_Nm = 300.0;          ///< the controller's torque is clamped to +/- this (N m)
 };
 
+/// The rider's centre of mass at its height (solver/rider_leg.h): on a
+/// massless leg from the bindings' midpoint that leans about the board's long
+/// axis, its weight and inertial force reaching the board through the
+/// bindings. With run.edge_control the controller's roll torque is made by
+/// the rider's lean, not applied to the board from outside.
+struct RiderParams {
+    bool at_height = false;      ///< false: the rider's load at the board's centre
+    double com_height_m = 0.95;  ///< the centre of mass above the bindings' midpoint (m)
+};
+
 /// The board's flex: a beam along its length (solver/flex/). A profile left
 /// empty is derived from the design (solver/flex/board_beam.h, fitted to
 /// measured boards' modes). The rigid board is the default and the stiff limit.
@@ -130,6 +140,7 @@ struct RunParams {
     /// board's start does (the bed is chaotic: docs/validation.md).
     bool mixed_precision = true;
     EdgeControl edge_control;             ///< the rider's edge-angle controller (off by default)
+    RiderParams rider;                    ///< the rider's centre of mass at height (off by default)
     std::vector<TorqueSegment> torques = {
         {0.0, std::numeric_limits<double>::infinity(), Eigen::Vector3d(-30.0, 0.0, 0.0)},
         {0.0, 0.4, Eigen::Vector3d(0.0, 0.0, 5.0)},

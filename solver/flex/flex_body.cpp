@@ -44,19 +44,41 @@ FlexBody flex_at_rest(std::shared_ptr<const FlexModel> model) {
     return b;
 }
 
-void set_beam_loads(FlexBody& b, const Eigen::Vector3d& snow_force_body_N, const Eigen::Vector3d& rider_torque_body_Nm) {
+void set_beam_loads(FlexBody& b, const BindingLoads& rider) {
     const FlexModel& m = *b.model;
     Eigen::VectorXd f = b.contact_loads;
-    // the rider moves with the body: the bindings push it with m_r a - m_r g,
-    // and a = (F_snow + m g) / m, so it pushes them with -(m_r / m) F_snow
-    const Eigen::Vector3d rider_N = -m.rider_share * snow_force_body_N;
-    for (const double x : m.binding_x_m) {
+    for (int k = 0; k < 2; ++k) {
+        const double x = m.binding_x_m[k];
         const double axis_m = beam_point(m.system, b.beam.u, x).base_height_m;
-        add_contact_load(m.system, b.beam.u, Eigen::Vector3d(x, 0, axis_m + m.binding_height_m), 0.5 * rider_N, f);
-        add_point_load(m.system, x, 0, 0.5 * rider_torque_body_Nm.x(), f);
+        add_contact_load(m.system, b.beam.u, Eigen::Vector3d(x, 0, axis_m + m.binding_height_m), rider.force_N[k], f);
+        add_point_load(m.system, x, 0, rider.roll_torque_Nm[k], f);
     }
     // f_e = f - M R (R^T M R)^-1 R^T f: the rigid resultants are the body's
     b.loads = f - m.mass_rigid * (m.rigid_mass_inverse * (m.rigid.transpose() * f));
+}
+
+void set_beam_loads(FlexBody& b, const Eigen::Vector3d& snow_force_body_N, const Eigen::Vector3d& rider_torque_body_Nm) {
+    // the rider moves with the body: the bindings push it with m_r a - m_r g,
+    // and a = (F_snow + m g) / m, so it pushes them with -(m_r / m) F_snow
+    const Eigen::Vector3d rider_N = -b.model->rider_share * snow_force_body_N;
+    BindingLoads rider;
+    for (int k = 0; k < 2; ++k) {
+        rider.force_N[k] = 0.5 * rider_N;
+        rider.roll_torque_Nm[k] = 0.5 * rider_torque_body_Nm.x();
+    }
+    set_beam_loads(b, rider);
+}
+
+BindingLoads leg_binding_loads(const FlexModel& m, const Eigen::Vector3d& force_body_N, const Eigen::Vector3d& arm_m,
+                               double roll_torque_Nm) {
+    const Eigen::Vector3d moment_Nm = arm_m.cross(force_body_N);
+    // normal forces f_t = M_y / s, f_n = -M_y / s: -x_t f_t - x_n f_n = M_y
+    const double couple_N = moment_Nm.y() / (m.binding_x_m[1] - m.binding_x_m[0]);
+    BindingLoads rider;
+    rider.force_N = {0.5 * force_body_N + Eigen::Vector3d(0, 0, couple_N),
+                     0.5 * force_body_N - Eigen::Vector3d(0, 0, couple_N)};
+    rider.roll_torque_Nm = {0.5 * (moment_Nm.x() + roll_torque_Nm), 0.5 * (moment_Nm.x() + roll_torque_Nm)};
+    return rider;
 }
 
 std::pair<Eigen::MatrixXd, Eigen::MatrixXd> composed_steps(const BeamStepper& stepper, int n, int count) {

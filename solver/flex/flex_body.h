@@ -62,11 +62,28 @@ struct FlexBody {
 /// A body at rest, undeformed, its loads zero.
 FlexBody flex_at_rest(std::shared_ptr<const FlexModel> model);
 
+/// What the rider puts on the bindings (tail, nose), body frame: a force
+/// at each binding's top and a torque about x.
+struct BindingLoads {
+    std::array<Eigen::Vector3d, 2> force_N{};  ///< (N)
+    std::array<double, 2> roll_torque_Nm{};    ///< (N m)
+};
+
 /// Sets body.loads: the contacts' loads plus the rider's at the bindings,
+/// less their rigid part.
+void set_beam_loads(FlexBody& body, const BindingLoads& rider);
+
+/// Sets body.loads with the rider a point mass moving with the body:
 /// m_r (g - a) = -(m_r / m) F_snow (body frame, split evenly) with the
-/// rider's roll torque `rider_torque_body_Nm.x()` split likewise, less
-/// their rigid part.
+/// rider's roll torque `rider_torque_body_Nm.x()` split likewise.
 void set_beam_loads(FlexBody& body, const Eigen::Vector3d& snow_force_body_N, const Eigen::Vector3d& rider_torque_body_Nm);
+
+/// The rider at height's loads: its leg's force F on the board (body frame)
+/// acting `arm_m` from the bindings' midpoint (body frame): F/2 at each
+/// binding, the moment arm x F's pitch as normal forces -+M_y/s at the tail
+/// and nose (s the stance width), its roll and `roll_torque_Nm` split evenly.
+BindingLoads leg_binding_loads(const FlexModel& model, const Eigen::Vector3d& force_body_N,
+                               const Eigen::Vector3d& arm_m, double roll_torque_Nm);
 
 /// The map of `count` steps of `stepper` with the loads held:
 /// returns {A^count, (I + A + ... + A^(count-1)) B} for one step's

@@ -28,6 +28,8 @@ add_executable(solver_tests
   flex_bent_board_test.cpp
   flex_body_test.cpp
   flex_run_test.cpp
+  rider_leg_test.cpp
+  rider_run_test.cpp
 )
 target_link_libraries(solver_tests PRIVATE snowdem_solver GTest::gtest_main)
 # passive OpenMP waits: the tests must not crawl on a busy machine
