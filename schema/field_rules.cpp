@@ -14,6 +14,7 @@ using solver::BoardPair;
 using solver::CompareParams;
 using solver::ComparisonMargins;
 using solver::EdgeControl;
+using solver::RiderParams;
 using solver::BoardFlex;
 using solver::RunParams;
 using solver::SnowParams;
@@ -147,6 +148,14 @@ std::span<const Field<EdgeControl>> edge_control_fields() {
         field("damping_Nm_s_per_rad", kNum, &EdgeControl::damping_Nm_s_per_rad, closed(0, 1e3)),
         field("integral_Nm_per_rad_s", kNum, &EdgeControl::integral_Nm_per_rad_s, closed(0, 1e6)),
         field("max_torque_Nm", kNum, &EdgeControl::max_torque_Nm, closed(0, 2000)),
+    };
+    return fields;
+}
+
+std::span<const Field<RiderParams>> rider_fields() {
+    static const Field<RiderParams> fields[] = {
+        field("at_height", FieldType::boolean, &RiderParams::at_height, closed(0, 0)),
+        field("com_height_m", kNum, &RiderParams::com_height_m, closed(0.2, 2)),
     };
     return fields;
 }

@@ -65,13 +65,14 @@ inline constexpr int kMaxDepth = 64;
 inline constexpr std::size_t kMaxErrors = 100;
 
 /// Leaf fields of each object of the study document. Structural keys (snow, bed,
-/// run, edge_control, boards, torques, compare, margins, pairs) are not in these tables; the
+/// run, edge_control, rider, boards, torques, compare, margins, pairs) are not in these tables; the
 /// codec handles them.
 std::span<const Field<solver::Study>> study_fields();  // name, bed_count
 std::span<const Field<solver::SnowParams>> snow_fields();
 std::span<const Field<solver::BedParams>> bed_fields();
-std::span<const Field<solver::RunParams>> run_fields();  // all but edge_control and torques
+std::span<const Field<solver::RunParams>> run_fields();  // all but edge_control, rider and torques
 std::span<const Field<solver::EdgeControl>> edge_control_fields();
+std::span<const Field<solver::RiderParams>> rider_fields();
 std::span<const Field<solver::TorqueSegment>> torque_fields();
 std::span<const Field<solver::BoardDesign>> board_fields();  // all but flex
 std::span<const Field<solver::BoardFlex>> flex_fields();     // all but the profiles

@@ -40,6 +40,7 @@ json encode_study(const Study& study) {
     doc["bed"] = encode_object(bed_fields(), study.bed);
     json run = encode_object(run_fields(), study.run);
     run["edge_control"] = encode_object(edge_control_fields(), study.run.edge_control);
+    run["rider"] = encode_object(rider_fields(), study.run.rider);
     run["torques"] = json::array();
     for (const auto& seg : study.run.torques) run["torques"].push_back(encode_object(torque_fields(), seg));
     doc["run"] = std::move(run);

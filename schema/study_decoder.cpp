@@ -75,8 +75,9 @@ void StudyDecoder::flex(const json& doc, const std::string& ptr, solver::BoardFl
 
 void StudyDecoder::run(const json& doc, const StudyLayout& at, solver::RunParams& run) {
     const std::string ptr = at.scenario + "/run";
-    leaves(doc, ptr, run_fields(), run, {"edge_control", "torques"});
+    leaves(doc, ptr, run_fields(), run, {"edge_control", "rider", "torques"});
     child_leaves(doc, ptr, "edge_control", edge_control_fields(), run.edge_control);
+    child_leaves(doc, ptr, "rider", rider_fields(), run.rider);
     const json* list = bounded_array(doc, ptr, "torques", kMaxTorqueSegments, "segments");
     if (!list) return;
     std::vector<TorqueSegment> segments(list->size());

@@ -88,6 +88,7 @@ TEST(ScenarioCodec, RoundTripKeepsEveryFieldChangedFromItsDefault) {
     s.run.active_region_start_s = 0.3;
     s.run.mixed_precision = false;  // (the default is true)
     s.run.edge_control = {true, -35.0, 0.05, 0.3, 800.0, 12.0, 15000.0, 250.0};
+    s.run.rider = {true, 0.88};
     s.run.torques = {{0.1, 0.7, {-20, 1, 2}}, {0.05, kInf, {0, 0, 3}}, {0.5, 0.6, {1, -1, 0}}};
     solver::BoardDesign b;
     b.name = "custom";
@@ -114,7 +115,7 @@ TEST(ScenarioCodec, RoundTripKeepsEveryFieldChangedFromItsDefault) {
     s.boards = {b, solver::BoardDesign{}};
 
     // every field really differs from its default, so a dropped field would show
-    EXPECT_EQ(differences(s, kDefaults).size(), 71u) << joined(differences(s, kDefaults));
+    EXPECT_EQ(differences(s, kDefaults).size(), 73u) << joined(differences(s, kDefaults));
 
     const auto d = decode_study(encode_study(s));
     ASSERT_TRUE(d.ok()) << listed(d.errors);

@@ -111,10 +111,13 @@ TEST(SchemaAgreement, SnowPresetsAreTheSolvers) {
 }
 TEST(SchemaAgreement, BedRulesMatchTheCodecTable) { expect_agreement(defs()["bed"], bed_fields(), {}, "bed"); }
 TEST(SchemaAgreement, RunRulesMatchTheCodecTable) {
-    expect_agreement(defs()["run"], run_fields(), {"edge_control", "torques"}, "run");
+    expect_agreement(defs()["run"], run_fields(), {"edge_control", "rider", "torques"}, "run");
 }
 TEST(SchemaAgreement, EdgeControlRulesMatchTheCodecTable) {
     expect_agreement(defs()["edge_control"], edge_control_fields(), {}, "edge_control");
+}
+TEST(SchemaAgreement, RiderRulesMatchTheCodecTable) {
+    expect_agreement(defs()["rider"], rider_fields(), {}, "rider");
 }
 TEST(SchemaAgreement, TorqueSegmentRulesMatchTheCodecTable) {
     expect_agreement(defs()["torque_segment"], torque_fields(), {}, "torque_segment");

@@ -61,6 +61,22 @@ TEST(ScenarioCodec, UnknownNestedKeysAreErrors) {
     EXPECT_EQ(errors.size(), 4u) << listed(errors);
 }
 
+// The rider at height: its fields decode, and a height out of range or an
+// unknown key is an error that names the field.
+TEST(ScenarioCodec, RiderAtHeightDecodesAndNamesItsBadFields) {
+    json doc = one_board();
+    doc["run"]["rider"] = {{"at_height", true}, {"com_height_m", 0.9}};
+    const auto d = decode_study(doc);
+    ASSERT_TRUE(d.ok()) << listed(d.errors);
+    EXPECT_TRUE(d.value->run.rider.at_height);
+    EXPECT_EQ(d.value->run.rider.com_height_m, 0.9);
+    doc["run"]["rider"] = {{"com_height_m", 5.0}, {"knees", 1}};
+    const auto errors = errors_of(doc);
+    EXPECT_NE(error_at(errors, "/run/rider/com_height_m"), nullptr) << listed(errors);
+    EXPECT_NE(error_at(errors, "/run/rider/knees"), nullptr) << listed(errors);
+    EXPECT_EQ(errors.size(), 2u) << listed(errors);
+}
+
 TEST(ScenarioCodec, KeyWithSlashIsEscapedInPointer) {
     json doc = one_board();
     doc["snow"]["a/b~c"] = 1;

@@ -95,6 +95,9 @@ inline std::vector<std::string> differences(const solver::Study& a, const solver
     cmp(ea.damping_Nm_s_per_rad == eb.damping_Nm_s_per_rad, "run.edge_control.damping_Nm_s_per_rad");
     cmp(ea.integral_Nm_per_rad_s == eb.integral_Nm_per_rad_s, "run.edge_control.integral_Nm_per_rad_s");
     cmp(ea.max_torque_Nm == eb.max_torque_Nm, "run.edge_control.max_torque_Nm");
+    const solver::RiderParams &ra = a.run.rider, &rb = b.run.rider;
+    cmp(ra.at_height == rb.at_height, "run.rider.at_height");
+    cmp(ra.com_height_m == rb.com_height_m, "run.rider.com_height_m");
     cmp(a.run.torques.size() == b.run.torques.size(), "run.torques.size");
     for (std::size_t k = 0; k < std::min(a.run.torques.size(), b.run.torques.size()); ++k) {
         const auto &x = a.run.torques[k], &y = b.run.torques[k];
