@@ -23,6 +23,12 @@ endif()
 add_executable(flex_modes flex_modes.cpp)
 target_link_libraries(flex_modes PRIVATE snowdem_solver snowdem_option_help)
 
+# The leaning rider at height against the point-mass rider on a small bed:
+# edge angle held, lean, final Y and a run's cost (docs/notes/rider/).
+add_executable(rider_lean rider_lean.cpp)
+target_link_libraries(rider_lean PRIVATE snowdem_solver snowdem_option_help)
+target_include_directories(rider_lean PRIVATE ${PROJECT_SOURCE_DIR})
+
 # How often a study run until resolved misses a true difference of a given
 # effect size, by simulation through the study's own statistics.
 add_executable(verdict_power verdict_power.cpp)
@@ -47,9 +53,10 @@ add_test(NAME bench_cli.penetration_validation
          COMMAND ${cli_check} $<TARGET_FILE:penetration_validation> --preset --margin --layers --side --speed --seed
                  --strength --radius-ratio --bond-stiffness -- --check --small --withdraw --shear)
 add_test(NAME bench_cli.flex_modes COMMAND ${cli_check} $<TARGET_FILE:flex_modes> ELEMENTS)
+add_test(NAME bench_cli.rider_lean COMMAND ${cli_check} $<TARGET_FILE:rider_lean> --duration --target-deg --damping -- --settled --series)
 add_test(NAME bench_cli.verdict_power COMMAND ${cli_check} $<TARGET_FILE:verdict_power> --min --max --step --effect --draws)
 set(bench_cli_tests bench_cli.active_region_validation bench_cli.penetration_validation bench_cli.flex_modes
-    bench_cli.verdict_power)
+    bench_cli.rider_lean bench_cli.verdict_power)
 if(TARGET render_bench)
   add_test(NAME bench_cli.render_bench
            COMMAND ${cli_check} $<TARGET_FILE:render_bench> --threads --frames --solver-rate --dt)
