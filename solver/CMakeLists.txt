@@ -7,6 +7,7 @@ add_library(snowdem_solver STATIC
   time_step.cpp
   neighbor_list.cpp
   board_shape.cpp
+  ellipse_distance.cpp
   rigid_body.cpp
   edge_control.cpp
   pair_forces.cpp

@@ -1,5 +1,7 @@
 #include "board_shape.h"
 
+#include "ellipse_distance.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -78,13 +80,21 @@ double BoardShape::planform_distance(double x, double y, Eigen::Vector2d& normal
             best_n = d > 0 ? Eigen::Vector2d((ax - h) / d, (ay - b) / d) : Eigen::Vector2d(0, 1);
         }
     }
-    // Candidate 3: the rounded nose, a half ellipse with semi-axes a (along x), b.
-    if (ax >= h) {
+    // Candidate 3: the rounded nose, a half ellipse with semi-axes a (along x), b:
+    // a circle by its radius, an ellipse by its closest point (a first-order
+    // distance would reach far beyond the corners of an elongated cap)
+    if (ax >= h && a != b) {
+        const EllipsePoint e = closest_on_ellipse(a, b, {ax - h, ay});
+        if (e.distance_m < best) {
+            best = e.distance_m;
+            best_n = e.normal;
+        }
+    } else if (ax >= h) {
         const double u = (ax - h) / a, v = ay / b;
         const double rho = std::hypot(u, v);
         if (rho > 0) {
             const Eigen::Vector2d grad(u / (a * rho), v / (b * rho));  // grad of rho - 1
-            const double d = std::abs(rho - 1) / grad.norm();  // first-order distance; exact for a circle
+            const double d = std::abs(rho - 1) / grad.norm();  // exact for a circle
             if (d < best) {
                 best = d;
                 best_n = grad.normalized();

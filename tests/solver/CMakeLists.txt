@@ -7,6 +7,7 @@ add_executable(solver_tests
   rigid_body_test.cpp
   neighbor_list_test.cpp
   board_shape_test.cpp
+  ellipse_distance_test.cpp
   board_box_test.cpp
   board_run_test.cpp
   snow_bed_test.cpp

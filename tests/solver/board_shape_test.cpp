@@ -72,6 +72,24 @@ TEST(BoardShape, DistanceBeyondTheNoseIsRadial) {
     EXPECT_GT(q.normal.x(), 0.9);
 }
 
+TEST(BoardShape, BeyondTheCornerOfAFlatCapTheDistanceIsToTheCorner) {
+    // the penetration test's probe: 100 mm square, its ends along x half
+    // ellipses 1 mm deep (a = 1 mm, b = 50 mm). 30 mm beyond its side, just
+    // past its end, the nearest point is the cap's tip beside the corner
+    // (0.049 + 1 mm sqrt(1 - v^2) with v ~ 1, y ~ 0.05): 30.0 to 30.04 mm away
+    solver::BoardDesign d;
+    d.length_m = d.width_m = 0.1;
+    d.effective_edge_m = 0.098;
+    d.kick_height_m = 0;
+    const solver::BoardShape s(d);
+    const auto q = s.query(Vector3d(0.0505, 0.08, 0));
+    EXPECT_GT(q.distance_m, 0.0300);
+    EXPECT_LT(q.distance_m, 0.03004);
+    EXPECT_GT(q.normal.y(), 0.99);
+    // and 1 mm beyond its end face, on the centre line, 1 mm away
+    EXPECT_NEAR(s.query(Vector3d(0.051, 0.0, 0)).distance_m, 0.001, 1e-12);
+}
+
 TEST(BoardShape, InsideIsNegativeAndTheNearerFaceWins) {
     const solver::BoardShape s(solver::BoardDesign{});
     const auto q = s.query(Vector3d(0.2, 0.0, -0.004));
