@@ -9,6 +9,7 @@ packages=(
   zlib1g-dev  # the frames' PNG encoder
   libwebp-dev  # tests/bench/frame_storage measures WebP lossless beside PNG
   gnuplot-nox ffmpeg curl
+  lammps  # the independent code: tests/bench/lammps_compare.sh, penetration_lammps.py
   chromium chromium-driver python3-selenium  # the page's real-browser test (ctest -L browser)
   clang libclang-rt-dev libomp-dev  # the sanitizer stage: ASan/UBSan/libFuzzer runtimes, OpenMP for clang
 )

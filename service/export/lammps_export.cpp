@@ -10,7 +10,7 @@
 
 namespace snowdem::service {
 
-void write_lammps_bed(const solver::SnowBed& bed, const solver::DemConfig& cfg, const std::string& path) {
+void write_lammps_data(const solver::SnowBed& bed, const std::string& path) {
     const auto& p = bed.particles;
     double lo[3], hi[3];
     for (int d = 0; d < 3; ++d) lo[d] = std::numeric_limits<double>::infinity(), hi[d] = -lo[d];
@@ -30,7 +30,10 @@ void write_lammps_bed(const solver::SnowBed& bed, const solver::DemConfig& cfg, 
                      2 * p.radius_m[i], bed.snow.density_kg_m3, p.position_m[3 * i], p.position_m[3 * i + 1],
                      p.position_m[3 * i + 2]);
     std::fclose(f);
+}
 
+void write_lammps_bed(const solver::SnowBed& bed, const solver::DemConfig& cfg, const std::string& path) {
+    write_lammps_data(bed, path);
     // LAMMPS damps with gamma m_eff v: gamma = eta / m* = 2 zeta sqrt(k / m*),
     // taken at the mean particle pair (m* = m / 2)
     const double m_star = 0.5 * solver::sphere_mass(bed.snow, bed.snow.particle_diameter_m);

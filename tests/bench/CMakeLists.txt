@@ -30,12 +30,24 @@ target_link_libraries(verdict_power PRIVATE snowdem_stats snowdem_option_help)
 
 # The penetration test (Mossner et al.) on small flat beds: HV of each snow
 # preset, its fit and the contact overlaps (docs/validation.md, penetration).
-add_executable(penetration_validation penetration_validation.cpp)
-target_link_libraries(penetration_validation PRIVATE snowdem_solver snowdem_option_help)
+add_executable(penetration_validation penetration_validation.cpp penetration_probe.cpp penetration_lammps.cpp)
+target_link_libraries(penetration_validation PRIVATE snowdem_solver snowdem_option_help snowdem_service_export)
 # powder against soft groomed on a 0.3 m bed of 6 layers (under a minute)
 add_test(NAME penetration_validation_small COMMAND penetration_validation --check)
 set_tests_properties(penetration_validation_small PROPERTIES
   LABELS validation TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=passive")
+
+# The penetration test on powder in LAMMPS beside snowdem's, three beds: each
+# member's two runs agree bin by bin over the first 5 mm (until the bed's
+# chaos parts them; one to two minutes). Skipped without Debian's lammps.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME penetration_lammps_early
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/penetration_lammps.py --build ${CMAKE_BINARY_DIR}
+                   --seeds 1-3 --early 5)
+  set_tests_properties(penetration_lammps_early PROPERTIES
+    LABELS validation TIMEOUT 600 SKIP_RETURN_CODE 77 ENVIRONMENT "OMP_WAIT_POLICY=passive")
+endif()
 
 # Each program's command line: --help lists every option with its default,
 # an unknown option exits 2 with the usage line (cli_check.sh).
@@ -45,7 +57,8 @@ add_test(NAME bench_cli.active_region_validation
                  --ensemble --first-member --compare --margin --wake-speed --start-margin -- --active-only --judge-resolved)
 add_test(NAME bench_cli.penetration_validation
          COMMAND ${cli_check} $<TARGET_FILE:penetration_validation> --preset --margin --layers --side --speed --seed
-                 --strength --radius-ratio --bond-stiffness -- --check --small --withdraw --shear)
+                 --strength --radius-ratio --bond-stiffness --lammps-data --bins-csv -- --check --small --withdraw --shear
+                 --fresh-springs)
 add_test(NAME bench_cli.flex_modes COMMAND ${cli_check} $<TARGET_FILE:flex_modes> ELEMENTS)
 add_test(NAME bench_cli.verdict_power COMMAND ${cli_check} $<TARGET_FILE:verdict_power> --min --max --step --effect --draws)
 set(bench_cli_tests bench_cli.active_region_validation bench_cli.penetration_validation bench_cli.flex_modes
