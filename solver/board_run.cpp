@@ -114,6 +114,8 @@ RunRecord run_board(const Study& study, const BoardDesign& board, const SnowBed&
         v.slope_angle_rad = theta;
         v.bed_length_m = bed.bed.length_m;
         v.bed_width_m = bed.bed.width_m;
+        v.bonds = static_cast<long>(s.bonds.bonds.size());
+        v.bonds_broken = s.bonds.broke_count;
         observer.on_frame(v);
     };
     // a sample, and over the summary's window the pressure profile's too

@@ -29,6 +29,7 @@ struct FrameView {
     const BoardShape* shape = nullptr;
     double slope_angle_rad = 0;
     double bed_length_m = 0, bed_width_m = 0;
+    long bonds = 0, bonds_broken = 0;  ///< the bed's bonds, and those broken since the run began
 };
 
 /// Callbacks; every member is optional.

@@ -32,6 +32,10 @@ target_link_libraries(verdict_power PRIVATE snowdem_stats snowdem_option_help)
 # preset, its fit and the contact overlaps (docs/validation.md, penetration).
 add_executable(penetration_validation penetration_validation.cpp penetration_probe.cpp penetration_lammps.cpp)
 target_link_libraries(penetration_validation PRIVATE snowdem_solver snowdem_option_help snowdem_service_export)
+# The study's default board on a small bed of each snow: sink, groove, bonds
+# broken, cost (docs/validation.md, a board on bonded snow).
+add_executable(groove_validation groove_validation.cpp)
+target_link_libraries(groove_validation PRIVATE snowdem_solver snowdem_option_help)
 # powder against soft groomed on a 0.3 m bed of 6 layers (under a minute)
 add_test(NAME penetration_validation_small COMMAND penetration_validation --check)
 set_tests_properties(penetration_validation_small PROPERTIES
@@ -59,9 +63,13 @@ add_test(NAME bench_cli.penetration_validation
          COMMAND ${cli_check} $<TARGET_FILE:penetration_validation> --preset --margin --layers --side --speed --seed
                  --strength --radius-ratio --bond-stiffness --lammps-data --bins-csv -- --check --small --withdraw --shear
                  --fresh-springs)
+add_test(NAME bench_cli.groove_validation
+         COMMAND ${cli_check} $<TARGET_FILE:groove_validation> --preset --duration --length --width --layers --seed
+                 --bed-cache --profile-csv)
 add_test(NAME bench_cli.flex_modes COMMAND ${cli_check} $<TARGET_FILE:flex_modes> ELEMENTS)
 add_test(NAME bench_cli.verdict_power COMMAND ${cli_check} $<TARGET_FILE:verdict_power> --min --max --step --effect --draws)
-set(bench_cli_tests bench_cli.active_region_validation bench_cli.penetration_validation bench_cli.flex_modes
+set(bench_cli_tests bench_cli.active_region_validation bench_cli.penetration_validation bench_cli.groove_validation
+    bench_cli.flex_modes
     bench_cli.verdict_power)
 if(TARGET render_bench)
   add_test(NAME bench_cli.render_bench
