@@ -143,7 +143,8 @@ double forces_and_kick(const DemConfig& cfg, DemState& s, bool kick) {
         if (s.board) board_forces(cfg, s);
         // the bonds' loads, likewise added after the barrier
 #pragma omp single nowait
-        if (!s.bonds.empty()) bond_loads(cfg.bond, cfg.dt_s, s.particles, s.work.inverse_mass_per_kg, s.bonds);
+        if (!s.bonds.empty())
+            bond_loads(cfg.bond, cfg.dt_s, s.particles, s.work.inverse_mass_per_kg, s.awake, s.bonds);
 #pragma omp barrier
         for_claimed_blocks(collect_claims, [&](int t) {
             collect_forces(s, t, s.work.row_split[t], s.work.row_split[t + 1]);

@@ -1,5 +1,6 @@
 #include "bond_set.h"
 
+#include "../active_region.h"
 #include "../contact_law.h"
 #include "../neighbor_list.h"
 
@@ -48,11 +49,13 @@ long intact_count(const std::vector<BondState>& bonds) {
 }
 
 void bond_loads(const BondParams& params, double dt_s, const Particles& p, const std::vector<double>& w,
-                BondSet& set) {
+                const std::vector<std::uint8_t>& awake, BondSet& set) {
     set.load.assign(6 * p.size(), 0.0);
+    const bool some_asleep = !awake.empty();
     for (BondState& b : set.bonds) {
         if (b.broken) continue;
         const std::uint32_t i = b.i, j = b.j;
+        if (some_asleep && awake[i] == kAsleep && awake[j] == kAsleep) continue;
         if (p.flag[i] == kLost || p.flag[j] == kLost) {
             b.broken = 1;
             ++set.broke_count;

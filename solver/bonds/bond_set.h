@@ -37,7 +37,12 @@ long intact_count(const std::vector<BondState>& bonds);
 /// The bond phase: each intact bond stepped (bond_force()) on the particles'
 /// current positions and velocities, its loads summed into set.load; bonds
 /// with a lost particle break. `inverse_mass_per_kg` (n): 1/m, 0 for fixed.
+/// `awake` (n, DemState::awake; empty: all awake): a bond between two
+/// sleepers is skipped, its springs kept, as a contact between two is (at
+/// rest it would not change, and a sleeper's load is not used: it wakes
+/// with fresh ones).
 void bond_loads(const BondParams& p, double dt_s, const Particles& particles,
-                const std::vector<double>& inverse_mass_per_kg, BondSet& set);
+                const std::vector<double>& inverse_mass_per_kg, const std::vector<std::uint8_t>& awake,
+                BondSet& set);
 
 }  // namespace snowdem::solver

@@ -1,5 +1,6 @@
 // A bonded bed: its bonds formed when it settled, kept by its checkpoint,
 // named by its key, and holding the bed at rest under gravity.
+#include "solver/active_region.h"
 #include "solver/bonds/bond_set.h"
 #include "solver/dem_world.h"
 #include "solver/snow_bed.h"
@@ -12,6 +13,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <numbers>
 #include <vector>
 
 namespace snowdem {
@@ -43,6 +45,32 @@ double distance(const solver::Particles& p, std::uint32_t i, std::uint32_t j) {
     double d2 = 0;
     for (int c = 0; c < 3; ++c) d2 += std::pow(p.position_m[3 * i + c] - p.position_m[3 * j + c], 2);
     return std::sqrt(d2);
+}
+
+TEST(BondSet, ABondBetweenTwoSleepersIsSkippedAndKeepsItsSprings) {
+    // a row of three touching spheres, 0-1 and 1-2 bonded, both bonds
+    // stretched by 0.1 mm: 0 and 1 asleep, 2 awake
+    const solver::SnowParams snow = bonded_snow();
+    const double r = 0.01, m = solver::sphere_mass(snow, 2 * r);
+    solver::Particles p;
+    for (int k = 0; k < 3; ++k) p.add(2 * r * k, 0, 0, r, m, solver::kMobile);
+    solver::BondSet set;
+    set.bonds = solver::form_bonds(p, snow.bond_gap_m);
+    ASSERT_EQ(set.bonds.size(), 2u);
+    p.position_m[0] -= 1e-4;
+    p.position_m[6] += 1e-4;
+    const std::vector<double> w(3, 1 / m);
+    const solver::BondParams params = solver::bond_params(snow);
+    const std::vector<std::uint8_t> awake = {solver::kAsleep, solver::kAsleep, solver::kAwake};
+    const solver::BondState before = set.bonds[0];
+    solver::bond_loads(params, 1e-6, p, w, awake, set);
+    for (int c = 0; c < 6; ++c) EXPECT_EQ(set.load[c], 0.0) << c;  // 0 touches only sleepers
+    EXPECT_EQ(std::memcmp(&set.bonds[0], &before, sizeof before), 0);
+    EXPECT_LT(set.load[6 * 2], 0.0);  // the stretched 1-2 bond pulls 2 back towards 1
+    // awake, the 0-1 bond pulls 0 towards 1 (k A stretch)
+    solver::bond_loads(params, 1e-6, p, w, {}, set);
+    const double area = std::numbers::pi * std::pow(snow.bond_radius_ratio * r, 2);
+    EXPECT_NEAR(set.load[0], snow.bond_normal_stiffness_N_m3 * area * 1e-4, 1e-6 * set.load[0]);
 }
 
 TEST(BondedBed, BondsEveryTouchingPairAndNoFartherOne) {
