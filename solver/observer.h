@@ -33,6 +33,7 @@ struct FrameView {
     const flex::FlexBody* flex = nullptr;  ///< a flexible board's beam at t_s (flex/flex_body.h); null: rigid
     double slope_angle_rad = 0;
     double bed_length_m = 0, bed_width_m = 0;
+    long bonds = 0, bonds_broken = 0;  ///< the bed's bonds, and those broken since the run began
 };
 
 /// Callbacks; every member is optional.
