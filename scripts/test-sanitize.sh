@@ -37,4 +37,6 @@ export OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-passive}"
 # KillFaultTest: the kill -9 trials (10 kills, then every run to finish in
 # 120 s) outlast their bounds at the sanitizers' speed; they run in the normal
 # stage, and the store and worker code they drive runs here in the other tests.
-exec ctest --test-dir "$build" -LE paper -E '^KillFaultTest\.' -j"$jobs" --output-on-failure ${CTEST_ARGS:-}
+# penetration_lammps_early: a comparison of two codes' numbers, mostly LAMMPS's
+# time; the penetration probe's code runs here in penetration_validation_small.
+exec ctest --test-dir "$build" -LE paper -E '^(KillFaultTest\..*|penetration_lammps_early)$' -j"$jobs" --output-on-failure ${CTEST_ARGS:-}
