@@ -93,11 +93,7 @@ std::vector<std::int64_t> PgStore::delete_studies_finished_before(double unix_s)
             out.push_back(row[0].as<std::int64_t>());
         return out;
     });
-    // one transaction a study, each under the study's row lock (delete_study)
-    std::vector<std::int64_t> deleted;
-    for (std::int64_t id : ids)
-        if (delete_study(id)) deleted.push_back(id);
-    return deleted;
+    return delete_each_study(ids);  // each under the study's row lock (delete_study)
 }
 
 std::vector<std::int64_t> PgStore::delete_studies_beyond_newest(long keep) {
@@ -109,10 +105,7 @@ std::vector<std::int64_t> PgStore::delete_studies_beyond_newest(long keep) {
             out.push_back(row[0].as<std::int64_t>());
         return out;
     });
-    std::vector<std::int64_t> deleted;
-    for (std::int64_t id : ids)
-        if (delete_study(id)) deleted.push_back(id);
-    return deleted;
+    return delete_each_study(ids);
 }
 
 int pg_add_next_look(pqxx::transaction_base& tx, std::int64_t study_id, int max_attempts) {

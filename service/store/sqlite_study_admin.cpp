@@ -97,11 +97,7 @@ std::vector<std::int64_t> SqliteStore::delete_studies_finished_before(double uni
         st.bind(1, unix_s);
         while (st.step()) ids.push_back(st.int64(0));
     }
-    // one transaction a study: a long purge never holds the writers off for long
-    std::vector<std::int64_t> deleted;
-    for (std::int64_t id : ids)
-        if (delete_study(id)) deleted.push_back(id);
-    return deleted;
+    return delete_each_study(ids);
 }
 
 std::vector<std::int64_t> SqliteStore::delete_studies_beyond_newest(long keep) {
@@ -111,10 +107,7 @@ std::vector<std::int64_t> SqliteStore::delete_studies_beyond_newest(long keep) {
         st.bind(1, static_cast<std::int64_t>(keep));
         while (st.step()) ids.push_back(st.int64(0));
     }
-    std::vector<std::int64_t> deleted;
-    for (std::int64_t id : ids)
-        if (delete_study(id)) deleted.push_back(id);
-    return deleted;
+    return delete_each_study(ids);
 }
 
 }  // namespace snowdem::service

@@ -183,6 +183,17 @@ public:
     virtual double recent_particle_steps_per_s(int runs) = 0;
     /// Workers whose heartbeat is later than `unix_s`.
     virtual long workers_seen_since(double unix_s) = 0;
+
+protected:
+    /// Deletes each study of `ids` in turn (delete_study: one transaction a
+    /// study, so a long purge never holds the writers off for long); returns
+    /// the ids it deleted, in order. The retention purges' common tail.
+    std::vector<std::int64_t> delete_each_study(const std::vector<std::int64_t>& ids) {
+        std::vector<std::int64_t> deleted;
+        for (std::int64_t id : ids)
+            if (delete_study(id)) deleted.push_back(id);
+        return deleted;
+    }
 };
 
 }  // namespace snowdem::service
